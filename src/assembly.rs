@@ -1,0 +1,126 @@
+//! Assembly at one rotor speed (paper Eqs. 1-7): the blade's Ω-split modal
+//! matrices plus the retention's rows. Finite elements enter `B` and `C`
+//! (the pseudo-forcing terms of Eqs. 5-7 moved to the left); infinite ones
+//! become constraint rows `R q = 0` (Eq. 2 with `R₁ = 0`).
+
+use faer::Mat;
+
+use crate::blade::{BladeMatrices, Layout};
+use crate::eigen;
+use crate::error::{Error, Result};
+use crate::retention::RootRows;
+
+/// How the retention's constraints are treated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Lagrange multipliers, solved on the null space of the constraint
+    /// rows (the fast path, equivalent to paper Eq. 3).
+    #[default]
+    Lagrange,
+    /// Lagrange multipliers as the descriptor pencil of paper Eq. 3 over
+    /// `(q̇, q, λ)`, solved by QZ.
+    Descriptor,
+    /// Pseudo-forcing (paper Eqs. 4-7): every element as a finite spring or
+    /// damper; an infinite stiffness is an error.
+    Pseudo,
+}
+
+impl Method {
+    /// Parses `"lagrange"`, `"descriptor"` or `"pseudo"`.
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "lagrange" => Ok(Method::Lagrange),
+            "descriptor" => Ok(Method::Descriptor),
+            "pseudo" => Ok(Method::Pseudo),
+            _ => Err(Error::UnknownName {
+                what: "method".into(),
+                name: s.into(),
+                expected: "lagrange, descriptor, pseudo".into(),
+            }),
+        }
+    }
+}
+
+/// `A q̈ + B q̇ + C q = 0` with independent, orthonormal constraint rows.
+#[derive(Debug, Clone)]
+pub struct System {
+    /// Mass matrix.
+    pub a: Mat<f64>,
+    /// Damping plus gyroscopic matrix.
+    pub b: Mat<f64>,
+    /// Stiffness matrix.
+    pub c: Mat<f64>,
+    /// Independent constraint rows (`n_c × N`, orthonormal).
+    pub r: Mat<f64>,
+    /// Null space of `r` (`N × (N − n_c)`, orthonormal columns).
+    pub z: Mat<f64>,
+    /// Notes for the user (redundant constraints …).
+    pub warnings: Vec<String>,
+}
+
+impl System {
+    /// True when `B = 0` (no damping, no gyroscopic coupling).
+    pub fn is_undamped(&self) -> bool {
+        (0..self.b.nrows()).all(|i| (0..self.b.ncols()).all(|j| self.b[(i, j)] == 0.0))
+    }
+
+    /// The system reduced to the null space: `ZᵀAZ`, `ZᵀBZ`, `ZᵀCZ`.
+    pub fn reduced(&self) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
+        let zt = self.z.transpose();
+        (zt * &self.a * &self.z, zt * &self.b * &self.z, zt * &self.c * &self.z)
+    }
+}
+
+/// Combines blade matrices and retention rows at rotor speed `omega` (rad/s).
+pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method) -> Result<System> {
+    let lay: Layout = bm.layout;
+    let n = lay.n();
+    let idx = lay.root();
+    let a = bm.a.clone();
+    let mut b = Mat::<f64>::from_fn(n, n, |i, j| omega * bm.g[(i, j)]);
+    let mut c = Mat::<f64>::from_fn(n, n, |i, j| bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]);
+    for i in 0..5 {
+        for j in 0..5 {
+            b[(idx[i], idx[j])] += rows.damping[i][j];
+            c[(idx[i], idx[j])] += rows.stiffness[i][j];
+        }
+    }
+    let mut warnings = Vec::new();
+    if method == Method::Pseudo && !rows.constraints.is_empty() {
+        let mut src = rows.constraint_sources.clone();
+        src.dedup();
+        return Err(Error::Unsupported(format!(
+            "method=\"pseudo\" cannot represent infinite stiffness (in: {}); use method=\"lagrange\"",
+            src.join(", ")
+        )));
+    }
+    let g: Vec<Vec<f64>> = rows.constraints.iter().map(|r| r.to_vec()).collect();
+    let (rank, rs, null5) = eigen::row_and_null_space(&g, 5)?;
+    if rank < g.len() {
+        warnings.push(format!(
+            "{} constraint rows but only {} independent (redundant rows from: {}); reduced",
+            g.len(),
+            rank,
+            rows.constraint_sources.join(", ")
+        ));
+    }
+    let mut r = Mat::<f64>::zeros(rank, n);
+    for k in 0..rank {
+        for i in 0..5 {
+            r[(k, idx[i])] = rs[(k, i)];
+        }
+    }
+    // Null space: the root's null space in the root columns, identity elsewhere.
+    let others: Vec<usize> = (0..n).filter(|i| !idx.contains(i)).collect();
+    let m = null5.ncols() + others.len();
+    let mut z = Mat::<f64>::zeros(n, m);
+    for k in 0..null5.ncols() {
+        for i in 0..5 {
+            z[(idx[i], k)] = null5[(i, k)];
+        }
+    }
+    for (k, &i) in others.iter().enumerate() {
+        z[(i, null5.ncols() + k)] = 1.0;
+    }
+    Ok(System { a, b, c, r, z, warnings })
+}

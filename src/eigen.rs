@@ -1,0 +1,272 @@
+//! Eigen-solvers: the state form of `A q̈ + B q̇ + C q = 0`, the
+//! descriptor (Lagrange-multiplier) pencil solved by QZ, null-space
+//! reduction of constraint rows, and sorting into oscillatory pairs, real
+//! roots and static (zero) roots. No physics here.
+
+use faer::{c64, Mat, Side};
+
+use crate::error::{Error, Result};
+
+/// Lower Cholesky factor of a symmetric positive definite matrix.
+fn cholesky(a: &Mat<f64>, what: &str) -> Result<Mat<f64>> {
+    let llt = a
+        .llt(Side::Lower)
+        .map_err(|_| Error::Numerical(format!("{what} is not positive definite")))?;
+    Ok(llt.L().to_owned())
+}
+
+/// Inverse of a lower-triangular matrix (forward substitution).
+fn lower_inverse(l: &Mat<f64>) -> Mat<f64> {
+    let n = l.nrows();
+    let mut inv = Mat::<f64>::zeros(n, n);
+    for j in 0..n {
+        inv[(j, j)] = 1.0 / l[(j, j)];
+        for i in (j + 1)..n {
+            let mut s = 0.0;
+            for k in j..i {
+                s += l[(i, k)] * inv[(k, j)];
+            }
+            inv[(i, j)] = -s / l[(i, i)];
+        }
+    }
+    inv
+}
+
+/// `X Y Xᵀ`.
+fn congruence(x: &Mat<f64>, y: &Mat<f64>) -> Mat<f64> {
+    x * y * x.transpose()
+}
+
+/// Symmetric-definite eigenproblem `K x = λ M x`: eigenvalues ascending and
+/// `M`-orthonormal eigenvectors (columns).
+pub fn symmetric_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
+    let l = cholesky(m, "mass matrix")?;
+    let li = lower_inverse(&l);
+    let mut c = congruence(&li, k);
+    symmetrize(&mut c);
+    let evd = c
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    let vals: Vec<f64> = (0..c.nrows()).map(|i| evd.S().column_vector()[i]).collect();
+    let vecs = li.transpose() * evd.U();
+    Ok((vals, vecs))
+}
+
+fn symmetrize(c: &mut Mat<f64>) {
+    let n = c.nrows();
+    for i in 0..n {
+        for j in (i + 1)..n {
+            let v = 0.5 * (c[(i, j)] + c[(j, i)]);
+            c[(i, j)] = v;
+            c[(j, i)] = v;
+        }
+    }
+}
+
+/// Eigenvalues and right eigenvectors (in `q`) of a quadratic problem.
+#[derive(Debug, Clone)]
+pub struct Spectrum {
+    /// Eigenvalues `λ` (rad/s), all `2n` of them (finite ones only).
+    pub lambda: Vec<c64>,
+    /// Matching eigenvectors `q` (columns), or an empty matrix when not asked.
+    pub vectors: Mat<c64>,
+}
+
+/// Solves `A q̈ + B q̇ + C q = 0` through its state form. `A` must be
+/// symmetric positive definite. The state is mass-normalized (`p = Lᵀq`,
+/// `A = LLᵀ`) and scaled by `W = diag(√|K̃ᵢᵢ|)` so that an undamped system
+/// gives a nearly normal state matrix `[[−B̃, −K̃W⁻¹], [W, 0]]`.
+pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    let n = a.nrows();
+    let l = cholesky(a, "mass matrix A")?;
+    let li = lower_inverse(&l);
+    let bt = congruence(&li, b);
+    let kt = congruence(&li, c);
+    let kmax = (0..n).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
+    let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
+    let w: Vec<f64> = (0..n).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
+    let mut s = Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        for j in 0..n {
+            s[(i, j)] = -bt[(i, j)];
+            s[(i, n + j)] = -kt[(i, j)] / w[j];
+        }
+        s[(n + i, i)] = w[i];
+    }
+    if !vectors {
+        let lambda = s.eigenvalues().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+        return Ok(Spectrum { lambda, vectors: Mat::zeros(0, 0) });
+    }
+    let evd = s.eigen().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    let lambda: Vec<c64> = (0..2 * n).map(|i| evd.S().column_vector()[i]).collect();
+    let u = evd.U();
+    // q = L⁻ᵀ W⁻¹ u₂
+    let mut q = Mat::<c64>::zeros(n, 2 * n);
+    for k in 0..2 * n {
+        for i in 0..n {
+            let mut acc = c64::new(0.0, 0.0);
+            for j in i..n {
+                acc += u[(n + j, k)] * (li[(j, i)] / w[j]);
+            }
+            q[(i, k)] = acc;
+        }
+    }
+    Ok(Spectrum { lambda, vectors: q })
+}
+
+/// Orthonormal basis of the row space and of the null space of `rows`
+/// (each row of length `m`), by SVD with a relative rank tolerance.
+/// Returns `(rank, row_space (rank × m), null_space (m × (m − rank)))`.
+pub fn row_and_null_space(rows: &[Vec<f64>], m: usize) -> Result<(usize, Mat<f64>, Mat<f64>)> {
+    if rows.is_empty() {
+        return Ok((0, Mat::zeros(0, m), Mat::identity(m, m)));
+    }
+    let r = Mat::<f64>::from_fn(rows.len(), m, |i, j| rows[i][j]);
+    let svd = r.svd().map_err(|e| Error::Numerical(format!("SVD of constraint rows: {e:?}")))?;
+    let sv = svd.S().column_vector();
+    let smax = if sv.nrows() > 0 { sv[0] } else { 0.0 };
+    let tol = smax * 1e-10 * (m as f64);
+    let rank = (0..sv.nrows()).filter(|&i| sv[i] > tol).count();
+    let v = svd.V();
+    let row_space = Mat::<f64>::from_fn(rank, m, |i, j| v[(j, i)]);
+    let null = Mat::<f64>::from_fn(m, m - rank, |i, j| v[(i, rank + j)]);
+    Ok((rank, row_space, null))
+}
+
+/// Solves the descriptor pencil of paper Eq. 3 over `X = (q̇, q, λ)`:
+/// `E Ẋ + F X = 0`, `E = [[A,0,0],[0,I,0],[0,0,0]]`,
+/// `F = [[B, C, Rᵀ],[−I,0,0],[0,R,0]]`, with position-level constraints
+/// `R q = 0` (rows independent and of unit norm). Scaled by `diag(A)^−½`
+/// first; the `3·n_c` infinite eigenvalues (largest `|α|/|β|`) are dropped.
+pub fn descriptor(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, r: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    let n = a.nrows();
+    let nc = r.nrows();
+    let d: Vec<f64> = (0..n).map(|i| 1.0 / a[(i, i)].sqrt()).collect();
+    let sz = 2 * n + nc;
+    let mut e = Mat::<f64>::zeros(sz, sz);
+    let mut f = Mat::<f64>::zeros(sz, sz);
+    // Row-normalized scaled constraints R̂ = R D.
+    let mut rs = Mat::<f64>::from_fn(nc, n, |i, j| r[(i, j)] * d[j]);
+    for i in 0..nc {
+        let nrm = (0..n).map(|j| rs[(i, j)].powi(2)).sum::<f64>().sqrt();
+        for j in 0..n {
+            rs[(i, j)] /= nrm;
+        }
+    }
+    for i in 0..n {
+        for j in 0..n {
+            e[(i, j)] = d[i] * a[(i, j)] * d[j];
+            f[(i, j)] = -(d[i] * b[(i, j)] * d[j]);
+            f[(i, n + j)] = -(d[i] * c[(i, j)] * d[j]);
+        }
+        e[(n + i, n + i)] = 1.0;
+        f[(n + i, i)] = 1.0;
+        for k in 0..nc {
+            f[(i, 2 * n + k)] = -rs[(k, i)];
+            f[(2 * n + k, n + i)] = -rs[(k, i)];
+        }
+    }
+    // −F X = μ E X
+    let gevd = f.generalized_eigen(&e).map_err(|e| Error::Numerical(format!("QZ: {e:?}")))?;
+    let (sa, sb) = (gevd.S_a().column_vector(), gevd.S_b().column_vector());
+    let ratio = |i: usize| {
+        let (na, nb) = (sa[i].norm(), sb[i].norm());
+        if nb == 0.0 {
+            f64::INFINITY
+        } else {
+            na / nb
+        }
+    };
+    let mut order: Vec<usize> = (0..sz).collect();
+    order.sort_by(|&i, &j| ratio(i).total_cmp(&ratio(j)));
+    let keep = &order[..sz - 3 * nc];
+    if nc > 0 {
+        let kept_max = ratio(keep[keep.len() - 1]);
+        let dropped_min = ratio(order[sz - 3 * nc]);
+        if !(dropped_min > 1e3 * kept_max) {
+            return Err(Error::Numerical(format!(
+                "descriptor pencil: no clear gap between finite ({kept_max:.3e}) and infinite ({dropped_min:.3e}) eigenvalues"
+            )));
+        }
+    }
+    let lambda: Vec<c64> = keep.iter().map(|&i| sa[i] / sb[i]).collect();
+    let vectors = if vectors {
+        let u = gevd.U();
+        Mat::<c64>::from_fn(n, keep.len(), |i, k| u[(n + i, keep[k])] * d[i])
+    } else {
+        Mat::zeros(0, 0)
+    };
+    Ok(Spectrum { lambda, vectors })
+}
+
+/// A root sorted by [`classify`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RootKind {
+    /// One of a complex-conjugate pair (the one with `Im λ > 0`).
+    Oscillatory,
+    /// A real root (overdamped or statically unstable).
+    Real,
+    /// A static (zero) root: `|λ| < √ε · ω_ref`.
+    Zero,
+    /// The conjugate partner of an oscillatory root, or a real root faster
+    /// than `ω_ref` (not resolved by the basis).
+    Discarded,
+}
+
+/// Sorts each eigenvalue: static if `|λ| < √ε·ω_ref`; real if
+/// `|Im λ| ≤ 1e-9|λ|` (kept only below `ω_ref`, above which the basis
+/// resolves no real root); otherwise oscillatory when `Im λ > 0`.
+pub fn classify(lambda: &[c64], omega_ref: f64) -> Vec<RootKind> {
+    let zero_tol = f64::EPSILON.sqrt() * omega_ref;
+    lambda
+        .iter()
+        .map(|l| {
+            let r = l.norm();
+            if r < zero_tol {
+                RootKind::Zero
+            } else if l.im.abs() <= 1e-9 * r {
+                if r <= omega_ref {
+                    RootKind::Real
+                } else {
+                    RootKind::Discarded
+                }
+            } else if l.im > 0.0 {
+                RootKind::Oscillatory
+            } else {
+                RootKind::Discarded
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spring_mass_damper_closed_form() {
+        // m ẍ + c ẋ + k x = 0: λ = −ζω ± iω√(1−ζ²) (any vibration text).
+        let (m, c, k) = (2.0, 0.6, 50.0);
+        let s = quadratic(&Mat::from_fn(1, 1, |_, _| m), &Mat::from_fn(1, 1, |_, _| c), &Mat::from_fn(1, 1, |_, _| k), true)
+            .unwrap();
+        let wn = (k / m).sqrt();
+        let zeta = c / (2.0 * (k * m).sqrt());
+        let l = s.lambda.iter().find(|l| l.im > 0.0).unwrap();
+        assert!((l.re + zeta * wn).abs() < 1e-12);
+        assert!((l.im - wn * (1.0 - zeta * zeta).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn null_space_of_redundant_rows() {
+        let rows = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![0.0, 1.0, 1.0]];
+        let (rank, rs, z) = row_and_null_space(&rows, 3).unwrap();
+        assert_eq!(rank, 2);
+        assert_eq!(rs.nrows(), 2);
+        assert_eq!(z.ncols(), 1);
+        // z ⟂ rows
+        for r in &rows {
+            let dot: f64 = (0..3).map(|j| r[j] * z[(j, 0)]).sum();
+            assert!(dot.abs() < 1e-14);
+        }
+    }
+}

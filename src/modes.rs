@@ -1,0 +1,261 @@
+//! Results of one solve (physics.md §5): oscillatory modes sorted by
+//! natural frequency, named by kinetic-energy fraction, normalized so the
+//! largest tip component is `1 + 0i`; real and static roots kept apart.
+
+use std::f64::consts::PI;
+use std::fmt;
+use std::sync::Arc;
+
+use faer::{c64, Mat};
+
+use crate::blade::{Blade, BladeMatrices};
+use crate::eigen::{classify, RootKind, Spectrum};
+
+/// The family a mode belongs to by its largest kinetic-energy fraction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Family {
+    /// In-plane bending (`v`).
+    Lag,
+    /// Out-of-plane bending (`w`).
+    Flap,
+    /// Torsion (`φ`).
+    Torsion,
+}
+
+impl Family {
+    /// `"lag"`, `"flap"` or `"torsion"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Family::Lag => "lag",
+            Family::Flap => "flap",
+            Family::Torsion => "torsion",
+        }
+    }
+}
+
+/// A mode's name: family and index within the family (1-based).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ModeKind {
+    /// Dominant family.
+    pub family: Family,
+    /// 1 for the lowest mode of that family, and so on.
+    pub index: usize,
+}
+
+impl fmt::Display for ModeKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} {}", self.family.name(), self.index)
+    }
+}
+
+/// Complex mode shapes at span stations: `[mode][station]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shapes {
+    /// In-plane deflection `v` (m).
+    pub v: Vec<Vec<c64>>,
+    /// Out-of-plane deflection `w` (m).
+    pub w: Vec<Vec<c64>>,
+    /// Torsion `φ` (rad).
+    pub phi: Vec<Vec<c64>>,
+}
+
+/// Modes of a rotor at one operating point.
+#[derive(Debug, Clone)]
+pub struct Modes {
+    /// Rotor speed `Ω` (rad/s).
+    pub omega: f64,
+    /// Oscillatory eigenvalues `λ = σ + iω_d` (`ω_d > 0`), sorted by `|λ|`.
+    pub eigenvalues: Vec<c64>,
+    /// Eigenvectors in the generalized coordinates (`N × n_modes`),
+    /// normalized so the largest of the tip `v`, `w`, `φ` is `1 + 0i`.
+    /// Empty when vectors were not requested.
+    pub vectors: Mat<c64>,
+    /// Each mode's name.
+    pub kinds: Vec<ModeKind>,
+    /// Kinetic-energy fractions `(lag, flap, torsion)` of each mode.
+    pub energy_fractions: Vec<[f64; 3]>,
+    /// Real roots (1/s), ascending: overdamped modes, static instabilities
+    /// (a positive root) and static zero roots (exactly 0).
+    pub real_roots: Vec<f64>,
+    /// How many of the real roots are static zero roots.
+    pub n_zero_roots: usize,
+    /// Notes from assembly (redundant constraints …).
+    pub warnings: Vec<String>,
+    blade: Arc<Blade>,
+}
+
+impl Modes {
+    /// Builds the result from a spectrum; `omega_ref` separates resolved
+    /// real roots from the basis's non-physical fast ones.
+    pub(crate) fn from_spectrum(
+        blade: Arc<Blade>,
+        bm: &BladeMatrices,
+        omega: f64,
+        spec: Spectrum,
+        omega_ref: f64,
+        warnings: Vec<String>,
+    ) -> Modes {
+        let kinds = classify(&spec.lambda, omega_ref);
+        let mut osc: Vec<usize> = (0..spec.lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        osc.sort_by(|&i, &j| spec.lambda[i].norm().total_cmp(&spec.lambda[j].norm()));
+        let mut real_roots: Vec<f64> = Vec::new();
+        let mut n_zero = 0;
+        for (i, k) in kinds.iter().enumerate() {
+            match k {
+                RootKind::Real => real_roots.push(spec.lambda[i].re),
+                RootKind::Zero => {
+                    n_zero += 1;
+                    real_roots.push(0.0)
+                }
+                _ => {}
+            }
+        }
+        real_roots.sort_by(f64::total_cmp);
+        let eigenvalues: Vec<c64> = osc.iter().map(|&i| spec.lambda[i]).collect();
+
+        let lay = bm.layout;
+        let n = lay.n();
+        let has_vec = spec.vectors.ncols() > 0;
+        let tip = blade.basis_at(blade.length());
+        let mut vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { osc.len() } else { 0 });
+        let mut energy = Vec::new();
+        let mut families = Vec::new();
+        if has_vec {
+            for (k, &i) in osc.iter().enumerate() {
+                let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
+                let (v, w, p) = tip_values(&q, &tip, lay.nv, lay.nw);
+                let scale = [v, w, p].into_iter().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(c64::new(1.0, 0.0));
+                let scale = if scale.norm() > 0.0 { scale } else { c64::new(1.0, 0.0) };
+                for r in 0..n {
+                    vectors[(r, k)] = q[r] / scale;
+                }
+                let blocks = [(0, lay.nv), (lay.nv, lay.nv + lay.nw), (lay.nv + lay.nw, n)];
+                let mut e = [0.0; 3];
+                for (b, &(lo, hi)) in blocks.iter().enumerate() {
+                    for r in lo..hi {
+                        for c in lo..hi {
+                            e[b] += (q[r].conj() * q[c]).re * bm.a[(r, c)];
+                        }
+                    }
+                }
+                let tot: f64 = e.iter().sum();
+                energy.push(e.map(|x| x / tot));
+                families.push(if e[0] >= e[1] && e[0] >= e[2] {
+                    Family::Lag
+                } else if e[1] >= e[2] {
+                    Family::Flap
+                } else {
+                    Family::Torsion
+                });
+            }
+        }
+        let mut count = [0usize; 3];
+        let kinds = families
+            .into_iter()
+            .map(|f| {
+                let c = &mut count[f as usize];
+                *c += 1;
+                ModeKind { family: f, index: *c }
+            })
+            .collect();
+        Modes { omega, eigenvalues, vectors, kinds, energy_fractions: energy, real_roots, n_zero_roots: n_zero, warnings, blade }
+    }
+
+    /// Number of oscillatory modes.
+    pub fn len(&self) -> usize {
+        self.eigenvalues.len()
+    }
+    /// True when there is no oscillatory mode.
+    pub fn is_empty(&self) -> bool {
+        self.eigenvalues.is_empty()
+    }
+    /// Natural frequencies `ω_n = |λ|` (rad/s).
+    pub fn frequency(&self) -> Vec<f64> {
+        self.eigenvalues.iter().map(|l| l.norm()).collect()
+    }
+    /// Damped frequencies `Im λ` (rad/s).
+    pub fn damped_frequency(&self) -> Vec<f64> {
+        self.eigenvalues.iter().map(|l| l.im).collect()
+    }
+    /// Natural frequencies (Hz).
+    pub fn frequency_hz(&self) -> Vec<f64> {
+        self.frequency().iter().map(|w| w / (2.0 * PI)).collect()
+    }
+    /// Natural frequencies per rev, `None` at zero rotor speed.
+    pub fn per_rev(&self) -> Option<Vec<f64>> {
+        (self.omega > 0.0).then(|| self.frequency().iter().map(|w| w / self.omega).collect())
+    }
+    /// Damping ratios `ζ = −Re λ / |λ|`.
+    pub fn damping_ratio(&self) -> Vec<f64> {
+        self.eigenvalues.iter().map(|l| -l.re / l.norm()).collect()
+    }
+
+    /// Complex `v`, `w`, `φ` of every mode at span stations `s` (m from
+    /// the attachment), paper Eq. 10.
+    pub fn shape(&self, s: &[f64]) -> Shapes {
+        let lay = self.blade.layout();
+        let basis: Vec<_> = s.iter().map(|&x| self.blade.basis_at(x)).collect();
+        let mut out = Shapes { v: vec![], w: vec![], phi: vec![] };
+        for k in 0..self.vectors.ncols() {
+            let q: Vec<c64> = (0..lay.n()).map(|r| self.vectors[(r, k)]).collect();
+            let (mut v, mut w, mut p) = (vec![], vec![], vec![]);
+            for b in &basis {
+                let t = tip_values(&q, b, lay.nv, lay.nw);
+                v.push(t.0);
+                w.push(t.1);
+                p.push(t.2);
+            }
+            out.v.push(v);
+            out.w.push(w);
+            out.phi.push(p);
+        }
+        out
+    }
+
+    /// The blade the modes belong to.
+    pub fn blade(&self) -> &Blade {
+        &self.blade
+    }
+
+    /// A printable table of the modes.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        s.push_str(&format!("rotor speed {:.2} rad/s ({:.1} rpm)\n", self.omega, self.omega * 30.0 / PI));
+        s.push_str(" #  mode        freq (rad/s)     freq (Hz)    per rev   damping ratio\n");
+        let f = self.frequency();
+        let z = self.damping_ratio();
+        for i in 0..self.len() {
+            let kind = self.kinds.get(i).map(|k| k.to_string()).unwrap_or_default();
+            let pr = if self.omega > 0.0 { format!("{:9.4}", f[i] / self.omega) } else { "        -".into() };
+            s.push_str(&format!(
+                "{:2}  {:<10} {:14.4} {:13.4} {} {:15.6}\n",
+                i + 1,
+                kind,
+                f[i],
+                f[i] / (2.0 * PI),
+                pr,
+                z[i]
+            ));
+        }
+        if !self.real_roots.is_empty() {
+            s.push_str(&format!("real roots (1/s): {:?}\n", self.real_roots));
+        }
+        s
+    }
+}
+
+fn tip_values(q: &[c64], b: &crate::blade::BasisValues, nv: usize, nw: usize) -> (c64, c64, c64) {
+    let mut v = c64::new(0.0, 0.0);
+    let mut w = c64::new(0.0, 0.0);
+    let mut p = c64::new(0.0, 0.0);
+    for j in 0..nv {
+        v += q[j] * b.v[0][j];
+    }
+    for j in 0..nw {
+        w += q[nv + j] * b.w[0][j];
+    }
+    for j in 0..b.phi[0].len() {
+        p += q[nv + nw + j] * b.phi[0][j];
+    }
+    (v, w, p)
+}

@@ -1,0 +1,153 @@
+//! A blade on its retention: caches the blade's Ω-split modal matrices per
+//! `(θ₀, β_c)` and solves for modes at any rotor speed and retention.
+
+use std::f64::consts::PI;
+use std::sync::{Arc, Mutex};
+
+use crate::assembly::{assemble, Method, System};
+use crate::blade::{Blade, BladeMatrices};
+use crate::eigen;
+use crate::error::{finite, Error, Result};
+use crate::modes::Modes;
+use crate::retention::Retention;
+
+/// Rotor speed, collective and coning of one solve.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Operating {
+    /// Rotor speed (rpm, ≥ 0).
+    pub rpm: f64,
+    /// Collective pitch `θ₀` (rad), added to the built-in twist.
+    pub collective: f64,
+    /// Precone or steady coning `β_c` (rad).
+    pub coning: f64,
+}
+
+impl Operating {
+    /// At `rpm` with zero collective and coning.
+    pub fn rpm(rpm: f64) -> Self {
+        Operating { rpm, ..Default::default() }
+    }
+    /// Rotor speed in rad/s.
+    pub fn omega(&self) -> f64 {
+        self.rpm * PI / 30.0
+    }
+    fn validate(&self) -> Result<()> {
+        if !(self.rpm.is_finite() && self.rpm >= 0.0) {
+            return Err(Error::invalid("rpm", self.rpm, "a finite rotor speed >= 0"));
+        }
+        finite("collective", self.collective)?;
+        finite("coning", self.coning)?;
+        if self.coning.abs() >= PI / 2.0 {
+            return Err(Error::invalid("coning", self.coning, "a coning angle in (-90, 90) degrees"));
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Default)]
+struct Cache {
+    entries: Vec<((u64, u64), Arc<BladeMatrices>)>,
+    builds: usize,
+}
+
+/// A blade with its root retention system.
+#[derive(Debug, Clone)]
+pub struct Rotor {
+    blade: Arc<Blade>,
+    retention: Retention,
+    cache: Arc<Mutex<Cache>>,
+}
+
+impl Rotor {
+    /// A rotor of `blade` on `retention` ([`Retention::clamped`] for a cantilever).
+    pub fn new(blade: Blade, retention: Retention) -> Self {
+        Rotor { blade: Arc::new(blade), retention, cache: Arc::default() }
+    }
+
+    /// The same blade (and its cached modal matrices) on another retention.
+    pub fn with_retention(&self, retention: Retention) -> Rotor {
+        Rotor { blade: self.blade.clone(), retention, cache: self.cache.clone() }
+    }
+
+    /// The blade.
+    pub fn blade(&self) -> &Blade {
+        &self.blade
+    }
+    /// The blade, shared.
+    pub fn blade_arc(&self) -> Arc<Blade> {
+        self.blade.clone()
+    }
+    /// The retention system.
+    pub fn retention(&self) -> &Retention {
+        &self.retention
+    }
+
+    /// How many times modal matrices were computed for this blade (by any
+    /// rotor sharing it).
+    pub fn matrix_builds(&self) -> usize {
+        self.cache.lock().map(|c| c.builds).unwrap_or(0)
+    }
+
+    /// The blade's modal matrices at `(θ₀, β_c)` (rad), computed once.
+    pub fn blade_matrices(&self, collective: f64, coning: f64) -> Result<Arc<BladeMatrices>> {
+        let key = (collective.to_bits(), coning.to_bits());
+        if let Ok(c) = self.cache.lock() {
+            if let Some((_, m)) = c.entries.iter().find(|(k, _)| *k == key) {
+                return Ok(m.clone());
+            }
+        }
+        let m = Arc::new(self.blade.matrices(collective, coning)?);
+        if let Ok(mut c) = self.cache.lock() {
+            c.builds += 1;
+            if c.entries.len() >= 64 {
+                c.entries.remove(0);
+            }
+            c.entries.push((key, m.clone()));
+        }
+        Ok(m)
+    }
+
+    /// Assembled system at an operating point.
+    pub fn system(&self, op: &Operating, method: Method) -> Result<(Arc<BladeMatrices>, System)> {
+        op.validate()?;
+        let bm = self.blade_matrices(op.collective, op.coning)?;
+        let omega = op.omega();
+        let rows = self.retention.rows(omega * omega * bm.tension_root);
+        let sys = assemble(&bm, &rows, omega, method)?;
+        Ok((bm, sys))
+    }
+
+    /// Modes at an operating point (eigenvectors included).
+    pub fn modes(&self, op: &Operating, method: Method) -> Result<Modes> {
+        self.solve(op, method, true)
+    }
+
+    /// Modes at an operating point; `vectors = false` skips eigenvectors
+    /// (frequencies and damping only, no names).
+    pub fn solve(&self, op: &Operating, method: Method, vectors: bool) -> Result<Modes> {
+        let (bm, sys) = self.system(op, method)?;
+        let spec = match method {
+            Method::Lagrange | Method::Pseudo => {
+                let (a, b, c) = sys.reduced();
+                let mut spec = eigen::quadratic(&a, &b, &c, vectors)?;
+                if vectors {
+                    spec.vectors = sys.z.map_complex() * &spec.vectors;
+                }
+                spec
+            }
+            Method::Descriptor => eigen::descriptor(&sys.a, &sys.b, &sys.c, &sys.r, vectors)?,
+        };
+        let omega = op.omega();
+        let omega_ref = self.blade.highest_retained_frequency().max(omega);
+        Ok(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings))
+    }
+}
+
+trait MapComplex {
+    fn map_complex(&self) -> faer::Mat<faer::c64>;
+}
+impl MapComplex for faer::Mat<f64> {
+    fn map_complex(&self) -> faer::Mat<faer::c64> {
+        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| faer::c64::new(self[(i, j)], 0.0))
+    }
+}
