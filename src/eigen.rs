@@ -37,18 +37,36 @@ fn congruence(x: &Mat<f64>, y: &Mat<f64>) -> Mat<f64> {
     x * y * x.transpose()
 }
 
-/// Symmetric-definite eigenproblem `K x = λ M x`: eigenvalues ascending and
-/// `M`-orthonormal eigenvectors (columns).
+/// Symmetric-definite eigenproblem `K x = λ M x` with `K` and `M` both
+/// positive definite: eigenvalues ascending and `M`-orthonormal
+/// eigenvectors (columns). Solved in flexibility form (`K = LLᵀ`,
+/// `L⁻¹ M L⁻ᵀ y = y/λ`) so the lowest modes keep full relative accuracy
+/// however wide the spectrum.
 pub fn symmetric_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
-    let l = cholesky(m, "mass matrix")?;
+    let l = cholesky(k, "stiffness matrix")?;
     let li = lower_inverse(&l);
-    let mut c = congruence(&li, k);
+    let mut c = congruence(&li, m);
     symmetrize(&mut c);
     let evd = c
         .self_adjoint_eigen(Side::Lower)
         .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
-    let vals: Vec<f64> = (0..c.nrows()).map(|i| evd.S().column_vector()[i]).collect();
-    let vecs = li.transpose() * evd.U();
+    let n = c.nrows();
+    let mut order: Vec<usize> = (0..n).collect();
+    let mu = |i: usize| evd.S().column_vector()[i];
+    order.sort_by(|&i, &j| mu(j).total_cmp(&mu(i)));
+    if order.iter().any(|&i| !(mu(i) > 0.0)) {
+        return Err(Error::Numerical(
+            "mass matrix is not positive definite".into(),
+        ));
+    }
+    let y = evd.U();
+    let lit = li.transpose();
+    let vals: Vec<f64> = order.iter().map(|&i| 1.0 / mu(i)).collect();
+    let vecs = Mat::<f64>::from_fn(n, n, |r, k| {
+        let i = order[k];
+        let s: f64 = (r..n).map(|j| lit[(r, j)] * y[(j, i)]).sum();
+        s / mu(i).sqrt()
+    });
     Ok((vals, vecs))
 }
 
@@ -94,10 +112,17 @@ pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Res
         s[(n + i, i)] = w[i];
     }
     if !vectors {
-        let lambda = s.eigenvalues().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
-        return Ok(Spectrum { lambda, vectors: Mat::zeros(0, 0) });
+        let lambda = s
+            .eigenvalues()
+            .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+        return Ok(Spectrum {
+            lambda,
+            vectors: Mat::zeros(0, 0),
+        });
     }
-    let evd = s.eigen().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    let evd = s
+        .eigen()
+        .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
     let lambda: Vec<c64> = (0..2 * n).map(|i| evd.S().column_vector()[i]).collect();
     let u = evd.U();
     // q = L⁻ᵀ W⁻¹ u₂
@@ -122,7 +147,9 @@ pub fn row_and_null_space(rows: &[Vec<f64>], m: usize) -> Result<(usize, Mat<f64
         return Ok((0, Mat::zeros(0, m), Mat::identity(m, m)));
     }
     let r = Mat::<f64>::from_fn(rows.len(), m, |i, j| rows[i][j]);
-    let svd = r.svd().map_err(|e| Error::Numerical(format!("SVD of constraint rows: {e:?}")))?;
+    let svd = r
+        .svd()
+        .map_err(|e| Error::Numerical(format!("SVD of constraint rows: {e:?}")))?;
     let sv = svd.S().column_vector();
     let smax = if sv.nrows() > 0 { sv[0] } else { 0.0 };
     let tol = smax * 1e-10 * (m as f64);
@@ -138,7 +165,13 @@ pub fn row_and_null_space(rows: &[Vec<f64>], m: usize) -> Result<(usize, Mat<f64
 /// `F = [[B, C, Rᵀ],[−I,0,0],[0,R,0]]`, with position-level constraints
 /// `R q = 0` (rows independent and of unit norm). Scaled by `diag(A)^−½`
 /// first; the `3·n_c` infinite eigenvalues (largest `|α|/|β|`) are dropped.
-pub fn descriptor(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, r: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+pub fn descriptor(
+    a: &Mat<f64>,
+    b: &Mat<f64>,
+    c: &Mat<f64>,
+    r: &Mat<f64>,
+    vectors: bool,
+) -> Result<Spectrum> {
     let n = a.nrows();
     let nc = r.nrows();
     let d: Vec<f64> = (0..n).map(|i| 1.0 / a[(i, i)].sqrt()).collect();
@@ -167,7 +200,9 @@ pub fn descriptor(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, r: &Mat<f64>, vector
         }
     }
     // −F X = μ E X
-    let gevd = f.generalized_eigen(&e).map_err(|e| Error::Numerical(format!("QZ: {e:?}")))?;
+    let gevd = f
+        .generalized_eigen(&e)
+        .map_err(|e| Error::Numerical(format!("QZ: {e:?}")))?;
     let (sa, sb) = (gevd.S_a().column_vector(), gevd.S_b().column_vector());
     let ratio = |i: usize| {
         let (na, nb) = (sa[i].norm(), sb[i].norm());
@@ -247,8 +282,13 @@ mod tests {
     fn spring_mass_damper_closed_form() {
         // m ẍ + c ẋ + k x = 0: λ = −ζω ± iω√(1−ζ²) (any vibration text).
         let (m, c, k) = (2.0, 0.6, 50.0);
-        let s = quadratic(&Mat::from_fn(1, 1, |_, _| m), &Mat::from_fn(1, 1, |_, _| c), &Mat::from_fn(1, 1, |_, _| k), true)
-            .unwrap();
+        let s = quadratic(
+            &Mat::from_fn(1, 1, |_, _| m),
+            &Mat::from_fn(1, 1, |_, _| c),
+            &Mat::from_fn(1, 1, |_, _| k),
+            true,
+        )
+        .unwrap();
         let wn = (k / m).sqrt();
         let zeta = c / (2.0 * (k * m).sqrt());
         let l = s.lambda.iter().find(|l| l.im > 0.0).unwrap();
@@ -258,7 +298,11 @@ mod tests {
 
     #[test]
     fn null_space_of_redundant_rows() {
-        let rows = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![0.0, 1.0, 1.0]];
+        let rows = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![2.0, 0.0, 0.0],
+            vec![0.0, 1.0, 1.0],
+        ];
         let (rank, rs, z) = row_and_null_space(&rows, 3).unwrap();
         assert_eq!(rank, 2);
         assert_eq!(rs.nrows(), 2);

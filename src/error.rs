@@ -49,8 +49,16 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidValue`].
-    pub fn invalid(field: impl Into<String>, value: impl std::fmt::Display, expected: impl Into<String>) -> Self {
-        Error::InvalidValue { field: field.into(), value: value.to_string(), expected: expected.into() }
+    pub fn invalid(
+        field: impl Into<String>,
+        value: impl std::fmt::Display,
+        expected: impl Into<String>,
+    ) -> Self {
+        Error::InvalidValue {
+            field: field.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        }
     }
 }
 
@@ -86,6 +94,10 @@ pub(crate) fn stiffness(field: &str, x: f64) -> Result<()> {
     if x >= 0.0 {
         Ok(())
     } else {
-        Err(Error::invalid(field, x, "a stiffness >= 0 (inf for a rigid element)"))
+        Err(Error::invalid(
+            field,
+            x,
+            "a stiffness >= 0 (inf for a rigid element)",
+        ))
     }
 }

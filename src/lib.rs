@@ -22,6 +22,7 @@ pub mod blade;
 pub mod eigen;
 pub mod error;
 pub mod modes;
+pub mod paper;
 pub mod quadrature;
 pub mod retention;
 pub mod rotor;

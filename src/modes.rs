@@ -96,7 +96,9 @@ impl Modes {
         warnings: Vec<String>,
     ) -> Modes {
         let kinds = classify(&spec.lambda, omega_ref);
-        let mut osc: Vec<usize> = (0..spec.lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        let mut osc: Vec<usize> = (0..spec.lambda.len())
+            .filter(|&i| kinds[i] == RootKind::Oscillatory)
+            .collect();
         osc.sort_by(|&i, &j| spec.lambda[i].norm().total_cmp(&spec.lambda[j].norm()));
         let mut real_roots: Vec<f64> = Vec::new();
         let mut n_zero = 0;
@@ -117,15 +119,25 @@ impl Modes {
         let n = lay.n();
         let has_vec = spec.vectors.ncols() > 0;
         let tip = blade.basis_at(blade.length());
-        let mut vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { osc.len() } else { 0 });
+        let mut vectors = Mat::<c64>::zeros(
+            if has_vec { n } else { 0 },
+            if has_vec { osc.len() } else { 0 },
+        );
         let mut energy = Vec::new();
         let mut families = Vec::new();
         if has_vec {
             for (k, &i) in osc.iter().enumerate() {
                 let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
                 let (v, w, p) = tip_values(&q, &tip, lay.nv, lay.nw);
-                let scale = [v, w, p].into_iter().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(c64::new(1.0, 0.0));
-                let scale = if scale.norm() > 0.0 { scale } else { c64::new(1.0, 0.0) };
+                let scale = [v, w, p]
+                    .into_iter()
+                    .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+                    .unwrap_or(c64::new(1.0, 0.0));
+                let scale = if scale.norm() > 0.0 {
+                    scale
+                } else {
+                    c64::new(1.0, 0.0)
+                };
                 for r in 0..n {
                     vectors[(r, k)] = q[r] / scale;
                 }
@@ -155,10 +167,23 @@ impl Modes {
             .map(|f| {
                 let c = &mut count[f as usize];
                 *c += 1;
-                ModeKind { family: f, index: *c }
+                ModeKind {
+                    family: f,
+                    index: *c,
+                }
             })
             .collect();
-        Modes { omega, eigenvalues, vectors, kinds, energy_fractions: energy, real_roots, n_zero_roots: n_zero, warnings, blade }
+        Modes {
+            omega,
+            eigenvalues,
+            vectors,
+            kinds,
+            energy_fractions: energy,
+            real_roots,
+            n_zero_roots: n_zero,
+            warnings,
+            blade,
+        }
     }
 
     /// Number of oscillatory modes.
@@ -195,7 +220,11 @@ impl Modes {
     pub fn shape(&self, s: &[f64]) -> Shapes {
         let lay = self.blade.layout();
         let basis: Vec<_> = s.iter().map(|&x| self.blade.basis_at(x)).collect();
-        let mut out = Shapes { v: vec![], w: vec![], phi: vec![] };
+        let mut out = Shapes {
+            v: vec![],
+            w: vec![],
+            phi: vec![],
+        };
         for k in 0..self.vectors.ncols() {
             let q: Vec<c64> = (0..lay.n()).map(|r| self.vectors[(r, k)]).collect();
             let (mut v, mut w, mut p) = (vec![], vec![], vec![]);
@@ -220,13 +249,21 @@ impl Modes {
     /// A printable table of the modes.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        s.push_str(&format!("rotor speed {:.2} rad/s ({:.1} rpm)\n", self.omega, self.omega * 30.0 / PI));
+        s.push_str(&format!(
+            "rotor speed {:.2} rad/s ({:.1} rpm)\n",
+            self.omega,
+            self.omega * 30.0 / PI
+        ));
         s.push_str(" #  mode        freq (rad/s)     freq (Hz)    per rev   damping ratio\n");
         let f = self.frequency();
         let z = self.damping_ratio();
         for i in 0..self.len() {
             let kind = self.kinds.get(i).map(|k| k.to_string()).unwrap_or_default();
-            let pr = if self.omega > 0.0 { format!("{:9.4}", f[i] / self.omega) } else { "        -".into() };
+            let pr = if self.omega > 0.0 {
+                format!("{:9.4}", f[i] / self.omega)
+            } else {
+                "        -".into()
+            };
             s.push_str(&format!(
                 "{:2}  {:<10} {:14.4} {:13.4} {} {:15.6}\n",
                 i + 1,

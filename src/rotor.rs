@@ -25,7 +25,10 @@ pub struct Operating {
 impl Operating {
     /// At `rpm` with zero collective and coning.
     pub fn rpm(rpm: f64) -> Self {
-        Operating { rpm, ..Default::default() }
+        Operating {
+            rpm,
+            ..Default::default()
+        }
     }
     /// Rotor speed in rad/s.
     pub fn omega(&self) -> f64 {
@@ -38,7 +41,11 @@ impl Operating {
         finite("collective", self.collective)?;
         finite("coning", self.coning)?;
         if self.coning.abs() >= PI / 2.0 {
-            return Err(Error::invalid("coning", self.coning, "a coning angle in (-90, 90) degrees"));
+            return Err(Error::invalid(
+                "coning",
+                self.coning,
+                "a coning angle in (-90, 90) degrees",
+            ));
         }
         Ok(())
     }
@@ -61,12 +68,20 @@ pub struct Rotor {
 impl Rotor {
     /// A rotor of `blade` on `retention` ([`Retention::clamped`] for a cantilever).
     pub fn new(blade: Blade, retention: Retention) -> Self {
-        Rotor { blade: Arc::new(blade), retention, cache: Arc::default() }
+        Rotor {
+            blade: Arc::new(blade),
+            retention,
+            cache: Arc::default(),
+        }
     }
 
     /// The same blade (and its cached modal matrices) on another retention.
     pub fn with_retention(&self, retention: Retention) -> Rotor {
-        Rotor { blade: self.blade.clone(), retention, cache: self.cache.clone() }
+        Rotor {
+            blade: self.blade.clone(),
+            retention,
+            cache: self.cache.clone(),
+        }
     }
 
     /// The blade.
@@ -139,7 +154,14 @@ impl Rotor {
         };
         let omega = op.omega();
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
-        Ok(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings))
+        Ok(Modes::from_spectrum(
+            self.blade.clone(),
+            &bm,
+            omega,
+            spec,
+            omega_ref,
+            sys.warnings,
+        ))
     }
 }
 
@@ -148,6 +170,8 @@ trait MapComplex {
 }
 impl MapComplex for faer::Mat<f64> {
     fn map_complex(&self) -> faer::Mat<faer::c64> {
-        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| faer::c64::new(self[(i, j)], 0.0))
+        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| {
+            faer::c64::new(self[(i, j)], 0.0)
+        })
     }
 }
