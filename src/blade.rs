@@ -188,7 +188,11 @@ impl Sections {
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
-                return Err(Error::invalid(format!("span[{i}]"), self.span[i], "strictly increasing stations"));
+                return Err(Error::invalid(
+                    format!("span[{i}]"),
+                    self.span[i],
+                    "strictly increasing stations",
+                ));
             }
         }
         if self.span[0].abs() > 1e-9 * length {

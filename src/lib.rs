@@ -17,6 +17,7 @@
 //! # Ok::<(), rotormodes::Error>(())
 //! ```
 
+pub mod analysis;
 pub mod assembly;
 pub mod blade;
 pub mod eigen;

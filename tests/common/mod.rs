@@ -60,6 +60,12 @@ impl FeBeam<'_> {
 
     /// Natural frequencies (rad/s), ascending, with `n_el` elements at `omega`.
     pub fn frequencies(&self, n_el: usize, omega: f64) -> Vec<f64> {
+        self.frequencies_shifted(n_el, omega, 0.0)
+    }
+
+    /// As [`Self::frequencies`], solving `(K + σM) x = (ω² + σ) M x` so a
+    /// free (zero-frequency) mode does not make `K` singular.
+    pub fn frequencies_shifted(&self, n_el: usize, omega: f64, sigma: f64) -> Vec<f64> {
         let ndof = 2 * (n_el + 1);
         let mut k = Mat::<f64>::zeros(ndof, ndof);
         let mut m = Mat::<f64>::zeros(ndof, ndof);
@@ -122,7 +128,9 @@ impl FeBeam<'_> {
             std::iter::once(1).chain(2..ndof).collect()
         };
         let nk = keep.len();
-        let kr = Mat::<f64>::from_fn(nk, nk, |i, j| k[(keep[i], keep[j])]);
+        let kr = Mat::<f64>::from_fn(nk, nk, |i, j| {
+            k[(keep[i], keep[j])] + sigma * m[(keep[i], keep[j])]
+        });
         let mr = Mat::<f64>::from_fn(nk, nk, |i, j| m[(keep[i], keep[j])]);
         // Flexibility form (K = LLᵀ, L⁻¹ M L⁻ᵀ y = y/ω²): the lowest modes
         // become the largest eigenvalues and keep full relative accuracy.
@@ -143,10 +151,10 @@ impl FeBeam<'_> {
             .self_adjoint_eigenvalues(Side::Lower)
             .expect("FE eigenvalues")
             .into_iter()
-            .map(|mu| 1.0 / mu)
+            .map(|mu| 1.0 / mu - sigma)
             .collect();
         ev.sort_by(f64::total_cmp);
-        ev.into_iter().map(|x| x.sqrt()).collect()
+        ev.into_iter().map(|x| x.max(0.0).sqrt()).collect()
     }
 }
 
