@@ -17,6 +17,10 @@
 //! # Ok::<(), rotormodes::Error>(())
 //! ```
 
+// Index loops read like the equations they implement; negated comparisons
+// deliberately catch NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod analysis;
 pub mod assembly;
 pub mod blade;
@@ -37,3 +41,8 @@ pub use error::{Error, Result};
 pub use modes::{Family, ModeKind, Modes, Shapes};
 pub use retention::{AngularDof, HingeKind, PartKind, Retention};
 pub use rotor::{Operating, Rotor};
+
+/// The README's Rust example, compiled and run by `cargo test`.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! Blade model and solver against published values and closed forms.
 
 mod common;

@@ -10,13 +10,32 @@ import warnings
 import numpy as np
 
 
-def write_deck(dirpath, *, radius, hub_rad, rpm, span_frac, twist_deg, mass, flp_iner, edge_iner,
-               flp_stff, edge_stff, tor_stff, n_el=20, hub_conn=1, tip_mass=0.0):
+def write_deck(
+    dirpath,
+    *,
+    radius,
+    hub_rad,
+    rpm,
+    span_frac,
+    twist_deg,
+    mass,
+    flp_iner,
+    edge_iner,
+    flp_stff,
+    edge_stff,
+    tor_stff,
+    n_el=20,
+    hub_conn=1,
+    tip_mass=0.0,
+):
     d = pathlib.Path(dirpath)
     sec = d / "blade_sec_props.dat"
     rows = "\n".join(
         f"{s:.8f} {t:.8f} {t:.8f} {m:.10e} {fi:.10e} {ei:.10e} {fs:.10e} {es:.10e} {ts:.10e} 1.0e12 0.0 0.0 0.0"
-        for s, t, m, fi, ei, fs, es, ts in zip(span_frac, twist_deg, mass, flp_iner, edge_iner, flp_stff, edge_stff, tor_stff))
+        for s, t, m, fi, ei, fs, es, ts in zip(  # noqa: B905
+            span_frac, twist_deg, mass, flp_iner, edge_iner, flp_stff, edge_stff, tor_stff
+        )
+    )
     sec.write_text(f"""section properties written by rotormodes' test
 {len(span_frac)}         n_secs:     number of stations at which properties are specified (-)
 
@@ -84,6 +103,7 @@ END of Main Input File Data ****************************************************
 def pybmodes_frequencies(bmi, n_modes=8):
     """Natural frequencies (rad/s) from pybmodes, and its raw result."""
     from pybmodes.models import RotatingBlade
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         res = RotatingBlade(bmi).run(n_modes=n_modes, check_model=False)

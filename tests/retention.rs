@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! Root retention systems: elements, both formulations, the paper's cases.
 
 mod common;

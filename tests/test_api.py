@@ -5,11 +5,11 @@ import math
 
 import numpy as np
 import pytest
-
 import rotormodes as rm
 
-BIR = dict(radius=31.623, attachment=0.0, mass=100.0, i_yy=1.0, i_zz=1.0,
-           ei_flap=1e8, ei_lag=1e9, gj=1e5)
+BIR = dict(
+    radius=31.623, attachment=0.0, mass=100.0, i_yy=1.0, i_zz=1.0, ei_flap=1e8, ei_lag=1e9, gj=1e5
+)
 
 
 def test_docstring_examples_run():
@@ -48,8 +48,16 @@ def test_per_rev_is_none_at_rest():
 
 def test_cantilever_frequencies_and_from_frequencies():
     # Table 2 style: first frequencies in, the same frequencies out.
-    b = rm.Blade.from_frequencies(radius=6.096, attachment=1.6383, mass=14.34, i_yy=0.8421e-2,
-                                  i_zz=0.1768, lag_rad_s=33.1, flap_rad_s=7.2, torsion_rad_s=160.4)
+    b = rm.Blade.from_frequencies(
+        radius=6.096,
+        attachment=1.6383,
+        mass=14.34,
+        i_yy=0.8421e-2,
+        i_zz=0.1768,
+        lag_rad_s=33.1,
+        flap_rad_s=7.2,
+        torsion_rad_s=160.4,
+    )
     f = b.cantilever_frequencies()
     assert f["lag"][0] == pytest.approx(33.1, rel=1e-12)
     assert f["flap"][0] == pytest.approx(7.2, rel=1e-12)
@@ -61,9 +69,19 @@ def test_cantilever_frequencies_and_from_frequencies():
 
 def test_tabulated_blade_with_point_mass():
     span = np.linspace(0, 5.0, 6)
-    b = rm.Blade(radius=6.0, attachment=1.0, span=span, mass=np.full(6, 10.0), i_yy=[0.01] * 6,
-                 i_zz=[0.1] * 6, ei_flap=np.full(6, 2e5), ei_lag=np.full(6, 2e6), gj=np.full(6, 5e4),
-                 twist_deg=np.linspace(8, 0, 6), point_masses=[(5.0, 2.0)])
+    b = rm.Blade(
+        radius=6.0,
+        attachment=1.0,
+        span=span,
+        mass=np.full(6, 10.0),
+        i_yy=[0.01] * 6,
+        i_zz=[0.1] * 6,
+        ei_flap=np.full(6, 2e5),
+        ei_lag=np.full(6, 2e6),
+        gj=np.full(6, 5e4),
+        twist_deg=np.linspace(8, 0, 6),
+        point_masses=[(5.0, 2.0)],
+    )
     assert b.total_mass == pytest.approx(52.0)
     assert len(rm.Rotor(b).modes(rpm=300).frequency) == 10  # N = 15 less 5 clamped root DOFs
 
@@ -94,8 +112,17 @@ def test_bad_types_raise_input_type_error():
 
 
 def test_tabulated_errors():
-    good = dict(radius=6.0, attachment=1.0, span=[0, 2.0, 5.0], mass=[10.0] * 3, i_yy=[0.01] * 3,
-                i_zz=[0.1] * 3, ei_flap=[2e5] * 3, ei_lag=[2e6] * 3, gj=[5e4] * 3)
+    good = dict(
+        radius=6.0,
+        attachment=1.0,
+        span=[0, 2.0, 5.0],
+        mass=[10.0] * 3,
+        i_yy=[0.01] * 3,
+        i_zz=[0.1] * 3,
+        ei_flap=[2e5] * 3,
+        ei_lag=[2e6] * 3,
+        gj=[5e4] * 3,
+    )
     rm.Blade(**good)
     with pytest.raises(rm.InputError, match=r"span\[2\].*increasing"):
         rm.Blade(**{**good, "span": [0, 3.0, 2.0]})

@@ -10,7 +10,6 @@ import tempfile
 
 import numpy as np
 import pytest
-
 import rotormodes as rm
 
 pybmodes = pytest.importorskip("pybmodes", reason="pybmodes (the peer program) is not installed")
@@ -32,17 +31,29 @@ TWIST = 10.0 * (1 - FRAC)
 
 def peer(rpm, twist):
     with tempfile.TemporaryDirectory() as d:
-        bmi = write_deck(d, radius=R, hub_rad=E, rpm=rpm, span_frac=FRAC, twist_deg=twist,
-                         mass=PROPS["mass"], flp_iner=PROPS["i_yy"], edge_iner=PROPS["i_zz"],
-                         flp_stff=PROPS["ei_flap"], edge_stff=PROPS["ei_lag"],
-                         tor_stff=PROPS["gj"], n_el=60)
+        bmi = write_deck(
+            d,
+            radius=R,
+            hub_rad=E,
+            rpm=rpm,
+            span_frac=FRAC,
+            twist_deg=twist,
+            mass=PROPS["mass"],
+            flp_iner=PROPS["i_yy"],
+            edge_iner=PROPS["i_zz"],
+            flp_stff=PROPS["ei_flap"],
+            edge_stff=PROPS["ei_lag"],
+            tor_stff=PROPS["gj"],
+            n_el=60,
+        )
         return pybmodes_frequencies(bmi, 8)[0]
 
 
 @pytest.mark.peer
 def test_campbell_sweep_matches_pybmodes():
-    blade = rm.Blade(radius=R, attachment=E, span=FRAC * (R - E), twist_deg=TWIST,
-                     modes=(12, 12, 8), **PROPS)
+    blade = rm.Blade(
+        radius=R, attachment=E, span=FRAC * (R - E), twist_deg=TWIST, modes=(12, 12, 8), **PROPS
+    )
     rotor = rm.Rotor(blade)
     for rpm in np.linspace(0.0, 400.0, 6):
         ours = rotor.modes(rpm=rpm).frequency[:6]
@@ -55,7 +66,8 @@ def test_pybmodes_twist_takes_effect_and_we_follow_it():
     untwisted = peer(300.0, np.zeros_like(FRAC))
     twisted = peer(300.0, TWIST)
     assert np.max(np.abs(twisted[:6] / untwisted[:6] - 1)) > 5e-3
-    blade = rm.Blade(radius=R, attachment=E, span=FRAC * (R - E), twist_deg=TWIST,
-                     modes=(12, 12, 8), **PROPS)
+    blade = rm.Blade(
+        radius=R, attachment=E, span=FRAC * (R - E), twist_deg=TWIST, modes=(12, 12, 8), **PROPS
+    )
     ours = rm.Rotor(blade).modes(rpm=300.0).frequency[:6]
     np.testing.assert_allclose(ours, twisted[:6], rtol=1e-3)

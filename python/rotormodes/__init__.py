@@ -19,6 +19,7 @@ SI units throughout; angles are degrees only where the name says so
 'flap 1'
 """
 
+from . import paper
 from ._core import (
     Blade,
     InputError,
@@ -29,7 +30,6 @@ from ._core import (
     SolverError,
     __version__,
 )
-from . import paper
 
 __all__ = [
     "Blade",

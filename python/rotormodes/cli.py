@@ -23,13 +23,21 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("paper", help="rerun the paper's studies and write a report")
     rep.add_argument("--out", required=True, help="directory for the report (created)")
-    rep.add_argument("--modes", type=_modes_arg, default=(4, 4, 2),
-                     help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)")
+    rep.add_argument(
+        "--modes",
+        type=_modes_arg,
+        default=(4, 4, 2),
+        help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)",
+    )
     m = sub.add_parser("modes", help="modes of a paper case at one rotor speed")
     m.add_argument("--case", choices=paper.CASES, default="I", help="paper case (default I)")
     m.add_argument("--rpm", type=float, default=286.0, help="rotor speed, rpm (default 286)")
-    m.add_argument("--modes", type=_modes_arg, default=(4, 4, 2),
-                   help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)")
+    m.add_argument(
+        "--modes",
+        type=_modes_arg,
+        default=(4, 4, 2),
+        help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)",
+    )
     return p
 
 

@@ -26,13 +26,21 @@ def write_paper_report(out, modes=(4, 4, 2)) -> pathlib.Path:
         m = paper.case(name, modes=modes).modes(rpm=RPM)
         rows = [
             (i + 1, k, f"{w:.6f}", f"{w / m.omega:.6f}", f"{z:.6e}")
-            for i, (k, w, z) in enumerate(zip(m.kind, m.frequency, m.damping_ratio))
+            for i, (k, w, z) in enumerate(zip(m.kind, m.frequency, m.damping_ratio, strict=True))
         ]
         fname = f"case_{name}_modes_{int(RPM)}rpm.csv"
-        _write_csv(out / fname, ["mode", "kind", "frequency_rad_s", "per_rev", "damping_ratio"],
-                   rows)
-        lines += [f"## Case {name} at {RPM:g} rpm", "", "```", m.table().rstrip(), "```",
-                  f"CSV: [{fname}]({fname})", ""]
+        _write_csv(
+            out / fname, ["mode", "kind", "frequency_rad_s", "per_rev", "damping_ratio"], rows
+        )
+        lines += [
+            f"## Case {name} at {RPM:g} rpm",
+            "",
+            "```",
+            m.table().rstrip(),
+            "```",
+            f"CSV: [{fname}]({fname})",
+            "",
+        ]
     index = out / "index.md"
     index.write_text("\n".join(lines) + "\n")
     return index
