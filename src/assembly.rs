@@ -67,11 +67,7 @@ impl System {
     /// The system reduced to the null space: `ZᵀAZ`, `ZᵀBZ`, `ZᵀCZ`.
     pub fn reduced(&self) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
         let zt = self.z.transpose();
-        (
-            zt * &self.a * &self.z,
-            zt * &self.b * &self.z,
-            zt * &self.c * &self.z,
-        )
+        (zt * &self.a * &self.z, zt * &self.b * &self.z, zt * &self.c * &self.z)
     }
 }
 
@@ -82,9 +78,7 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
     let idx = lay.root();
     let a = bm.a.clone();
     let mut b = Mat::<f64>::from_fn(n, n, |i, j| omega * bm.g[(i, j)]);
-    let mut c = Mat::<f64>::from_fn(n, n, |i, j| {
-        bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]
-    });
+    let mut c = Mat::<f64>::from_fn(n, n, |i, j| bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]);
     for i in 0..5 {
         for j in 0..5 {
             b[(idx[i], idx[j])] += rows.damping[i][j];
@@ -128,12 +122,5 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
     for (k, &i) in others.iter().enumerate() {
         z[(i, null5.ncols() + k)] = 1.0;
     }
-    Ok(System {
-        a,
-        b,
-        c,
-        r,
-        z,
-        warnings,
-    })
+    Ok(System { a, b, c, r, z, warnings })
 }

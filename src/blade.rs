@@ -27,11 +27,7 @@ pub struct ModeCounts {
 
 impl Default for ModeCounts {
     fn default() -> Self {
-        ModeCounts {
-            lag: 4,
-            flap: 4,
-            torsion: 2,
-        }
+        ModeCounts { lag: 4, flap: 4, torsion: 2 }
     }
 }
 
@@ -45,17 +41,9 @@ impl ModeCounts {
     }
 
     fn validate(&self) -> Result<()> {
-        for (name, n) in [
-            ("modes.lag", self.lag),
-            ("modes.flap", self.flap),
-            ("modes.torsion", self.torsion),
-        ] {
+        for (name, n) in [("modes.lag", self.lag), ("modes.flap", self.flap), ("modes.torsion", self.torsion)] {
             if n == 0 || n > MAX_MODES_PER_FAMILY {
-                return Err(Error::invalid(
-                    name,
-                    n,
-                    format!("between 1 and {MAX_MODES_PER_FAMILY} cantilever modes"),
-                ));
+                return Err(Error::invalid(name, n, format!("between 1 and {MAX_MODES_PER_FAMILY} cantilever modes")));
             }
         }
         Ok(())
@@ -81,11 +69,7 @@ pub struct Layout {
 impl Layout {
     /// Layout for the given mode counts.
     pub fn new(m: ModeCounts) -> Self {
-        Layout {
-            nv: m.lag + 2,
-            nw: m.flap + 2,
-            nphi: m.torsion + 1,
-        }
+        Layout { nv: m.lag + 2, nw: m.flap + 2, nphi: m.torsion + 1 }
     }
     /// Total number of generalized coordinates `N`.
     pub fn n(&self) -> usize {
@@ -124,22 +108,14 @@ pub struct Sections {
     pub ei_lag: Vec<f64>,
     /// Torsional rigidity `GJ` (N·m²).
     pub gj: Vec<f64>,
-    /// Built-in twist `θ_tw` (rad, nose up), added to the collective.
-    pub twist: Vec<f64>,
+    /// Built-in twist `θ_tw` (degrees, nose up), added to the collective.
+    pub twist_deg: Vec<f64>,
 }
 
 impl Sections {
     /// A uniform, untwisted section table over a length `length`.
     #[allow(clippy::too_many_arguments)]
-    pub fn uniform(
-        length: f64,
-        mass: f64,
-        i_yy: f64,
-        i_zz: f64,
-        ei_flap: f64,
-        ei_lag: f64,
-        gj: f64,
-    ) -> Self {
+    pub fn uniform(length: f64, mass: f64, i_yy: f64, i_zz: f64, ei_flap: f64, ei_lag: f64, gj: f64) -> Self {
         let two = |x: f64| vec![x, x];
         Sections {
             span: vec![0.0, length],
@@ -149,7 +125,7 @@ impl Sections {
             ei_flap: two(ei_flap),
             ei_lag: two(ei_lag),
             gj: two(gj),
-            twist: two(0.0),
+            twist_deg: two(0.0),
         }
     }
 
@@ -161,26 +137,18 @@ impl Sections {
             ("ei_flap", &self.ei_flap),
             ("ei_lag", &self.ei_lag),
             ("gj", &self.gj),
-            ("twist", &self.twist),
+            ("twist_deg", &self.twist_deg),
         ]
     }
 
     fn validate(&self, length: f64) -> Result<()> {
         let n = self.span.len();
         if n < 2 {
-            return Err(Error::LengthMismatch {
-                field: "span".into(),
-                got: n,
-                expected: 2,
-            });
+            return Err(Error::LengthMismatch { field: "span".into(), got: n, expected: 2 });
         }
         for (name, col) in self.columns() {
             if col.len() != n {
-                return Err(Error::LengthMismatch {
-                    field: name.into(),
-                    got: col.len(),
-                    expected: n,
-                });
+                return Err(Error::LengthMismatch { field: name.into(), got: col.len(), expected: n });
             }
         }
         for (i, s) in self.span.iter().enumerate() {
@@ -188,19 +156,11 @@ impl Sections {
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
-                return Err(Error::invalid(
-                    format!("span[{i}]"),
-                    self.span[i],
-                    "strictly increasing stations",
-                ));
+                return Err(Error::invalid(format!("span[{i}]"), self.span[i], "strictly increasing stations"));
             }
         }
         if self.span[0].abs() > 1e-9 * length {
-            return Err(Error::invalid(
-                "span[0]",
-                self.span[0],
-                "0 (the attachment point)",
-            ));
+            return Err(Error::invalid("span[0]", self.span[0], "0 (the attachment point)"));
         }
         if (self.span[n - 1] - length).abs() > 1e-9 * length {
             return Err(Error::invalid(
@@ -211,25 +171,18 @@ impl Sections {
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
-                return Err(Error::invalid(
-                    format!("span[{i}]"),
-                    self.span[i],
-                    "strictly increasing stations",
-                ));
+                return Err(Error::invalid(format!("span[{i}]"), self.span[i], "strictly increasing stations"));
             }
         }
         for i in 0..n {
             positive(&format!("mass[{i}]"), self.mass[i])?;
             non_negative(&format!("i_yy[{i}]"), self.i_yy[i])?;
             non_negative(&format!("i_zz[{i}]"), self.i_zz[i])?;
-            positive(
-                &format!("i_yy[{i}] + i_zz[{i}]"),
-                self.i_yy[i] + self.i_zz[i],
-            )?;
+            positive(&format!("i_yy[{i}] + i_zz[{i}]"), self.i_yy[i] + self.i_zz[i])?;
             positive(&format!("ei_flap[{i}]"), self.ei_flap[i])?;
             positive(&format!("ei_lag[{i}]"), self.ei_lag[i])?;
             positive(&format!("gj[{i}]"), self.gj[i])?;
-            finite(&format!("twist[{i}]"), self.twist[i])?;
+            finite(&format!("twist_deg[{i}]"), self.twist_deg[i])?;
         }
         Ok(())
     }
@@ -250,8 +203,7 @@ impl Sections {
 
 fn is_constant(col: &[f64]) -> bool {
     let first = col[0];
-    col.iter()
-        .all(|&x| (x - first).abs() <= 1e-14 * first.abs())
+    col.iter().all(|&x| (x - first).abs() <= 1e-14 * first.abs())
 }
 
 /// Roots `β_n L` of `cos β cosh β = −1` (clamped-free beam), n = 1, 2, …
@@ -259,11 +211,7 @@ pub fn clamped_free_roots(n: usize) -> Vec<f64> {
     (1..=n)
         .map(|k| {
             // Newton on g(β) = cos β + sech β (same roots, well scaled).
-            let mut b = if k == 1 {
-                1.875
-            } else {
-                (2 * k - 1) as f64 * PI / 2.0
-            };
+            let mut b = if k == 1 { 1.875 } else { (2 * k - 1) as f64 * PI / 2.0 };
             for _ in 0..50 {
                 let sech = 1.0 / b.cosh();
                 let g = b.cos() + sech;
@@ -432,11 +380,7 @@ impl Blade {
         positive("radius", radius)?;
         non_negative("attachment", attachment)?;
         if attachment >= radius {
-            return Err(Error::invalid(
-                "attachment",
-                attachment,
-                format!("less than radius = {radius}"),
-            ));
+            return Err(Error::invalid("attachment", attachment, format!("less than radius = {radius}")));
         }
         let length = radius - attachment;
         modes.validate()?;
@@ -448,30 +392,18 @@ impl Blade {
         for (i, &(s, m)) in point_masses.iter().enumerate() {
             finite(&format!("point_masses[{i}].s"), s)?;
             if !(0.0..=length * (1.0 + 1e-12)).contains(&s) {
-                return Err(Error::invalid(
-                    format!("point_masses[{i}].s"),
-                    s,
-                    format!("a station in [0, {length}]"),
-                ));
+                return Err(Error::invalid(format!("point_masses[{i}].s"), s, format!("a station in [0, {length}]")));
             }
             positive(&format!("point_masses[{i}].mass"), m)?;
         }
-        let point_masses: Vec<(f64, f64)> = point_masses
-            .into_iter()
-            .map(|(s, m)| (s.min(length), m))
-            .collect();
+        let point_masses: Vec<(f64, f64)> = point_masses.into_iter().map(|(s, m)| (s.min(length), m)).collect();
 
         // Expansion functions: closed form when uniform; for a non-uniform
         // family three times as many uniform modes as requested (at least +24).
         let n_fun = |n: usize, uniform: bool| if uniform { n } else { (3 * n).max(n + 24) };
         let uni_lag = is_constant(&sections.mass) && is_constant(&sections.ei_lag);
         let uni_flap = is_constant(&sections.mass) && is_constant(&sections.ei_flap);
-        let ip: Vec<f64> = sections
-            .i_yy
-            .iter()
-            .zip(&sections.i_zz)
-            .map(|(a, b)| a + b)
-            .collect();
+        let ip: Vec<f64> = sections.i_yy.iter().zip(&sections.i_zz).map(|(a, b)| a + b).collect();
         let uni_tor = is_constant(&ip) && is_constant(&sections.gj);
         let nf_lag = n_fun(modes.lag, uni_lag);
         let nf_flap = n_fun(modes.flap, uni_flap);
@@ -485,21 +417,12 @@ impl Blade {
         let kmax = roots[nb - 1].max((2 * nf_tor - 1) as f64 * PI / 2.0);
         let max_panel = length / (kmax / 2.0).ceil().max(4.0);
         let mut breaks = sections.span.clone();
-        breaks.extend(
-            point_masses
-                .iter()
-                .map(|p| p.0)
-                .filter(|&s| s > 0.0 && s < length),
-        );
+        breaks.extend(point_masses.iter().map(|p| p.0).filter(|&s| s > 0.0 && s < length));
         breaks.sort_by(f64::total_cmp);
         breaks.dedup();
         let (qs, qw) = quadrature::composite(&breaks, max_panel, 10);
 
-        let col = |c: &[f64]| {
-            qs.iter()
-                .map(|&s| sections.interp(c, s))
-                .collect::<Vec<f64>>()
-        };
+        let col = |c: &[f64]| qs.iter().map(|&s| sections.interp(c, s)).collect::<Vec<f64>>();
         let (tail_m0, tail_m1) = tail_moments(&sections, &qs);
         let quad = Quadrature {
             mass: col(&sections.mass),
@@ -508,62 +431,22 @@ impl Blade {
             ei_flap: col(&sections.ei_flap),
             ei_lag: col(&sections.ei_lag),
             gj: col(&sections.gj),
-            twist: col(&sections.twist),
+            twist: col(&sections.twist_deg).into_iter().map(f64::to_radians).collect(),
             s: qs,
             w: qw,
             tail_m0,
             tail_m1,
             basis: Vec::new(),
         };
-        let ipq: Vec<f64> = quad
-            .i_yy
-            .iter()
-            .zip(&quad.i_zz)
-            .map(|(a, b)| a + b)
-            .collect();
+        let ipq: Vec<f64> = quad.i_yy.iter().zip(&quad.i_zz).map(|(a, b)| a + b).collect();
 
-        let lag = solve_family(
-            FamilyKind::Bending,
-            modes.lag,
-            nf_lag,
-            &roots,
-            &quad,
-            &quad.mass,
-            &quad.ei_lag,
-            length,
-        )?;
-        let flap = solve_family(
-            FamilyKind::Bending,
-            modes.flap,
-            nf_flap,
-            &roots,
-            &quad,
-            &quad.mass,
-            &quad.ei_flap,
-            length,
-        )?;
-        let torsion = solve_family(
-            FamilyKind::Torsion,
-            modes.torsion,
-            nf_tor,
-            &roots,
-            &quad,
-            &ipq,
-            &quad.gj,
-            length,
-        )?;
+        let lag =
+            solve_family(FamilyKind::Bending, modes.lag, nf_lag, &roots, &quad, &quad.mass, &quad.ei_lag, length)?;
+        let flap =
+            solve_family(FamilyKind::Bending, modes.flap, nf_flap, &roots, &quad, &quad.mass, &quad.ei_flap, length)?;
+        let torsion = solve_family(FamilyKind::Torsion, modes.torsion, nf_tor, &roots, &quad, &ipq, &quad.gj, length)?;
 
-        let mut blade = Blade {
-            radius,
-            attachment,
-            sections,
-            point_masses,
-            modes,
-            lag,
-            flap,
-            torsion,
-            quad,
-        };
+        let mut blade = Blade { radius, attachment, sections, point_masses, modes, lag, flap, torsion, quad };
         blade.quad.basis = blade.quad.s.iter().map(|&s| blade.basis_at(s)).collect();
         Ok(blade)
     }
@@ -616,18 +499,12 @@ impl Blade {
         let b1 = clamped_free_roots(1)[0];
         let ei = |w: f64| (w / (b1 * b1)).powi(2) * mass * length.powi(4);
         let gj = (2.0 * torsion_rad_s / PI).powi(2) * (i_yy + i_zz) * length * length;
-        Blade::uniform(
-            radius,
-            attachment,
-            mass,
-            i_yy,
-            i_zz,
-            ei(flap_rad_s),
-            ei(lag_rad_s),
-            gj,
-            point_masses,
-            modes,
-        )
+        Blade::uniform(radius, attachment, mass, i_yy, i_zz, ei(flap_rad_s), ei(lag_rad_s), gj, point_masses, modes)
+    }
+
+    /// The same blade with another number of cantilever modes per family.
+    pub fn with_modes(&self, modes: ModeCounts) -> Result<Blade> {
+        Blade::new(self.radius, self.attachment, self.sections.clone(), self.point_masses.clone(), modes)
     }
 
     /// Rotor radius `R` (m).
@@ -666,19 +543,12 @@ impl Blade {
     /// Uncoupled nonrotating cantilever frequencies (rad/s) of the blade
     /// without point masses, per family: `(lag, flap, torsion)`.
     pub fn cantilever_frequencies(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-        (
-            self.lag.freq.clone(),
-            self.flap.freq.clone(),
-            self.torsion.freq.clone(),
-        )
+        (self.lag.freq.clone(), self.flap.freq.clone(), self.torsion.freq.clone())
     }
 
     /// Highest cantilever frequency retained in the basis (rad/s).
     pub fn highest_retained_frequency(&self) -> f64 {
-        [&self.lag, &self.flap, &self.torsion]
-            .iter()
-            .flat_map(|f| f.freq.iter().copied())
-            .fold(0.0, f64::max)
+        [&self.lag, &self.flap, &self.torsion].iter().flat_map(|f| f.freq.iter().copied()).fold(0.0, f64::max)
     }
 
     /// All basis functions (rigid root modes first) at span station `s`.
@@ -701,11 +571,7 @@ impl Blade {
             phi[0].push(m.0);
             phi[1].push(m.1);
         }
-        BasisValues {
-            v: bend(&l),
-            w: bend(&f),
-            phi,
-        }
+        BasisValues { v: bend(&l), w: bend(&f), phi }
     }
 
     /// Modal matrices of paper Eq. 1 for a collective `theta0` (rad) and a
@@ -726,13 +592,8 @@ impl Blade {
         let mut ke = Mat::<f64>::zeros(n, n);
         let mut ko = Mat::<f64>::zeros(n, n);
         // Point masses: tension carried inboard of each.
-        let point_tension = |s: f64| -> f64 {
-            self.point_masses
-                .iter()
-                .filter(|p| p.0 > s)
-                .map(|p| p.1 * cb * (ea + p.0 * cb))
-                .sum()
-        };
+        let point_tension =
+            |s: f64| -> f64 { self.point_masses.iter().filter(|p| p.0 > s).map(|p| p.1 * cb * (ea + p.0 * cb)).sum() };
         for iq in 0..q.s.len() {
             let wq = q.w[iq];
             let m = q.mass[iq];
@@ -768,8 +629,7 @@ impl Blade {
                 for j in 0..nw {
                     a[(o_w + i, o_w + j)] += wq * m * w[i] * w[j];
                     ke[(o_w + i, o_w + j)] += wq * ei_ww * w2[i] * w2[j];
-                    ko[(o_w + i, o_w + j)] +=
-                        wq * (tau * w1[i] * w1[j] - sb * sb * m * w[i] * w[j]);
+                    ko[(o_w + i, o_w + j)] += wq * (tau * w1[i] * w1[j] - sb * sb * m * w[i] * w[j]);
                 }
             }
             for i in 0..np {
@@ -802,16 +662,7 @@ impl Blade {
         }
         // Root tension per Ω²: T(0)/Ω².
         let tension_root = cb * (ea * self.root_m0() + cb * self.root_m1()) + point_tension(-1.0);
-        Ok(BladeMatrices {
-            layout: lay,
-            a,
-            g,
-            k_e: ke,
-            k_omega: ko,
-            tension_root,
-            theta0,
-            beta_c,
-        })
+        Ok(BladeMatrices { layout: lay, a, g, k_e: ke, k_omega: ko, tension_root, theta0, beta_c })
     }
 
     fn root_m0(&self) -> f64 {
@@ -864,12 +715,7 @@ fn solve_family(
     rig: &[f64],
     len: f64,
 ) -> Result<Family> {
-    let mut fam = Family {
-        kind,
-        freq: Vec::new(),
-        roots: roots[..n_fun.min(roots.len())].to_vec(),
-        coeffs: None,
-    };
+    let mut fam = Family { kind, freq: Vec::new(), roots: roots[..n_fun.min(roots.len())].to_vec(), coeffs: None };
     if n_fun == n_req {
         // Uniform: closed form.
         let (m0, r0) = (mu[0], rig[0]);
@@ -884,10 +730,7 @@ fn solve_family(
     let mut mm = Mat::<f64>::zeros(n_fun, n_fun);
     let mut kk = Mat::<f64>::zeros(n_fun, n_fun);
     let mut fun = vec![(0.0, 0.0, 0.0); n_fun];
-    let probe = Family {
-        coeffs: Some(Mat::zeros(n_fun, 0)),
-        ..fam.clone()
-    };
+    let probe = Family { coeffs: Some(Mat::zeros(n_fun, 0)), ..fam.clone() };
     for iq in 0..quad.s.len() {
         probe.functions(len, quad.s[iq], &mut fun);
         let wq = quad.w[iq];
@@ -955,13 +798,7 @@ mod tests {
     fn clamped_free_roots_match_tabulated() {
         // Blevins, Formulas for Natural Frequency and Mode Shape, Table 8-1.
         let r = clamped_free_roots(5);
-        let tab = [
-            1.8751040687,
-            4.6940911330,
-            7.8547574382,
-            10.9955407349,
-            14.1371683910,
-        ];
+        let tab = [1.8751040687, 4.6940911330, 7.8547574382, 10.9955407349, 14.1371683910];
         for (a, b) in r.iter().zip(tab) {
             assert!((a - b).abs() < 1e-9, "{a} vs {b}");
         }
@@ -980,10 +817,7 @@ mod tests {
                 let v: f64 = x
                     .iter()
                     .zip(&w)
-                    .map(|(s, w)| {
-                        w * bending_closed(roots[i], len, *s).0
-                            * bending_closed(roots[j], len, *s).0
-                    })
+                    .map(|(s, w)| w * bending_closed(roots[i], len, *s).0 * bending_closed(roots[j], len, *s).0)
                     .sum();
                 let exp = if i == j { len } else { 0.0 };
                 assert!((v - exp).abs() < 1e-9, "i={i} j={j} v={v}");

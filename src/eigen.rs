@@ -9,9 +9,7 @@ use crate::error::{Error, Result};
 
 /// Lower Cholesky factor of a symmetric positive definite matrix.
 fn cholesky(a: &Mat<f64>, what: &str) -> Result<Mat<f64>> {
-    let llt = a
-        .llt(Side::Lower)
-        .map_err(|_| Error::Numerical(format!("{what} is not positive definite")))?;
+    let llt = a.llt(Side::Lower).map_err(|_| Error::Numerical(format!("{what} is not positive definite")))?;
     Ok(llt.L().to_owned())
 }
 
@@ -47,17 +45,14 @@ pub fn symmetric_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f
     let li = lower_inverse(&l);
     let mut c = congruence(&li, m);
     symmetrize(&mut c);
-    let evd = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    let evd =
+        c.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
     let n = c.nrows();
     let mut order: Vec<usize> = (0..n).collect();
     let mu = |i: usize| evd.S().column_vector()[i];
     order.sort_by(|&i, &j| mu(j).total_cmp(&mu(i)));
     if order.iter().any(|&i| !(mu(i) > 0.0)) {
-        return Err(Error::Numerical(
-            "mass matrix is not positive definite".into(),
-        ));
+        return Err(Error::Numerical("mass matrix is not positive definite".into()));
     }
     let y = evd.U();
     let lit = li.transpose();
@@ -112,17 +107,10 @@ pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Res
         s[(n + i, i)] = w[i];
     }
     if !vectors {
-        let lambda = s
-            .eigenvalues()
-            .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
-        return Ok(Spectrum {
-            lambda,
-            vectors: Mat::zeros(0, 0),
-        });
+        let lambda = s.eigenvalues().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+        return Ok(Spectrum { lambda, vectors: Mat::zeros(0, 0) });
     }
-    let evd = s
-        .eigen()
-        .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    let evd = s.eigen().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
     let lambda: Vec<c64> = (0..2 * n).map(|i| evd.S().column_vector()[i]).collect();
     let u = evd.U();
     // q = L⁻ᵀ W⁻¹ u₂
@@ -147,9 +135,7 @@ pub fn row_and_null_space(rows: &[Vec<f64>], m: usize) -> Result<(usize, Mat<f64
         return Ok((0, Mat::zeros(0, m), Mat::identity(m, m)));
     }
     let r = Mat::<f64>::from_fn(rows.len(), m, |i, j| rows[i][j]);
-    let svd = r
-        .svd()
-        .map_err(|e| Error::Numerical(format!("SVD of constraint rows: {e:?}")))?;
+    let svd = r.svd().map_err(|e| Error::Numerical(format!("SVD of constraint rows: {e:?}")))?;
     let sv = svd.S().column_vector();
     let smax = if sv.nrows() > 0 { sv[0] } else { 0.0 };
     let tol = smax * 1e-10 * (m as f64);
@@ -165,13 +151,7 @@ pub fn row_and_null_space(rows: &[Vec<f64>], m: usize) -> Result<(usize, Mat<f64
 /// `F = [[B, C, Rᵀ],[−I,0,0],[0,R,0]]`, with position-level constraints
 /// `R q = 0` (rows independent and of unit norm). Scaled by `diag(A)^−½`
 /// first; the `3·n_c` infinite eigenvalues (largest `|α|/|β|`) are dropped.
-pub fn descriptor(
-    a: &Mat<f64>,
-    b: &Mat<f64>,
-    c: &Mat<f64>,
-    r: &Mat<f64>,
-    vectors: bool,
-) -> Result<Spectrum> {
+pub fn descriptor(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, r: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
     let n = a.nrows();
     let nc = r.nrows();
     let d: Vec<f64> = (0..n).map(|i| 1.0 / a[(i, i)].sqrt()).collect();
@@ -200,9 +180,7 @@ pub fn descriptor(
         }
     }
     // −F X = μ E X
-    let gevd = f
-        .generalized_eigen(&e)
-        .map_err(|e| Error::Numerical(format!("QZ: {e:?}")))?;
+    let gevd = f.generalized_eigen(&e).map_err(|e| Error::Numerical(format!("QZ: {e:?}")))?;
     let (sa, sb) = (gevd.S_a().column_vector(), gevd.S_b().column_vector());
     let ratio = |i: usize| {
         let (na, nb) = (sa[i].norm(), sb[i].norm());
@@ -298,11 +276,7 @@ mod tests {
 
     #[test]
     fn null_space_of_redundant_rows() {
-        let rows = vec![
-            vec![1.0, 0.0, 0.0],
-            vec![2.0, 0.0, 0.0],
-            vec![0.0, 1.0, 1.0],
-        ];
+        let rows = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![0.0, 1.0, 1.0]];
         let (rank, rs, z) = row_and_null_space(&rows, 3).unwrap();
         assert_eq!(rank, 2);
         assert_eq!(rs.nrows(), 2);

@@ -36,6 +36,10 @@ pub enum Error {
         /// The accepted names.
         expected: String,
     },
+    /// A malformed input file (syntax, unknown key, wrong type), with its
+    /// key path and line.
+    #[error("{0}")]
+    Input(String),
     /// The requested formulation cannot represent the system.
     #[error("{0}")]
     Unsupported(String),
@@ -49,16 +53,8 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidValue`].
-    pub fn invalid(
-        field: impl Into<String>,
-        value: impl std::fmt::Display,
-        expected: impl Into<String>,
-    ) -> Self {
-        Error::InvalidValue {
-            field: field.into(),
-            value: value.to_string(),
-            expected: expected.into(),
-        }
+    pub fn invalid(field: impl Into<String>, value: impl std::fmt::Display, expected: impl Into<String>) -> Self {
+        Error::InvalidValue { field: field.into(), value: value.to_string(), expected: expected.into() }
     }
 }
 
@@ -94,10 +90,6 @@ pub(crate) fn stiffness(field: &str, x: f64) -> Result<()> {
     if x >= 0.0 {
         Ok(())
     } else {
-        Err(Error::invalid(
-            field,
-            x,
-            "a stiffness >= 0 (inf for a rigid element)",
-        ))
+        Err(Error::invalid(field, x, "a stiffness >= 0 (inf for a rigid element)"))
     }
 }

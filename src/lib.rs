@@ -26,6 +26,7 @@ pub mod assembly;
 pub mod blade;
 pub mod eigen;
 pub mod error;
+pub mod input;
 pub mod modes;
 pub mod paper;
 pub mod quadrature;

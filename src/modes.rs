@@ -77,6 +77,9 @@ pub struct Modes {
     /// Real roots (1/s), ascending: overdamped modes, static instabilities
     /// (a positive root) and static zero roots (exactly 0).
     pub real_roots: Vec<f64>,
+    /// Eigenvectors of the real roots (`N × n_real`, same order), normalized
+    /// like [`Modes::vectors`]; empty when vectors were not requested.
+    pub real_vectors: Mat<c64>,
     /// How many of the real roots are static zero roots.
     pub n_zero_roots: usize,
     /// Notes from assembly (redundant constraints …).
@@ -96,48 +99,45 @@ impl Modes {
         warnings: Vec<String>,
     ) -> Modes {
         let kinds = classify(&spec.lambda, omega_ref);
-        let mut osc: Vec<usize> = (0..spec.lambda.len())
-            .filter(|&i| kinds[i] == RootKind::Oscillatory)
-            .collect();
+        let mut osc: Vec<usize> = (0..spec.lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
         osc.sort_by(|&i, &j| spec.lambda[i].norm().total_cmp(&spec.lambda[j].norm()));
-        let mut real_roots: Vec<f64> = Vec::new();
+        let mut real: Vec<(f64, usize)> = Vec::new();
         let mut n_zero = 0;
         for (i, k) in kinds.iter().enumerate() {
             match k {
-                RootKind::Real => real_roots.push(spec.lambda[i].re),
+                RootKind::Real => real.push((spec.lambda[i].re, i)),
                 RootKind::Zero => {
                     n_zero += 1;
-                    real_roots.push(0.0)
+                    real.push((0.0, i))
                 }
                 _ => {}
             }
         }
-        real_roots.sort_by(f64::total_cmp);
+        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let real_roots: Vec<f64> = real.iter().map(|r| r.0).collect();
         let eigenvalues: Vec<c64> = osc.iter().map(|&i| spec.lambda[i]).collect();
 
         let lay = bm.layout;
         let n = lay.n();
         let has_vec = spec.vectors.ncols() > 0;
         let tip = blade.basis_at(blade.length());
-        let mut vectors = Mat::<c64>::zeros(
-            if has_vec { n } else { 0 },
-            if has_vec { osc.len() } else { 0 },
-        );
+        let mut vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { osc.len() } else { 0 });
+        let mut real_vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { real.len() } else { 0 });
+        if has_vec {
+            for (k, &(_, i)) in real.iter().enumerate() {
+                let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
+                let scale = normalizer(&q, &tip, lay.nv, lay.nw);
+                for r in 0..n {
+                    real_vectors[(r, k)] = q[r] / scale;
+                }
+            }
+        }
         let mut energy = Vec::new();
         let mut families = Vec::new();
         if has_vec {
             for (k, &i) in osc.iter().enumerate() {
                 let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
-                let (v, w, p) = tip_values(&q, &tip, lay.nv, lay.nw);
-                let scale = [v, w, p]
-                    .into_iter()
-                    .max_by(|a, b| a.norm().total_cmp(&b.norm()))
-                    .unwrap_or(c64::new(1.0, 0.0));
-                let scale = if scale.norm() > 0.0 {
-                    scale
-                } else {
-                    c64::new(1.0, 0.0)
-                };
+                let scale = normalizer(&q, &tip, lay.nv, lay.nw);
                 for r in 0..n {
                     vectors[(r, k)] = q[r] / scale;
                 }
@@ -167,10 +167,7 @@ impl Modes {
             .map(|f| {
                 let c = &mut count[f as usize];
                 *c += 1;
-                ModeKind {
-                    family: f,
-                    index: *c,
-                }
+                ModeKind { family: f, index: *c }
             })
             .collect();
         Modes {
@@ -180,6 +177,7 @@ impl Modes {
             kinds,
             energy_fractions: energy,
             real_roots,
+            real_vectors,
             n_zero_roots: n_zero,
             warnings,
             blade,
@@ -220,11 +218,7 @@ impl Modes {
     pub fn shape(&self, s: &[f64]) -> Shapes {
         let lay = self.blade.layout();
         let basis: Vec<_> = s.iter().map(|&x| self.blade.basis_at(x)).collect();
-        let mut out = Shapes {
-            v: vec![],
-            w: vec![],
-            phi: vec![],
-        };
+        let mut out = Shapes { v: vec![], w: vec![], phi: vec![] };
         for k in 0..self.vectors.ncols() {
             let q: Vec<c64> = (0..lay.n()).map(|r| self.vectors[(r, k)]).collect();
             let (mut v, mut w, mut p) = (vec![], vec![], vec![]);
@@ -249,21 +243,13 @@ impl Modes {
     /// A printable table of the modes.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        s.push_str(&format!(
-            "rotor speed {:.2} rad/s ({:.1} rpm)\n",
-            self.omega,
-            self.omega * 30.0 / PI
-        ));
+        s.push_str(&format!("rotor speed {:.2} rad/s ({:.1} rpm)\n", self.omega, self.omega * 30.0 / PI));
         s.push_str(" #  mode        freq (rad/s)     freq (Hz)    per rev   damping ratio\n");
         let f = self.frequency();
         let z = self.damping_ratio();
         for i in 0..self.len() {
             let kind = self.kinds.get(i).map(|k| k.to_string()).unwrap_or_default();
-            let pr = if self.omega > 0.0 {
-                format!("{:9.4}", f[i] / self.omega)
-            } else {
-                "        -".into()
-            };
+            let pr = if self.omega > 0.0 { format!("{:9.4}", f[i] / self.omega) } else { "        -".into() };
             s.push_str(&format!(
                 "{:2}  {:<10} {:14.4} {:13.4} {} {:15.6}\n",
                 i + 1,
@@ -278,6 +264,18 @@ impl Modes {
             s.push_str(&format!("real roots (1/s): {:?}\n", self.real_roots));
         }
         s
+    }
+}
+
+/// The tip component (`v`, `w` or `φ`) largest in magnitude, by which a
+/// mode is divided so that it becomes `1 + 0i`.
+fn normalizer(q: &[c64], tip: &crate::blade::BasisValues, nv: usize, nw: usize) -> c64 {
+    let (v, w, p) = tip_values(q, tip, nv, nw);
+    let big = [v, w, p].into_iter().max_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap_or(c64::new(1.0, 0.0));
+    if big.norm() > 0.0 {
+        big
+    } else {
+        c64::new(1.0, 0.0)
     }
 }
 

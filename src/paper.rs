@@ -68,17 +68,9 @@ pub fn table2(case_ii: bool) -> (f64, f64, f64, f64, f64, f64) {
 /// `(lag, flap, torsion)`.
 pub fn table2_frequencies(case_ii: bool) -> ([f64; 5], [f64; 5], [f64; 5]) {
     if case_ii {
-        (
-            [37.1, 232.7, 651.9, 1277.1, 2111.1],
-            [8.1, 50.7, 142.1, 278.5, 460.3],
-            [180.2, 540.6, 900.9, 1261.3, 1621.7],
-        )
+        ([37.1, 232.7, 651.9, 1277.1, 2111.1], [8.1, 50.7, 142.1, 278.5, 460.3], [180.2, 540.6, 900.9, 1261.3, 1621.7])
     } else {
-        (
-            [33.1, 207.2, 580.1, 1136.7, 1879.0],
-            [7.2, 45.2, 126.5, 247.8, 409.7],
-            [160.4, 481.1, 801.9, 1122.7, 1443.4],
-        )
+        ([33.1, 207.2, 580.1, 1136.7, 1879.0], [7.2, 45.2, 126.5, 247.8, 409.7], [160.4, 481.1, 801.9, 1122.7, 1443.4])
     }
 }
 
@@ -103,104 +95,31 @@ pub fn retention(name: &str) -> Result<Retention> {
             } else {
                 (E_II, inf, inf, 0.0, 0.0, 0.0)
             };
-            r.add(
-                None,
-                PartKind::RootSprings {
-                    k_y: ky,
-                    k_z: kz,
-                    k_xi: kxi,
-                    k_beta: kb,
-                    k_theta: K_THETA,
-                },
-            )?;
+            r.add(None, PartKind::RootSprings { k_y: ky, k_z: kz, k_xi: kxi, k_beta: kb, k_theta: K_THETA })?;
             common(&mut r, e, ksb, 0.0)?;
         }
         "III" => {
-            r.add(
-                None,
-                PartKind::Flexstrap {
-                    length_f: E_I,
-                    ei_lag_f: EI_LAG_F,
-                    ei_flap_f: EI_FLAP_F,
-                    gj_f: GJ_F,
-                },
-            )?;
+            r.add(None, PartKind::Flexstrap { length_f: E_I, ei_lag_f: EI_LAG_F, ei_flap_f: EI_FLAP_F, gj_f: GJ_F })?;
             common(&mut r, E_I, K_SBETA, 0.0)?;
         }
         "I-special" => {
             let xh = -E_I;
-            r.add(
-                None,
-                PartKind::Hinge {
-                    at: xh,
-                    kind: HingeKind::Both,
-                },
-            )?;
-            r.add(
-                None,
-                PartKind::PitchLink {
-                    k_c: K_C,
-                    e_theta: E_THETA,
-                    delta3_deg: 0.0,
-                    hinge: xh,
-                },
-            )?;
-            r.add(
-                None,
-                PartKind::LagSnubber {
-                    k_sxi: K_SXI,
-                    lever: 0.0,
-                    h: H,
-                    hinge: xh,
-                },
-            )?;
+            r.add(None, PartKind::Hinge { at: xh, kind: HingeKind::Both })?;
+            r.add(None, PartKind::PitchLink { k_c: K_C, e_theta: E_THETA, delta3_deg: 0.0, hinge: xh })?;
+            r.add(None, PartKind::LagSnubber { k_sxi: K_SXI, lever: 0.0, h: H, hinge: xh })?;
         }
         _ => {
-            return Err(Error::UnknownName {
-                what: "paper case".into(),
-                name: name.into(),
-                expected: CASES.join(", "),
-            })
+            return Err(Error::UnknownName { what: "paper case".into(), name: name.into(), expected: CASES.join(", ") })
         }
     }
     Ok(r)
 }
 
 fn common(r: &mut Retention, e: f64, k_sbeta: f64, hinge: f64) -> Result<()> {
-    r.add(
-        None,
-        PartKind::PitchLink {
-            k_c: K_C,
-            e_theta: E_THETA,
-            delta3_deg: 0.0,
-            hinge,
-        },
-    )?;
-    r.add(
-        None,
-        PartKind::LagSnubber {
-            k_sxi: K_SXI,
-            lever: e,
-            h: H,
-            hinge,
-        },
-    )?;
-    r.add(
-        None,
-        PartKind::FlapSnubber {
-            k_sbeta,
-            lever: e,
-            h: H,
-            hinge,
-        },
-    )?;
-    r.add(
-        None,
-        PartKind::LagDamper {
-            c_xi: C_XI,
-            eps_xi: EPS_XI,
-        },
-    )?;
+    r.add(None, PartKind::PitchLink { k_c: K_C, e_theta: E_THETA, delta3_deg: 0.0, hinge })?;
+    r.add(None, PartKind::LagSnubber { k_sxi: K_SXI, lever: e, h: H, hinge })?;
+    r.add(None, PartKind::FlapSnubber { k_sbeta, lever: e, h: H, hinge })?;
+    r.add(None, PartKind::LagDamper { c_xi: C_XI, eps_xi: EPS_XI })?;
     Ok(())
 }
 

@@ -40,11 +40,7 @@ impl AngularDof {
             "xi" => Ok(AngularDof::Xi),
             "beta" => Ok(AngularDof::Beta),
             "phi" => Ok(AngularDof::Phi),
-            _ => Err(Error::UnknownName {
-                what: "dof".into(),
-                name: s.into(),
-                expected: "xi, beta, phi".into(),
-            }),
+            _ => Err(Error::UnknownName { what: "dof".into(), name: s.into(), expected: "xi, beta, phi".into() }),
         }
     }
     fn index(self) -> usize {
@@ -225,12 +221,7 @@ pub struct RootRows {
 
 impl RootRows {
     fn new() -> Self {
-        RootRows {
-            stiffness: [[0.0; 5]; 5],
-            damping: [[0.0; 5]; 5],
-            constraints: vec![],
-            constraint_sources: vec![],
-        }
+        RootRows { stiffness: [[0.0; 5]; 5], damping: [[0.0; 5]; 5], constraints: vec![], constraint_sources: vec![] }
     }
     fn add_outer(m: &mut [[f64; 5]; 5], g: &[f64; 5], k: f64) {
         for i in 0..5 {
@@ -287,11 +278,7 @@ pub fn tension_beam(ei: f64, len: f64, t0: f64) -> (f64, f64, f64) {
             d += pw * (2 * j + 2) as f64 / fact[2 * j + 4];
             pw *= a2;
         }
-        (
-            ei / len.powi(3) * n11 / d,
-            -ei / (len * len) * n12 / d,
-            ei / len * n22 / d,
-        )
+        (ei / len.powi(3) * n11 / d, -ei / (len * len) * n12 / d, ei / len * n22 / d)
     } else {
         // Multiply through by 2e^{−a}.
         let k = a / len;
@@ -301,11 +288,7 @@ pub fn tension_beam(ei: f64, len: f64, t0: f64) -> (f64, f64, f64) {
         let chm1 = 1.0 + e2 - 2.0 * e1; // 2e^{−a}(cosh a − 1)
         let ch = 1.0 + e2; // 2e^{−a} cosh a
         let d = a * sh - 2.0 * chm1;
-        (
-            ei * k.powi(3) * sh / d,
-            -ei * k * k * chm1 / d,
-            ei * k * (a * ch - sh) / d,
-        )
+        (ei * k.powi(3) * sh / d, -ei * k * k * chm1 / d, ei * k * (a * ch - sh) / d)
     }
 }
 
@@ -324,10 +307,7 @@ impl Retention {
     /// All five root DOFs held: the cantilevered blade.
     pub fn clamped() -> Self {
         let mut r = Retention::default();
-        r.parts.push(Part {
-            name: "clamp".into(),
-            kind: PartKind::Clamp,
-        });
+        r.parts.push(Part { name: "clamp".into(), kind: PartKind::Clamp });
         r
     }
 
@@ -339,16 +319,10 @@ impl Retention {
     /// Adds a part after validating it; `name` defaults to the builder's
     /// name, suffixed `_2`, `_3`, … when taken.
     pub fn add(&mut self, name: Option<&str>, kind: PartKind) -> Result<&mut Self> {
-        let base = name
-            .map(str::to_string)
-            .unwrap_or_else(|| default_name(&kind).to_string());
+        let base = name.map(str::to_string).unwrap_or_else(|| default_name(&kind).to_string());
         let name = if name.is_some() {
             if self.parts.iter().any(|p| p.name == base) {
-                return Err(Error::invalid(
-                    "name",
-                    &base,
-                    "a name not already used in this retention",
-                ));
+                return Err(Error::invalid("name", &base, "a name not already used in this retention"));
             }
             base
         } else {
@@ -430,9 +404,7 @@ impl Retention {
     /// True when some part's stiffness depends on the rotor speed other
     /// than through `Ω²` (a flexstrap).
     pub fn has_flexstrap(&self) -> bool {
-        self.parts
-            .iter()
-            .any(|p| matches!(p.kind, PartKind::Flexstrap { .. }))
+        self.parts.iter().any(|p| matches!(p.kind, PartKind::Flexstrap { .. }))
     }
 
     /// The rows of every part, at a root tension `t0 = T(0)` (N).
@@ -477,21 +449,13 @@ fn shared_name(kind: &PartKind) -> bool {
 
 fn matches_name(p: &Part, param: &str, name: &str) -> bool {
     (shared_name(&p.kind) && name == param)
-        || name
-            .strip_prefix(p.name.as_str())
-            .and_then(|r| r.strip_prefix('.'))
-            == Some(param)
+        || name.strip_prefix(p.name.as_str()).and_then(|r| r.strip_prefix('.')) == Some(param)
 }
 
 /// The design parameters of a part, by name.
 pub fn params(kind: &PartKind) -> Vec<(&'static str, f64)> {
     match *kind {
-        PartKind::Point {
-            at,
-            direction,
-            k,
-            c,
-        } => vec![
+        PartKind::Point { at, direction, k, c } => vec![
             ("x", at[0]),
             ("y", at[1]),
             ("z", at[2]),
@@ -504,85 +468,28 @@ pub fn params(kind: &PartKind) -> Vec<(&'static str, f64)> {
         PartKind::Angular { k, c, .. } => vec![("k", k), ("c", c)],
         PartKind::RootStiffness(_) | PartKind::Clamp => vec![],
         PartKind::Hinge { at, .. } => vec![("at", at)],
-        PartKind::RootSprings {
-            k_y,
-            k_z,
-            k_xi,
-            k_beta,
-            k_theta,
-        } => {
-            vec![
-                ("k_y", k_y),
-                ("k_z", k_z),
-                ("k_xi", k_xi),
-                ("k_beta", k_beta),
-                ("k_theta", k_theta),
-            ]
+        PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
+            vec![("k_y", k_y), ("k_z", k_z), ("k_xi", k_xi), ("k_beta", k_beta), ("k_theta", k_theta)]
         }
-        PartKind::PitchLink {
-            k_c,
-            e_theta,
-            delta3_deg,
-            hinge,
-        } => {
-            vec![
-                ("k_c", k_c),
-                ("e_theta", e_theta),
-                ("delta3_deg", delta3_deg),
-                ("hinge", hinge),
-            ]
+        PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
+            vec![("k_c", k_c), ("e_theta", e_theta), ("delta3_deg", delta3_deg), ("hinge", hinge)]
         }
-        PartKind::LagSnubber {
-            k_sxi,
-            lever,
-            h,
-            hinge,
-        } => {
-            vec![
-                ("k_sxi", k_sxi),
-                ("lever", lever),
-                ("h", h),
-                ("hinge", hinge),
-            ]
+        PartKind::LagSnubber { k_sxi, lever, h, hinge } => {
+            vec![("k_sxi", k_sxi), ("lever", lever), ("h", h), ("hinge", hinge)]
         }
-        PartKind::FlapSnubber {
-            k_sbeta,
-            lever,
-            h,
-            hinge,
-        } => {
-            vec![
-                ("k_sbeta", k_sbeta),
-                ("lever", lever),
-                ("h", h),
-                ("hinge", hinge),
-            ]
+        PartKind::FlapSnubber { k_sbeta, lever, h, hinge } => {
+            vec![("k_sbeta", k_sbeta), ("lever", lever), ("h", h), ("hinge", hinge)]
         }
         PartKind::LagDamper { c_xi, eps_xi } => vec![("c_xi", c_xi), ("eps_xi", eps_xi)],
-        PartKind::Flexstrap {
-            length_f,
-            ei_lag_f,
-            ei_flap_f,
-            gj_f,
-        } => {
-            vec![
-                ("length_f", length_f),
-                ("ei_lag_f", ei_lag_f),
-                ("ei_flap_f", ei_flap_f),
-                ("gj_f", gj_f),
-            ]
+        PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => {
+            vec![("length_f", length_f), ("ei_lag_f", ei_lag_f), ("ei_flap_f", ei_flap_f), ("gj_f", gj_f)]
         }
     }
 }
 
 fn set_param(kind: &mut PartKind, name: &str, v: f64) {
     match kind {
-        PartKind::Point {
-            at,
-            direction,
-            k,
-            c,
-        } => match name {
+        PartKind::Point { at, direction, k, c } => match name {
             "x" => at[0] = v,
             "y" => at[1] = v,
             "z" => at[2] = v,
@@ -601,47 +508,27 @@ fn set_param(kind: &mut PartKind, name: &str, v: f64) {
         }
         PartKind::RootStiffness(_) | PartKind::Clamp => {}
         PartKind::Hinge { at, .. } => *at = v,
-        PartKind::RootSprings {
-            k_y,
-            k_z,
-            k_xi,
-            k_beta,
-            k_theta,
-        } => match name {
+        PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => match name {
             "k_y" => *k_y = v,
             "k_z" => *k_z = v,
             "k_xi" => *k_xi = v,
             "k_beta" => *k_beta = v,
             _ => *k_theta = v,
         },
-        PartKind::PitchLink {
-            k_c,
-            e_theta,
-            delta3_deg,
-            hinge,
-        } => match name {
+        PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => match name {
             "k_c" => *k_c = v,
             "e_theta" => *e_theta = v,
             "delta3_deg" => *delta3_deg = v,
             _ => *hinge = v,
         },
-        PartKind::LagSnubber {
-            k_sxi: k,
-            lever,
-            h,
-            hinge,
+        PartKind::LagSnubber { k_sxi: k, lever, h, hinge } | PartKind::FlapSnubber { k_sbeta: k, lever, h, hinge } => {
+            match name {
+                "lever" => *lever = v,
+                "h" => *h = v,
+                "hinge" => *hinge = v,
+                _ => *k = v,
+            }
         }
-        | PartKind::FlapSnubber {
-            k_sbeta: k,
-            lever,
-            h,
-            hinge,
-        } => match name {
-            "lever" => *lever = v,
-            "h" => *h = v,
-            "hinge" => *hinge = v,
-            _ => *k = v,
-        },
         PartKind::LagDamper { c_xi, eps_xi } => {
             if name == "c_xi" {
                 *c_xi = v
@@ -649,12 +536,7 @@ fn set_param(kind: &mut PartKind, name: &str, v: f64) {
                 *eps_xi = v
             }
         }
-        PartKind::Flexstrap {
-            length_f,
-            ei_lag_f,
-            ei_flap_f,
-            gj_f,
-        } => match name {
+        PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => match name {
             "length_f" => *length_f = v,
             "ei_lag_f" => *ei_lag_f = v,
             "ei_flap_f" => *ei_flap_f = v,
@@ -665,11 +547,7 @@ fn set_param(kind: &mut PartKind, name: &str, v: f64) {
 
 fn damping(field: &str, c: f64) -> Result<()> {
     if c.is_infinite() {
-        return Err(Error::invalid(
-            field,
-            c,
-            "a finite damping rate >= 0 (infinite damping is not allowed)",
-        ));
+        return Err(Error::invalid(field, c, "a finite damping rate >= 0 (infinite damping is not allowed)"));
     }
     non_negative(field, c)
 }
@@ -677,12 +555,7 @@ fn damping(field: &str, c: f64) -> Result<()> {
 fn validate(name: &str, kind: &PartKind) -> Result<()> {
     let f = |p: &str| format!("{name}.{p}");
     match *kind {
-        PartKind::Point {
-            at,
-            direction,
-            k,
-            c,
-        } => {
+        PartKind::Point { at, direction, k, c } => {
             for (i, x) in at.iter().enumerate() {
                 finite(&f(["x", "y", "z"][i]), *x)?;
             }
@@ -691,11 +564,7 @@ fn validate(name: &str, kind: &PartKind) -> Result<()> {
             }
             let n = direction.iter().map(|x| x * x).sum::<f64>().sqrt();
             if n == 0.0 {
-                return Err(Error::invalid(
-                    f("direction"),
-                    "(0, 0, 0)",
-                    "a non-zero direction vector",
-                ));
+                return Err(Error::invalid(f("direction"), "(0, 0, 0)", "a non-zero direction vector"));
             }
             stiffness(&f("k"), k)?;
             damping(&f("c"), c)?;
@@ -735,74 +604,27 @@ fn validate(name: &str, kind: &PartKind) -> Result<()> {
         PartKind::Hinge { at, .. } => {
             finite(&f("at"), at)?;
             if at > 0.0 {
-                return Err(Error::invalid(
-                    f("at"),
-                    at,
-                    "a hinge station <= 0 (at or inboard of the attachment)",
-                ));
+                return Err(Error::invalid(f("at"), at, "a hinge station <= 0 (at or inboard of the attachment)"));
             }
         }
-        PartKind::RootSprings {
-            k_y,
-            k_z,
-            k_xi,
-            k_beta,
-            k_theta,
-        } => {
-            for (n, v) in [
-                ("k_y", k_y),
-                ("k_z", k_z),
-                ("k_xi", k_xi),
-                ("k_beta", k_beta),
-                ("k_theta", k_theta),
-            ] {
+        PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
+            for (n, v) in [("k_y", k_y), ("k_z", k_z), ("k_xi", k_xi), ("k_beta", k_beta), ("k_theta", k_theta)] {
                 stiffness(&f(n), v)?;
             }
         }
-        PartKind::PitchLink {
-            k_c,
-            e_theta,
-            delta3_deg,
-            hinge,
-        } => {
+        PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
             stiffness(&f("k_c"), k_c)?;
             finite(&f("e_theta"), e_theta)?;
             if e_theta == 0.0 {
-                return Err(Error::invalid(
-                    f("e_theta"),
-                    e_theta,
-                    "a non-zero pitch horn arm",
-                ));
+                return Err(Error::invalid(f("e_theta"), e_theta, "a non-zero pitch horn arm"));
             }
             finite(&f("hinge"), hinge)?;
             if !(delta3_deg.abs() < 90.0) {
-                return Err(Error::invalid(
-                    f("delta3_deg"),
-                    delta3_deg,
-                    "an angle in (-90, 90) degrees",
-                ));
+                return Err(Error::invalid(f("delta3_deg"), delta3_deg, "an angle in (-90, 90) degrees"));
             }
         }
-        PartKind::LagSnubber {
-            k_sxi: k,
-            lever,
-            h,
-            hinge,
-        }
-        | PartKind::FlapSnubber {
-            k_sbeta: k,
-            lever,
-            h,
-            hinge,
-        } => {
-            stiffness(
-                &f(if matches!(kind, PartKind::LagSnubber { .. }) {
-                    "k_sxi"
-                } else {
-                    "k_sbeta"
-                }),
-                k,
-            )?;
+        PartKind::LagSnubber { k_sxi: k, lever, h, hinge } | PartKind::FlapSnubber { k_sbeta: k, lever, h, hinge } => {
+            stiffness(&f(if matches!(kind, PartKind::LagSnubber { .. }) { "k_sxi" } else { "k_sbeta" }), k)?;
             finite(&f("lever"), lever)?;
             finite(&f("h"), h)?;
             finite(&f("hinge"), hinge)?;
@@ -811,12 +633,7 @@ fn validate(name: &str, kind: &PartKind) -> Result<()> {
             damping(&f("c_xi"), c_xi)?;
             finite(&f("eps_xi"), eps_xi)?;
         }
-        PartKind::Flexstrap {
-            length_f,
-            ei_lag_f,
-            ei_flap_f,
-            gj_f,
-        } => {
+        PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => {
             crate::error::positive(&f("length_f"), length_f)?;
             crate::error::positive(&f("ei_lag_f"), ei_lag_f)?;
             crate::error::positive(&f("ei_flap_f"), ei_flap_f)?;
@@ -840,18 +657,10 @@ fn part_rows(name: &str, kind: &PartKind, t0: f64, rows: &mut RootRows) {
         g
     };
     match *kind {
-        PartKind::Point {
-            at,
-            direction,
-            k,
-            c,
-        } => rows.add_element(name, point_row(at, unit(direction)), k, c),
-        PartKind::Angular { dof, k, c } => rows.add_element(
-            &format!("{name}({})", dof.name()),
-            unit_row(dof.index()),
-            k,
-            c,
-        ),
+        PartKind::Point { at, direction, k, c } => rows.add_element(name, point_row(at, unit(direction)), k, c),
+        PartKind::Angular { dof, k, c } => {
+            rows.add_element(&format!("{name}({})", dof.name()), unit_row(dof.index()), k, c)
+        }
         PartKind::RootStiffness(m) => {
             for i in 0..5 {
                 for j in 0..5 {
@@ -875,57 +684,27 @@ fn part_rows(name: &str, kind: &PartKind, t0: f64, rows: &mut RootRows) {
                 rows.stiffness[root::BETA][root::BETA] += t0 * ell;
             }
         }
-        PartKind::RootSprings {
-            k_y,
-            k_z,
-            k_xi,
-            k_beta,
-            k_theta,
-        } => {
+        PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
             rows.add_element(&format!("{name}.k_y"), unit_row(root::V0), k_y, 0.0);
             rows.add_element(&format!("{name}.k_z"), unit_row(root::W0), k_z, 0.0);
             rows.add_element(&format!("{name}.k_xi"), unit_row(root::XI), k_xi, 0.0);
             rows.add_element(&format!("{name}.k_beta"), unit_row(root::BETA), k_beta, 0.0);
-            rows.add_element(
-                &format!("{name}.k_theta"),
-                unit_row(root::PHI),
-                k_theta,
-                0.0,
-            );
+            rows.add_element(&format!("{name}.k_theta"), unit_row(root::PHI), k_theta, 0.0);
         }
-        PartKind::PitchLink {
-            k_c,
-            e_theta,
-            delta3_deg,
-            hinge,
-        } => {
+        PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
             let x = hinge + e_theta * delta3_deg.to_radians().tan();
             rows.add_element(name, point_row([x, e_theta, 0.0], Z), k_c, 0.0);
         }
-        PartKind::LagSnubber {
-            k_sxi,
-            lever,
-            h,
-            hinge,
-        } => rows.add_element(name, point_row([hinge - lever, 0.0, -h], Y), k_sxi, 0.0),
-        PartKind::FlapSnubber {
-            k_sbeta,
-            lever,
-            h,
-            hinge,
-        } => rows.add_element(name, point_row([hinge - lever, 0.0, -h], Z), k_sbeta, 0.0),
-        PartKind::LagDamper { c_xi, eps_xi } => rows.add_element(
-            name,
-            point_row([0.0, eps_xi, 0.0], [1.0, 0.0, 0.0]),
-            0.0,
-            c_xi,
-        ),
-        PartKind::Flexstrap {
-            length_f,
-            ei_lag_f,
-            ei_flap_f,
-            gj_f,
-        } => {
+        PartKind::LagSnubber { k_sxi, lever, h, hinge } => {
+            rows.add_element(name, point_row([hinge - lever, 0.0, -h], Y), k_sxi, 0.0)
+        }
+        PartKind::FlapSnubber { k_sbeta, lever, h, hinge } => {
+            rows.add_element(name, point_row([hinge - lever, 0.0, -h], Z), k_sbeta, 0.0)
+        }
+        PartKind::LagDamper { c_xi, eps_xi } => {
+            rows.add_element(name, point_row([0.0, eps_xi, 0.0], [1.0, 0.0, 0.0]), 0.0, c_xi)
+        }
+        PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => {
             let (l11, l12, l22) = tension_beam(ei_lag_f, length_f, t0);
             let (f11, f12, f22) = tension_beam(ei_flap_f, length_f, t0);
             let s = &mut rows.stiffness;
@@ -970,11 +749,7 @@ mod tests {
         let d = unit([0.2, 0.5, -0.4]);
         let q = [0.01, -0.02, 0.03, 0.015, -0.025];
         let th = [q[4], -q[3], q[1]];
-        let cr = [
-            th[1] * p[2] - th[2] * p[1],
-            th[2] * p[0] - th[0] * p[2],
-            th[0] * p[1] - th[1] * p[0],
-        ];
+        let cr = [th[1] * p[2] - th[2] * p[1], th[2] * p[0] - th[0] * p[2], th[0] * p[1] - th[1] * p[0]];
         let dr = [cr[0], q[0] + cr[1], q[2] + cr[2]];
         let delta: f64 = (0..3).map(|i| d[i] * dr[i]).sum();
         let g = point_row(p, d);

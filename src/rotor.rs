@@ -16,36 +16,38 @@ use crate::retention::Retention;
 pub struct Operating {
     /// Rotor speed (rpm, ≥ 0).
     pub rpm: f64,
-    /// Collective pitch `θ₀` (rad), added to the built-in twist.
-    pub collective: f64,
-    /// Precone or steady coning `β_c` (rad).
-    pub coning: f64,
+    /// Collective pitch `θ₀` (degrees), added to the built-in twist.
+    pub collective_deg: f64,
+    /// Precone or steady coning `β_c` (degrees).
+    pub coning_deg: f64,
 }
 
 impl Operating {
     /// At `rpm` with zero collective and coning.
     pub fn rpm(rpm: f64) -> Self {
-        Operating {
-            rpm,
-            ..Default::default()
-        }
+        Operating { rpm, ..Default::default() }
+    }
+    /// Collective pitch `θ₀` (rad).
+    pub fn collective(&self) -> f64 {
+        self.collective_deg.to_radians()
+    }
+    /// Coning `β_c` (rad).
+    pub fn coning(&self) -> f64 {
+        self.coning_deg.to_radians()
     }
     /// Rotor speed in rad/s.
     pub fn omega(&self) -> f64 {
         self.rpm * PI / 30.0
     }
-    fn validate(&self) -> Result<()> {
+    /// Checks the operating point (finite, non-negative speed, coning within ±90°).
+    pub fn check(&self) -> Result<()> {
         if !(self.rpm.is_finite() && self.rpm >= 0.0) {
             return Err(Error::invalid("rpm", self.rpm, "a finite rotor speed >= 0"));
         }
-        finite("collective", self.collective)?;
-        finite("coning", self.coning)?;
-        if self.coning.abs() >= PI / 2.0 {
-            return Err(Error::invalid(
-                "coning",
-                self.coning,
-                "a coning angle in (-90, 90) degrees",
-            ));
+        finite("collective_deg", self.collective_deg)?;
+        finite("coning_deg", self.coning_deg)?;
+        if self.coning_deg.abs() >= 90.0 {
+            return Err(Error::invalid("coning_deg", self.coning_deg, "a coning angle in (-90, 90) degrees"));
         }
         Ok(())
     }
@@ -63,25 +65,35 @@ pub struct Rotor {
     blade: Arc<Blade>,
     retention: Retention,
     cache: Arc<Mutex<Cache>>,
+    operating: Operating,
 }
 
 impl Rotor {
     /// A rotor of `blade` on `retention` ([`Retention::clamped`] for a cantilever).
     pub fn new(blade: Blade, retention: Retention) -> Self {
-        Rotor {
-            blade: Arc::new(blade),
-            retention,
-            cache: Arc::default(),
-        }
+        Rotor { blade: Arc::new(blade), retention, cache: Arc::default(), operating: Operating::default() }
     }
 
     /// The same blade (and its cached modal matrices) on another retention.
     pub fn with_retention(&self, retention: Retention) -> Rotor {
-        Rotor {
-            blade: self.blade.clone(),
-            retention,
-            cache: self.cache.clone(),
-        }
+        Rotor { blade: self.blade.clone(), retention, cache: self.cache.clone(), operating: self.operating }
+    }
+
+    /// The same blade and retention with another basis size (a new blade,
+    /// so a new matrix cache).
+    pub fn with_modes(&self, modes: crate::blade::ModeCounts) -> Result<Rotor> {
+        Ok(Rotor::new(self.blade.with_modes(modes)?, self.retention.clone()).with_operating(self.operating))
+    }
+
+    /// The same rotor with a default operating point (the one an input file
+    /// names; used where a speed is not given).
+    pub fn with_operating(&self, operating: Operating) -> Rotor {
+        Rotor { operating, ..self.clone() }
+    }
+
+    /// The default operating point (rpm 0, no pitch, no coning unless set).
+    pub fn default_operating(&self) -> Operating {
+        self.operating
     }
 
     /// The blade.
@@ -124,8 +136,8 @@ impl Rotor {
 
     /// Assembled system at an operating point.
     pub fn system(&self, op: &Operating, method: Method) -> Result<(Arc<BladeMatrices>, System)> {
-        op.validate()?;
-        let bm = self.blade_matrices(op.collective, op.coning)?;
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
         let rows = self.retention.rows(omega * omega * bm.tension_root);
         let sys = assemble(&bm, &rows, omega, method)?;
@@ -154,14 +166,7 @@ impl Rotor {
         };
         let omega = op.omega();
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
-        Ok(Modes::from_spectrum(
-            self.blade.clone(),
-            &bm,
-            omega,
-            spec,
-            omega_ref,
-            sys.warnings,
-        ))
+        Ok(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings))
     }
 }
 
@@ -170,8 +175,6 @@ trait MapComplex {
 }
 impl MapComplex for faer::Mat<f64> {
     fn map_complex(&self) -> faer::Mat<faer::c64> {
-        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| {
-            faer::c64::new(self[(i, j)], 0.0)
-        })
+        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| faer::c64::new(self[(i, j)], 0.0))
     }
 }

@@ -19,23 +19,15 @@ fn rpm(omega: f64) -> Operating {
 }
 
 fn family(m: &rotormodes::Modes, f: Family) -> Vec<f64> {
-    m.frequency()
-        .into_iter()
-        .zip(&m.kinds)
-        .filter(|(_, k)| k.family == f)
-        .map(|(w, _)| w)
-        .collect()
+    m.frequency().into_iter().zip(&m.kinds).filter(|(_, k)| k.family == f).map(|(w, _)| w).collect()
 }
 
 // Wright, Smith, Thresher & Wang, J. Appl. Mech. 49 (1982), as tabulated by
 // Bir (AIAA 2009-1035, Table 3a); ../shared/refs/public-references.md.
-const WRIGHT_1: [f64; 13] = [
-    3.5160, 3.6816, 4.1373, 4.7973, 5.5850, 6.4495, 7.3604, 8.2996, 9.2568, 10.2257, 11.2023,
-    12.1843, 13.1702,
-];
+const WRIGHT_1: [f64; 13] =
+    [3.5160, 3.6816, 4.1373, 4.7973, 5.5850, 6.4495, 7.3604, 8.2996, 9.2568, 10.2257, 11.2023, 12.1843, 13.1702];
 const WRIGHT_2: [f64; 13] = [
-    22.0345, 22.1810, 22.6149, 23.3203, 24.2734, 25.4461, 26.8091, 28.3341, 29.9954, 31.7705,
-    33.6404, 35.5890, 37.6031,
+    22.0345, 22.1810, 22.6149, 23.3203, 24.2734, 25.4461, 26.8091, 28.3341, 29.9954, 31.7705, 33.6404, 35.5890, 37.6031,
 ];
 
 #[test]
@@ -44,18 +36,8 @@ fn rotating_cantilever_flap_matches_wright_1982() {
     for lam in 0..13 {
         let m = rotor.modes(&rpm(lam as f64), Method::Lagrange).unwrap();
         let f = family(&m, Family::Flap);
-        assert!(
-            rel(f[0], WRIGHT_1[lam]) < 1e-4,
-            "λ={lam}: flap 1 {} vs {}",
-            f[0],
-            WRIGHT_1[lam]
-        );
-        assert!(
-            rel(f[1], WRIGHT_2[lam]) < 1e-4,
-            "λ={lam}: flap 2 {} vs {}",
-            f[1],
-            WRIGHT_2[lam]
-        );
+        assert!(rel(f[0], WRIGHT_1[lam]) < 1e-4, "λ={lam}: flap 1 {} vs {}", f[0], WRIGHT_1[lam]);
+        assert!(rel(f[1], WRIGHT_2[lam]) < 1e-4, "λ={lam}: flap 2 {} vs {}", f[1], WRIGHT_2[lam]);
     }
 }
 
@@ -64,29 +46,11 @@ fn fe_reference_matches_wright_1982() {
     // The independent FE model used for convergence rates, checked first.
     let m = |_: f64| 100.0;
     let ei = |_: f64| 1e8;
-    let fe = FeBeam {
-        length: 31.623,
-        hub: 0.0,
-        mass: &m,
-        ei: &ei,
-        lag: false,
-        tip_mass: 0.0,
-        clamped: true,
-    };
+    let fe = FeBeam { length: 31.623, hub: 0.0, mass: &m, ei: &ei, lag: false, tip_mass: 0.0, clamped: true };
     for lam in [0usize, 6, 12] {
         let f = fe.frequencies(64, lam as f64);
-        assert!(
-            rel(f[0], WRIGHT_1[lam]) < 1e-5,
-            "{} vs {}",
-            f[0],
-            WRIGHT_1[lam]
-        );
-        assert!(
-            rel(f[1], WRIGHT_2[lam]) < 2e-5,
-            "{} vs {}",
-            f[1],
-            WRIGHT_2[lam]
-        );
+        assert!(rel(f[0], WRIGHT_1[lam]) < 1e-5, "{} vs {}", f[0], WRIGHT_1[lam]);
+        assert!(rel(f[1], WRIGHT_2[lam]) < 2e-5, "{} vs {}", f[1], WRIGHT_2[lam]);
     }
 }
 
@@ -97,41 +61,17 @@ fn bending_error_falls_at_least_like_n_to_minus_4() {
     let hub = 3.0;
     let m = |_: f64| 100.0;
     let ei = |_: f64| 1e8;
-    let fe = FeBeam {
-        length: 31.623,
-        hub,
-        mass: &m,
-        ei: &ei,
-        lag: false,
-        tip_mass: 0.0,
-        clamped: true,
-    };
+    let fe = FeBeam { length: 31.623, hub, mass: &m, ei: &ei, lag: false, tip_mass: 0.0, clamped: true };
     let reference = fe.frequencies(128, 12.0);
     let ns = [6usize, 8, 10, 12, 16];
     let mut err = vec![];
     for &n in &ns {
-        let blade = Blade::uniform(
-            31.623 + hub,
-            hub,
-            100.0,
-            1.0,
-            1.0,
-            1e8,
-            1e9,
-            1e5,
-            vec![],
-            ModeCounts::new(1, n, 1),
-        )
-        .unwrap();
-        let modes = Rotor::new(blade, Retention::clamped())
-            .modes(&rpm(12.0), Method::Lagrange)
+        let blade = Blade::uniform(31.623 + hub, hub, 100.0, 1.0, 1.0, 1e8, 1e9, 1e5, vec![], ModeCounts::new(1, n, 1))
             .unwrap();
+        let modes = Rotor::new(blade, Retention::clamped()).modes(&rpm(12.0), Method::Lagrange).unwrap();
         let f = family(&modes, Family::Flap);
         err.push((0..2).map(|i| rel(f[i], reference[i])).fold(0.0, f64::max));
-        eprintln!(
-            "n = {n:2}: worst error of flap 1-2 {:.3e}",
-            err[err.len() - 1]
-        );
+        eprintln!("n = {n:2}: worst error of flap 1-2 {:.3e}", err[err.len() - 1]);
     }
     let nf: Vec<f64> = ns.iter().map(|&n| n as f64).collect();
     let slope = log_slope(&nf, &err);
@@ -143,29 +83,13 @@ fn bending_error_falls_at_least_like_n_to_minus_4() {
 fn lag_is_flap_minus_omega_squared() {
     // Same stiffness in both directions, no offset: ω_lag² = ω_flap² − Ω²
     // exactly (public-references.md, "Lag (in-plane) and torsion").
-    let blade = Blade::uniform(
-        31.623,
-        0.0,
-        100.0,
-        1.0,
-        1.0,
-        1e8,
-        1e8,
-        1e5,
-        vec![],
-        ModeCounts::new(8, 8, 1),
-    )
-    .unwrap();
+    let blade = Blade::uniform(31.623, 0.0, 100.0, 1.0, 1.0, 1e8, 1e8, 1e5, vec![], ModeCounts::new(8, 8, 1)).unwrap();
     let rotor = Rotor::new(blade, Retention::clamped());
     for omega in [2.0, 6.0, 10.0] {
         let m = rotor.modes(&rpm(omega), Method::Lagrange).unwrap();
         let (l, f) = (family(&m, Family::Lag), family(&m, Family::Flap));
         for i in 0..4 {
-            assert_relative_eq!(
-                l[i] * l[i],
-                f[i] * f[i] - omega * omega,
-                max_relative = 1e-10
-            );
+            assert_relative_eq!(l[i] * l[i], f[i] * f[i] - omega * omega, max_relative = 1e-10);
         }
     }
 }
@@ -174,9 +98,8 @@ fn lag_is_flap_minus_omega_squared() {
 fn lag_matches_pybmodes_sample_03() {
     // pybmodes sample case 03: Bir's blade at Ω = 6 rad/s, lag 1 = 11.4207,
     // lag 2 = 71.0796 rad/s (public-references.md).
-    let m = Rotor::new(bir(ModeCounts::new(10, 2, 1)), Retention::clamped())
-        .modes(&rpm(6.0), Method::Lagrange)
-        .unwrap();
+    let m =
+        Rotor::new(bir(ModeCounts::new(10, 2, 1)), Retention::clamped()).modes(&rpm(6.0), Method::Lagrange).unwrap();
     let l = family(&m, Family::Lag);
     assert!(rel(l[0], 11.4207) < 2e-5, "{}", l[0]);
     assert!(rel(l[1], 71.0796) < 2e-5, "{}", l[1]);
@@ -188,19 +111,8 @@ fn torsion_with_propeller_moment() {
     // paper's Case I sections the factor is 0.90907 (public-references.md).
     let (nu, izz, iyy, wl, wf, wt) = paper::table2(false);
     assert_relative_eq!((izz - iyy) / (izz + iyy), 0.90907, max_relative = 1e-5);
-    let blade = Blade::from_frequencies(
-        6.096,
-        1.6383,
-        nu,
-        iyy,
-        izz,
-        wl,
-        wf,
-        wt,
-        vec![],
-        ModeCounts::new(2, 2, 3),
-    )
-    .unwrap();
+    let blade =
+        Blade::from_frequencies(6.096, 1.6383, nu, iyy, izz, wl, wf, wt, vec![], ModeCounts::new(2, 2, 3)).unwrap();
     let (_, _, t0) = blade.cantilever_frequencies();
     let rotor = Rotor::new(blade, Retention::clamped());
     let omega = 40.0;
@@ -221,13 +133,7 @@ fn cantilever_frequencies_closed_form_and_table_2() {
     // cos β cosh β = −1 (Blevins, Table 8-1) — to 1e-8 relative.
     let b = bir(ModeCounts::new(5, 5, 3));
     let (l, f, t) = b.cantilever_frequencies();
-    let roots = [
-        1.8751040687,
-        4.6940911330,
-        7.8547574382,
-        10.9955407349,
-        14.1371683910,
-    ];
+    let roots = [1.8751040687, 4.6940911330, 7.8547574382, 10.9955407349, 14.1371683910];
     let scale = |ei: f64| (ei / (100.0 * 31.623f64.powi(4))).sqrt();
     for i in 0..5 {
         assert_relative_eq!(f[i], roots[i] * roots[i] * scale(1e8), max_relative = 1e-8);
@@ -247,27 +153,9 @@ fn cantilever_frequencies_closed_form_and_table_2() {
         let (l, f, t) = blade.cantilever_frequencies();
         let (tl, tf, tt) = paper::table2_frequencies(case_ii);
         for i in 1..5 {
-            assert!(
-                rel(l[i], tl[i]) < 2e-3,
-                "case II={case_ii} lag {}: {} vs {}",
-                i + 1,
-                l[i],
-                tl[i]
-            );
-            assert!(
-                rel(f[i], tf[i]) < 2e-3,
-                "flap {}: {} vs {}",
-                i + 1,
-                f[i],
-                tf[i]
-            );
-            assert!(
-                rel(t[i], tt[i]) < 2e-3,
-                "torsion {}: {} vs {}",
-                i + 1,
-                t[i],
-                tt[i]
-            );
+            assert!(rel(l[i], tl[i]) < 2e-3, "case II={case_ii} lag {}: {} vs {}", i + 1, l[i], tl[i]);
+            assert!(rel(f[i], tf[i]) < 2e-3, "flap {}: {} vs {}", i + 1, f[i], tf[i]);
+            assert!(rel(t[i], tt[i]) < 2e-3, "torsion {}: {} vs {}", i + 1, t[i], tt[i]);
         }
         // and the first by construction
         assert!(rel(l[0], tl[0]) < 1e-12 && rel(f[0], tf[0]) < 1e-12 && rel(t[0], tt[0]) < 1e-12);
@@ -281,15 +169,7 @@ fn tapered_blade_cantilever_modes_converge_to_fe() {
     let len = 10.0;
     let mass = |s: f64| 20.0 - 1.2 * s;
     let ei = |s: f64| 4e6 * (1.0 - 0.06 * s);
-    let fe = FeBeam {
-        length: len,
-        hub: 0.0,
-        mass: &mass,
-        ei: &ei,
-        lag: false,
-        tip_mass: 0.0,
-        clamped: true,
-    };
+    let fe = FeBeam { length: len, hub: 0.0, mass: &mass, ei: &ei, lag: false, tip_mass: 0.0, clamped: true };
     let reference = fe.frequencies(256, 0.0);
     let span: Vec<f64> = (0..=10).map(|i| i as f64).collect();
     let col = |f: &dyn Fn(f64) -> f64| span.iter().map(|&s| f(s)).collect::<Vec<f64>>();
@@ -300,19 +180,13 @@ fn tapered_blade_cantilever_modes_converge_to_fe() {
         ei_flap: col(&ei),
         ei_lag: col(&|s| 10.0 * ei(s)),
         gj: vec![1e5; 11],
-        twist: vec![0.0; 11],
+        twist_deg: vec![0.0; 11],
         span: span.clone(),
     };
     let blade = Blade::new(len, 0.0, sections, vec![], ModeCounts::new(4, 6, 2)).unwrap();
     let (_, f, _) = blade.cantilever_frequencies();
     for i in 0..6 {
-        assert!(
-            rel(f[i], reference[i]) < 1e-7,
-            "mode {}: {} vs FE {}",
-            i + 1,
-            f[i],
-            reference[i]
-        );
+        assert!(rel(f[i], reference[i]) < 1e-7, "mode {}: {} vs FE {}", i + 1, f[i], reference[i]);
     }
 }
 
@@ -331,25 +205,11 @@ fn tip_mass_matches_bir_2010_table_5() {
         (12.0, 12.48, 50.86),
     ];
     let l = 31.623;
-    let blade = Blade::uniform(
-        l,
-        0.0,
-        100.0,
-        1.0,
-        1.0,
-        1e8,
-        1e9,
-        1e5,
-        vec![(l, 100.0 * l)],
-        ModeCounts::new(2, 10, 1),
-    )
-    .unwrap();
+    let blade = Blade::uniform(l, 0.0, 100.0, 1.0, 1.0, 1e8, 1e9, 1e5, vec![(l, 100.0 * l)], ModeCounts::new(2, 10, 1))
+        .unwrap();
     let rotor = Rotor::new(blade, Retention::clamped());
     for (omega, f1, f2) in table {
-        let f = family(
-            &rotor.modes(&rpm(omega), Method::Lagrange).unwrap(),
-            Family::Flap,
-        );
+        let f = family(&rotor.modes(&rpm(omega), Method::Lagrange).unwrap(), Family::Flap);
         assert!(rel(f[0], f1) < 5e-4, "Ω={omega}: {} vs {f1}", f[0]);
         assert!(rel(f[1], f2) < 5e-4, "Ω={omega}: {} vs {f2}", f[1]);
     }
@@ -362,27 +222,14 @@ fn conservative_system_has_zero_damping_and_coning_makes_complex_shapes() {
     // of phase (paper Figs. 6a-c), while still conserving energy.
     let rotor = Rotor::new(bir(ModeCounts::new(6, 6, 3)), Retention::clamped());
     let m = rotor.modes(&rpm(8.0), Method::Lagrange).unwrap();
-    assert!(
-        m.damping_ratio().iter().all(|z| z.abs() < 1e-12),
-        "{:?}",
-        m.damping_ratio()
-    );
+    assert!(m.damping_ratio().iter().all(|z| z.abs() < 1e-12), "{:?}", m.damping_ratio());
     let imag_max = |m: &rotormodes::Modes| {
         let s = m.shape(&[31.623]);
-        (0..m.len())
-            .map(|k| s.v[k][0].im.abs().max(s.w[k][0].im.abs()))
-            .fold(0.0, f64::max)
+        (0..m.len()).map(|k| s.v[k][0].im.abs().max(s.w[k][0].im.abs())).fold(0.0, f64::max)
     };
     assert!(imag_max(&m) < 1e-12);
     let coned = rotor
-        .modes(
-            &Operating {
-                rpm: 8.0 * 30.0 / PI,
-                collective: 0.0,
-                coning: 5f64.to_radians(),
-            },
-            Method::Lagrange,
-        )
+        .modes(&Operating { rpm: 8.0 * 30.0 / PI, collective_deg: 0.0, coning_deg: 5.0 }, Method::Lagrange)
         .unwrap();
     assert!(coned.damping_ratio().iter().all(|z| z.abs() < 1e-10));
     assert!(imag_max(&coned) > 1e-3, "coned shapes should be complex");
@@ -393,11 +240,7 @@ fn collective_turns_modes_but_not_the_spectrum_at_rest() {
     // At Ω = 0 a uniform blade's spectrum is independent of pitch (the
     // bending stiffness tensor only rotates); at 90° flap and lag swap.
     let rotor = Rotor::new(bir(ModeCounts::new(5, 5, 2)), Retention::clamped());
-    let at = |deg: f64| Operating {
-        rpm: 0.0,
-        collective: f64::to_radians(deg),
-        coning: 0.0,
-    };
+    let at = |deg: f64| Operating { rpm: 0.0, collective_deg: deg, coning_deg: 0.0 };
     let base = rotor.modes(&at(0.0), Method::Lagrange).unwrap();
     for deg in [17.0, 45.0, 90.0] {
         let m = rotor.modes(&at(deg), Method::Lagrange).unwrap();
@@ -407,37 +250,13 @@ fn collective_turns_modes_but_not_the_spectrum_at_rest() {
     }
     let m90 = rotor.modes(&at(90.0), Method::Lagrange).unwrap();
     assert_eq!(base.kinds[0].family, Family::Flap);
-    assert_eq!(
-        m90.kinds[0].family,
-        Family::Lag,
-        "at 90° the soft direction is in-plane"
-    );
+    assert_eq!(m90.kinds[0].family, Family::Lag, "at 90° the soft direction is in-plane");
     // and the swapped blade at 0° is the same system
-    let swapped = Blade::uniform(
-        31.623,
-        0.0,
-        100.0,
-        1.0,
-        1.0,
-        1e9,
-        1e8,
-        1e5,
-        vec![],
-        ModeCounts::new(5, 5, 2),
-    )
-    .unwrap();
-    let s = Rotor::new(swapped, Retention::clamped())
-        .modes(&rpm(4.0), Method::Lagrange)
-        .unwrap();
+    let swapped =
+        Blade::uniform(31.623, 0.0, 100.0, 1.0, 1.0, 1e9, 1e8, 1e5, vec![], ModeCounts::new(5, 5, 2)).unwrap();
+    let s = Rotor::new(swapped, Retention::clamped()).modes(&rpm(4.0), Method::Lagrange).unwrap();
     let r90 = rotor
-        .modes(
-            &Operating {
-                rpm: 4.0 * 30.0 / PI,
-                collective: FRAC_PI_2,
-                coning: 0.0,
-            },
-            Method::Lagrange,
-        )
+        .modes(&Operating { rpm: 4.0 * 30.0 / PI, collective_deg: 90.0, coning_deg: 0.0 }, Method::Lagrange)
         .unwrap();
     // Rotating, only the bending parts swap; compare the bending-dominated modes.
     let bend = |m: &rotormodes::Modes| {
@@ -466,16 +285,11 @@ fn free_root_rigid_body_modes_are_reported_as_zero_roots() {
 #[test]
 fn bad_inputs_are_typed_errors() {
     use rotormodes::Error;
-    let ok = |m: f64, ei: f64, modes: ModeCounts| {
-        Blade::uniform(6.0, 1.0, m, 0.01, 0.1, ei, ei, 1e4, vec![], modes)
-    };
+    let ok = |m: f64, ei: f64, modes: ModeCounts| Blade::uniform(6.0, 1.0, m, 0.01, 0.1, ei, ei, 1e4, vec![], modes);
     assert!(
         matches!(ok(-1.0, 1e5, ModeCounts::default()), Err(Error::InvalidValue { ref field, .. }) if field == "mass[0]")
     );
-    assert!(matches!(
-        ok(f64::NAN, 1e5, ModeCounts::default()),
-        Err(Error::InvalidValue { .. })
-    ));
+    assert!(matches!(ok(f64::NAN, 1e5, ModeCounts::default()), Err(Error::InvalidValue { .. })));
     assert!(
         matches!(ok(1.0, 0.0, ModeCounts::default()), Err(Error::InvalidValue { ref field, .. }) if field == "ei_flap[0]")
     );
@@ -488,15 +302,7 @@ fn bad_inputs_are_typed_errors() {
     ));
     let mut s = Sections::uniform(5.0, 1.0, 0.01, 0.1, 1e5, 1e5, 1e4);
     s.span = vec![0.0, 3.0, 2.0, 5.0];
-    for c in [
-        &mut s.mass,
-        &mut s.i_yy,
-        &mut s.i_zz,
-        &mut s.ei_flap,
-        &mut s.ei_lag,
-        &mut s.gj,
-        &mut s.twist,
-    ] {
+    for c in [&mut s.mass, &mut s.i_yy, &mut s.i_zz, &mut s.ei_flap, &mut s.ei_lag, &mut s.gj, &mut s.twist_deg] {
         let v = c[0];
         *c = vec![v; 4];
     }
@@ -512,8 +318,5 @@ fn bad_inputs_are_typed_errors() {
     assert!(
         matches!(rotor.modes(&Operating::rpm(-1.0), Method::Lagrange), Err(Error::InvalidValue { ref field, .. }) if field == "rpm")
     );
-    assert!(matches!(
-        rotor.modes(&Operating::rpm(f64::INFINITY), Method::Lagrange),
-        Err(Error::InvalidValue { .. })
-    ));
+    assert!(matches!(rotor.modes(&Operating::rpm(f64::INFINITY), Method::Lagrange), Err(Error::InvalidValue { .. })));
 }

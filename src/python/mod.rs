@@ -27,12 +27,7 @@ create_exception!(
     PyTypeError,
     "Input of the wrong type: names the field and the type expected."
 );
-create_exception!(
-    _core,
-    SolverError,
-    PyRuntimeError,
-    "A numerical failure of the solver."
-);
+create_exception!(_core, SolverError, PyRuntimeError, "A numerical failure of the solver.");
 
 impl From<Error> for PyErr {
     fn from(e: Error) -> PyErr {
@@ -44,21 +39,15 @@ impl From<Error> for PyErr {
 }
 
 fn type_err(field: &str, expected: &str, obj: &Bound<'_, PyAny>) -> PyErr {
-    let tn = obj
-        .get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "?".into());
+    let tn = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
     InputTypeError::new_err(format!("`{field}`: expected {expected}, got {tn}"))
 }
 
 fn num(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if obj.is_instance_of::<pyo3::types::PyBool>() || obj.is_instance_of::<pyo3::types::PyString>()
-    {
+    if obj.is_instance_of::<pyo3::types::PyBool>() || obj.is_instance_of::<pyo3::types::PyString>() {
         return Err(type_err(field, "a real number", obj));
     }
-    obj.extract::<f64>()
-        .map_err(|_| type_err(field, "a real number", obj))
+    obj.extract::<f64>().map_err(|_| type_err(field, "a real number", obj))
 }
 
 fn array(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
@@ -71,20 +60,16 @@ fn array(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         .map_err(|_| type_err(field, "a 1-D array of real numbers", obj))?;
     let ndim: usize = arr.getattr("ndim")?.extract()?;
     if ndim != 1 {
-        return Err(InputError::new_err(format!(
-            "`{field}`: expected a 1-D array, got {ndim} dimensions"
-        )));
+        return Err(InputError::new_err(format!("`{field}`: expected a 1-D array, got {ndim} dimensions")));
     }
-    arr.call_method0("tolist")?
-        .extract::<Vec<f64>>()
-        .map_err(|_| type_err(field, "a 1-D array of real numbers", obj))
+    arr.call_method0("tolist")?.extract::<Vec<f64>>().map_err(|_| type_err(field, "a 1-D array of real numbers", obj))
 }
 
 fn triple(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
     let v = array(field, obj)?;
-    v.as_slice().try_into().map_err(|_| {
-        InputError::new_err(format!("`{field}`: expected 3 components, got {}", v.len()))
-    })
+    v.as_slice()
+        .try_into()
+        .map_err(|_| InputError::new_err(format!("`{field}`: expected 3 components, got {}", v.len())))
 }
 
 fn mode_counts(obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
@@ -93,10 +78,7 @@ fn mode_counts(obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
         .map_err(|_| type_err("modes", "a (lag, flap, torsion) tuple of integers", obj))?
         .collect::<PyResult<_>>()?;
     if t.len() != 3 {
-        return Err(InputError::new_err(format!(
-            "`modes`: expected (lag, flap, torsion), got {} entries",
-            t.len()
-        )));
+        return Err(InputError::new_err(format!("`modes`: expected (lag, flap, torsion), got {} entries", t.len())));
     }
     let mut n = [0usize; 3];
     for (i, x) in t.iter().enumerate() {
@@ -106,9 +88,7 @@ fn mode_counts(obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
         }
         let v: i64 = x.extract().map_err(|_| type_err(field, "an integer", x))?;
         if v < 1 {
-            return Err(InputError::new_err(format!(
-                "invalid value for `{field}`: {v} (at least 1 cantilever mode)"
-            )));
+            return Err(InputError::new_err(format!("invalid value for `{field}`: {v} (at least 1 cantilever mode)")));
         }
         n[i] = v as usize;
     }
@@ -121,25 +101,16 @@ fn point_masses(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>> {
         return Ok(vec![]);
     }
     let mut out = vec![];
-    for (i, item) in obj
-        .try_iter()
-        .map_err(|_| type_err("point_masses", "a list of (s, kg) pairs", obj))?
-        .enumerate()
-    {
+    for (i, item) in obj.try_iter().map_err(|_| type_err("point_masses", "a list of (s, kg) pairs", obj))?.enumerate() {
         let item = item?;
         let pair: Vec<Bound<'_, PyAny>> = item
             .try_iter()
             .map_err(|_| type_err(&format!("point_masses[{i}]"), "an (s, kg) pair", &item))?
             .collect::<PyResult<_>>()?;
         if pair.len() != 2 {
-            return Err(InputError::new_err(format!(
-                "`point_masses[{i}]`: expected an (s, kg) pair"
-            )));
+            return Err(InputError::new_err(format!("`point_masses[{i}]`: expected an (s, kg) pair")));
         }
-        out.push((
-            num(&format!("point_masses[{i}].s"), &pair[0])?,
-            num(&format!("point_masses[{i}].mass"), &pair[1])?,
-        ));
+        out.push((num(&format!("point_masses[{i}].s"), &pair[0])?, num(&format!("point_masses[{i}].mass"), &pair[1])?));
     }
     Ok(out)
 }
@@ -176,10 +147,7 @@ impl Blade {
     ) -> PyResult<Self> {
         let span = array("span", span)?;
         let twist = match twist_deg {
-            Some(t) if !t.is_none() => array("twist_deg", t)?
-                .into_iter()
-                .map(f64::to_radians)
-                .collect(),
+            Some(t) if !t.is_none() => array("twist_deg", t)?.into_iter().collect(),
             _ => vec![0.0; span.len()],
         };
         let sections = Sections {
@@ -189,7 +157,7 @@ impl Blade {
             ei_flap: array("ei_flap", ei_flap)?,
             ei_lag: array("ei_lag", ei_lag)?,
             gj: array("gj", gj)?,
-            twist,
+            twist_deg: twist,
             span,
         };
         let modes = match modes {
@@ -292,19 +260,11 @@ impl Blade {
     /// powers of Ω: dict with `A`, `G`, `K_e`, `K_omega` (N×N) and
     /// `tension_root` (T(0)/Ω², kg·m).
     #[pyo3(signature = (collective_deg=0.0, coning_deg=0.0))]
-    fn matrices<'py>(
-        &self,
-        py: Python<'py>,
-        collective_deg: f64,
-        coning_deg: f64,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let m = self
-            .inner
-            .matrices(collective_deg.to_radians(), coning_deg.to_radians())?;
+    fn matrices<'py>(&self, py: Python<'py>, collective_deg: f64, coning_deg: f64) -> PyResult<Bound<'py, PyDict>> {
+        let m = self.inner.matrices(collective_deg.to_radians(), coning_deg.to_radians())?;
         let d = PyDict::new(py);
-        let conv = |x: &faer::Mat<f64>| {
-            Array2::from_shape_fn((x.nrows(), x.ncols()), |(i, j)| x[(i, j)]).into_pyarray(py)
-        };
+        let conv =
+            |x: &faer::Mat<f64>| Array2::from_shape_fn((x.nrows(), x.ncols()), |(i, j)| x[(i, j)]).into_pyarray(py);
         d.set_item("A", conv(&m.a))?;
         d.set_item("G", conv(&m.g))?;
         d.set_item("K_e", conv(&m.k_e))?;
@@ -380,17 +340,13 @@ impl Retention {
     /// An empty retention: a free root.
     #[new]
     fn new() -> Self {
-        Retention {
-            inner: CoreRetention::free(),
-        }
+        Retention { inner: CoreRetention::free() }
     }
 
     /// All five root DOFs held (a cantilevered blade).
     #[staticmethod]
     fn clamped() -> Self {
-        Retention {
-            inner: CoreRetention::clamped(),
-        }
+        Retention { inner: CoreRetention::clamped() }
     }
 
     /// Point spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`.
@@ -422,11 +378,7 @@ impl Retention {
         c: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = PartKind::Angular {
-            dof: AngularDof::parse(dof)?,
-            k: opt_num("k", k)?,
-            c: opt_num("c", c)?,
-        };
+        let kind = PartKind::Angular { dof: AngularDof::parse(dof)?, k: opt_num("k", k)?, c: opt_num("c", c)? };
         slf.borrow_mut().inner.add(opt_name(name), kind)?;
         Ok(slf)
     }
@@ -462,14 +414,10 @@ impl Retention {
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
         let np = slf.py().import("numpy")?;
-        let arr = np
-            .call_method1("asarray", (k, "float64"))
-            .map_err(|_| type_err("K", "a 5x5 array", k))?;
+        let arr = np.call_method1("asarray", (k, "float64")).map_err(|_| type_err("K", "a 5x5 array", k))?;
         let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
         if shape != [5, 5] {
-            return Err(InputError::new_err(format!(
-                "`K`: expected a 5x5 matrix, got shape {shape:?}"
-            )));
+            return Err(InputError::new_err(format!("`K`: expected a 5x5 matrix, got shape {shape:?}")));
         }
         let rows: Vec<Vec<f64>> = arr.call_method0("tolist")?.extract()?;
         let mut m = [[0.0; 5]; 5];
@@ -478,9 +426,7 @@ impl Retention {
                 m[i][j] = rows[i][j];
             }
         }
-        slf.borrow_mut()
-            .inner
-            .add(opt_name(name), PartKind::RootStiffness(m))?;
+        slf.borrow_mut().inner.add(opt_name(name), PartKind::RootStiffness(m))?;
         Ok(slf)
     }
 
@@ -513,10 +459,7 @@ impl Retention {
         kind: &str,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = PartKind::Hinge {
-            at: opt_num("at", at)?,
-            kind: HingeKind::parse(kind)?,
-        };
+        let kind = PartKind::Hinge { at: opt_num("at", at)?, kind: HingeKind::parse(kind)? };
         slf.borrow_mut().inner.add(opt_name(name), kind)?;
         Ok(slf)
     }
@@ -589,10 +532,7 @@ impl Retention {
         eps_xi: &Bound<'py, PyAny>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = PartKind::LagDamper {
-            c_xi: num("c_xi", c_xi)?,
-            eps_xi: num("eps_xi", eps_xi)?,
-        };
+        let kind = PartKind::LagDamper { c_xi: num("c_xi", c_xi)?, eps_xi: num("eps_xi", eps_xi)? };
         slf.borrow_mut().inner.add(opt_name(name), kind)?;
         Ok(slf)
     }
@@ -603,9 +543,7 @@ impl Retention {
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Retention> {
         let changes = dict_params(params)?;
         let refs: Vec<(&str, f64)> = changes.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-        Ok(Retention {
-            inner: self.inner.with_params(&refs)?,
-        })
+        Ok(Retention { inner: self.inner.with_params(&refs)? })
     }
 
     /// Every design parameter by name, as a dict.
@@ -631,6 +569,32 @@ impl Retention {
     fn __repr__(&self) -> String {
         format!("Retention([{}])", self.part_names().join(", "))
     }
+}
+
+fn operating(
+    rpm: f64,
+    collective_deg: Option<&Bound<'_, PyAny>>,
+    coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Operating> {
+    Ok(Operating {
+        rpm,
+        collective_deg: opt_num("collective_deg", collective_deg)?,
+        coning_deg: opt_num("coning_deg", coning_deg)?,
+    })
+}
+
+fn tracked_kwargs<'py>(py: Python<'py>, t: &crate::analysis::Tracked) -> PyResult<Bound<'py, PyDict>> {
+    let kw = PyDict::new(py);
+    let grid = |v: &Vec<Vec<f64>>| {
+        let (r, c) = (v.len(), v.first().map_or(0, |x| x.len()));
+        Array2::from_shape_fn((r, c), |(i, j)| v[i][j]).into_pyarray(py)
+    };
+    kw.set_item("frequency", grid(&t.frequency))?;
+    kw.set_item("damping_ratio", grid(&t.damping_ratio))?;
+    kw.set_item("real_part", grid(&t.real_part))?;
+    kw.set_item("kind_at", t.kind.clone())?;
+    kw.set_item("kind", t.names.clone())?;
+    Ok(kw)
 }
 
 fn opt_num(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<f64> {
@@ -664,9 +628,7 @@ impl Rotor {
     #[new]
     #[pyo3(signature = (blade, retention=None))]
     fn new(blade: &Bound<'_, PyAny>, retention: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let blade = blade
-            .cast::<Blade>()
-            .map_err(|_| type_err("blade", "a rotormodes.Blade", blade))?;
+        let blade = blade.cast::<Blade>().map_err(|_| type_err("blade", "a rotormodes.Blade", blade))?;
         let ret = match retention {
             None => CoreRetention::clamped(),
             Some(r) if r.is_none() => CoreRetention::clamped(),
@@ -677,9 +639,7 @@ impl Rotor {
                 .inner
                 .clone(),
         };
-        Ok(Rotor {
-            inner: CoreRotor::new(blade.get().inner.clone(), ret),
-        })
+        Ok(Rotor { inner: CoreRotor::new(blade.get().inner.clone(), ret) })
     }
 
     /// Modes at `rpm` (≥ 0), collective and coning in degrees. `method` is
@@ -696,8 +656,8 @@ impl Rotor {
     ) -> PyResult<Modes> {
         let op = Operating {
             rpm: num("rpm", rpm)?,
-            collective: opt_num("collective_deg", collective_deg)?.to_radians(),
-            coning: opt_num("coning_deg", coning_deg)?.to_radians(),
+            collective_deg: opt_num("collective_deg", collective_deg)?,
+            coning_deg: opt_num("coning_deg", coning_deg)?,
         };
         let method = Method::parse(method)?;
         let rotor = &self.inner;
@@ -707,12 +667,9 @@ impl Rotor {
 
     /// The same blade (sharing its modal matrices) on another retention.
     fn with_retention(&self, retention: &Bound<'_, PyAny>) -> PyResult<Rotor> {
-        let r = retention
-            .cast::<Retention>()
-            .map_err(|_| type_err("retention", "a rotormodes.Retention", retention))?;
-        Ok(Rotor {
-            inner: self.inner.with_retention(r.borrow().inner.clone()),
-        })
+        let r =
+            retention.cast::<Retention>().map_err(|_| type_err("retention", "a rotormodes.Retention", retention))?;
+        Ok(Rotor { inner: self.inner.with_retention(r.borrow().inner.clone()) })
     }
 
     /// A copy with retention design parameters changed by name.
@@ -720,26 +677,217 @@ impl Rotor {
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
         let changes = dict_params(params)?;
         let refs: Vec<(&str, f64)> = changes.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-        Ok(Rotor {
-            inner: self
-                .inner
-                .with_retention(self.inner.retention().with_params(&refs)?),
-        })
+        Ok(Rotor { inner: self.inner.with_retention(self.inner.retention().with_params(&refs)?) })
+    }
+
+    /// Campbell diagram: the lowest `n_modes` modes at each of `rpm`
+    /// (array), tracked by mass-weighted MAC; returns a `Campbell`.
+    #[pyo3(signature = (rpm, n_modes=8, collective_deg=None, coning_deg=None, method="lagrange"))]
+    fn campbell<'py>(
+        &self,
+        py: Python<'py>,
+        rpm: &Bound<'py, PyAny>,
+        n_modes: usize,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let rpms = array("rpm", rpm)?;
+        let op = operating(0.0, collective_deg, coning_deg)?;
+        let method = Method::parse(method)?;
+        let rotor = &self.inner;
+        let t = py.detach(|| crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))?;
+        let kw = tracked_kwargs(py, &t)?;
+        kw.set_item("rpm", vec1(py, rpms))?;
+        py.import("rotormodes.results")?.getattr("Campbell")?.call((), Some(&kw))
+    }
+
+    /// Sweep over a named parameter (any retention parameter, `rpm`,
+    /// `collective_deg`, `coning_deg`), optionally on a grid with a second
+    /// one; modes tracked like the Campbell diagram. Returns a `Sweep`.
+    #[pyo3(signature = (parameter, values, rpm=None, n_modes=8, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep<'py>(
+        &self,
+        py: Python<'py>,
+        parameter: &str,
+        values: &Bound<'py, PyAny>,
+        rpm: Option<&Bound<'py, PyAny>>,
+        n_modes: usize,
+        parameter2: Option<&str>,
+        values2: Option<&Bound<'py, PyAny>>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v1 = array("values", values)?;
+        let rpm = match rpm {
+            Some(r) if !r.is_none() => num("rpm", r)?,
+            _ => self.inner.default_operating().rpm,
+        };
+        let op = operating(rpm, collective_deg, coning_deg)?;
+        let method = Method::parse(method)?;
+        let v2 = match (parameter2, values2) {
+            (Some(_), Some(v)) => Some(array("values2", v)?),
+            (None, None) => None,
+            _ => return Err(InputError::new_err("`parameter2` and `values2` go together")),
+        };
+        let rotor = &self.inner;
+        let t = py.detach(|| {
+            let mut params: Vec<(&str, &[f64])> = vec![(parameter, v1.as_slice())];
+            if let (Some(p2), Some(v2)) = (parameter2, v2.as_ref()) {
+                params.push((p2, v2.as_slice()));
+            }
+            crate::analysis::sweep(rotor, &op, &params, n_modes, method)
+        })?;
+        let kw = tracked_kwargs(py, &t)?;
+        kw.set_item("parameter", parameter)?;
+        kw.set_item("values", vec1(py, v1))?;
+        kw.set_item("parameter2", parameter2)?;
+        kw.set_item("values2", v2.map(|v| vec1(py, v)))?;
+        kw.set_item("rpm_base", rpm)?;
+        py.import("rotormodes.results")?.getattr("Sweep")?.call((), Some(&kw))
+    }
+
+    /// Effective δ3 as a fraction of its kinematic value in the first flap
+    /// mode (paper Eq. 12a); None without a pitch link or with δ3 = 0.
+    #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
+    fn effective_delta3_ratio(
+        &self,
+        rpm: &Bound<'_, PyAny>,
+        collective_deg: Option<&Bound<'_, PyAny>>,
+        coning_deg: Option<&Bound<'_, PyAny>>,
+        method: &str,
+    ) -> PyResult<Option<f64>> {
+        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
+        Ok(crate::analysis::effective_delta3(&self.inner, &op, Method::parse(method)?)?.map(|c| c.ratio))
+    }
+
+    /// Effective α2 as a fraction of its kinematic value in the first lag
+    /// mode (paper Eq. 12b); None without a lag snubber.
+    #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
+    fn effective_alpha2_ratio(
+        &self,
+        rpm: &Bound<'_, PyAny>,
+        collective_deg: Option<&Bound<'_, PyAny>>,
+        coning_deg: Option<&Bound<'_, PyAny>>,
+        method: &str,
+    ) -> PyResult<Option<f64>> {
+        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
+        Ok(crate::analysis::effective_alpha2(&self.inner, &op, Method::parse(method)?)?.map(|c| c.ratio))
+    }
+
+    /// The abscissa of paper Figs. 7-8 from the finite root stiffness:
+    /// `{"delta3": |K_φβ|/K_φφ, "alpha2": |K_φξ|/K_φφ}` at `rpm`.
+    #[pyo3(signature = (rpm=None))]
+    fn restraint_ratios<'py>(&self, py: Python<'py>, rpm: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+        let op = operating(opt_num("rpm", rpm)?, None, None)?;
+        let k = crate::analysis::root_stiffness(&self.inner, &op)?;
+        let d = PyDict::new(py);
+        d.set_item("delta3", k[4][3].abs() / k[4][4])?;
+        d.set_item("alpha2", k[4][1].abs() / k[4][4])?;
+        Ok(d)
+    }
+
+    /// The retention's finite root stiffness at `rpm` (5×5 over v0, ξ, w0, β, φ0).
+    #[pyo3(signature = (rpm=None))]
+    fn root_stiffness<'py>(
+        &self,
+        py: Python<'py>,
+        rpm: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let op = operating(opt_num("rpm", rpm)?, None, None)?;
+        let k = crate::analysis::root_stiffness(&self.inner, &op)?;
+        Ok(Array2::from_shape_fn((5, 5), |(i, j)| k[i][j]).into_pyarray(py))
+    }
+
+    /// First lag mode's frequency and damping ratio over the rigid-blade
+    /// single-DOF values (paper Eq. 13, Fig. 9): `(ω/ω_sdof, ζ/ζ_sdof)`,
+    /// the SDOF with or without the lag snubber's stiffness.
+    #[pyo3(signature = (rpm, include_snubber=true, method="lagrange"))]
+    fn lag_sdof_ratio(&self, rpm: &Bound<'_, PyAny>, include_snubber: bool, method: &str) -> PyResult<(f64, f64)> {
+        let op = operating(num("rpm", rpm)?, None, None)?;
+        Ok(crate::analysis::lag_sdof_ratio(&self.inner, &op, include_snubber, Method::parse(method)?)?)
+    }
+
+    /// Centrifugal divergence speed (rpm), found directly as the smallest
+    /// positive Ω² where the stiffness turns singular; 0.0 if statically
+    /// unstable at any speed, None if it never diverges.
+    #[pyo3(signature = (collective_deg=None, coning_deg=None))]
+    fn divergence_rpm(
+        &self,
+        py: Python<'_>,
+        collective_deg: Option<&Bound<'_, PyAny>>,
+        coning_deg: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Option<f64>> {
+        let op = operating(0.0, collective_deg, coning_deg)?;
+        let rotor = &self.inner;
+        Ok(py.detach(|| crate::analysis::divergence(rotor, op.collective(), op.coning()))?.rpm)
+    }
+
+    /// Divergence details: dict with `rpm`, `neutral` (directions with no
+    /// stiffness at any speed) and `rigid_rpm` (paper Eq. 15 for this root).
+    #[pyo3(signature = (collective_deg=None, coning_deg=None))]
+    fn divergence<'py>(
+        &self,
+        py: Python<'py>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let op = operating(0.0, collective_deg, coning_deg)?;
+        let d = crate::analysis::divergence(&self.inner, op.collective(), op.coning())?;
+        let out = PyDict::new(py);
+        out.set_item("rpm", d.rpm)?;
+        out.set_item("neutral", d.neutral)?;
+        out.set_item("rigid_rpm", crate::analysis::rigid_divergence_rpm(&self.inner)?)?;
+        Ok(out)
+    }
+
+    /// Paper Eq. 15: the rigid-blade two-DOF divergence speed (rpm) of this
+    /// root's k_y and k_ξ (a flexstrap's k11, k22, iterated); None if none.
+    fn rigid_divergence_rpm(&self) -> PyResult<Option<f64>> {
+        Ok(crate::analysis::rigid_divergence_rpm(&self.inner)?)
+    }
+
+    /// Reads a rotor from TOML text (see docs/input-format.md); errors name
+    /// the key path and line.
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Rotor> {
+        Ok(Rotor { inner: CoreRotor::from_toml(text)? })
+    }
+
+    /// The rotor as TOML text (section table, every retention part, the
+    /// default operating point); `Rotor.from_toml(r.to_toml())` rebuilds it.
+    fn to_toml(&self) -> PyResult<String> {
+        Ok(self.inner.to_toml()?)
+    }
+
+    /// The default operating point (from an input file): dict with `rpm`,
+    /// `collective_deg`, `coning_deg`.
+    #[getter]
+    fn operating<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let o = self.inner.default_operating();
+        let d = PyDict::new(py);
+        d.set_item("rpm", o.rpm)?;
+        d.set_item("collective_deg", o.collective_deg)?;
+        d.set_item("coning_deg", o.coning_deg)?;
+        Ok(d)
+    }
+
+    /// The same rotor with another number of cantilever modes per family.
+    fn with_modes(&self, modes: &Bound<'_, PyAny>) -> PyResult<Rotor> {
+        Ok(Rotor { inner: self.inner.with_modes(mode_counts(modes)?)? })
     }
 
     /// The blade.
     #[getter]
     fn blade(&self) -> Blade {
-        Blade {
-            inner: self.inner.blade().clone(),
-        }
+        Blade { inner: self.inner.blade().clone() }
     }
     /// The retention (a copy).
     #[getter]
     fn retention(&self) -> Retention {
-        Retention {
-            inner: self.inner.retention().clone(),
-        }
+        Retention { inner: self.inner.retention().clone() }
     }
     /// How many times this blade's modal matrices were computed.
     #[getter]
@@ -747,18 +895,8 @@ impl Rotor {
         self.inner.matrix_builds()
     }
     fn __repr__(&self) -> String {
-        let names: Vec<String> = self
-            .inner
-            .retention()
-            .parts()
-            .iter()
-            .map(|p| p.name.clone())
-            .collect();
-        format!(
-            "Rotor(radius={}, retention=[{}])",
-            self.inner.blade().radius(),
-            names.join(", ")
-        )
+        let names: Vec<String> = self.inner.retention().parts().iter().map(|p| p.name.clone()).collect();
+        format!("Rotor(radius={}, retention=[{}])", self.inner.blade().radius(), names.join(", "))
     }
 }
 
@@ -851,15 +989,12 @@ impl Modes {
         let len = self.inner.blade().length();
         for (i, &x) in s.iter().enumerate() {
             if !(x.is_finite() && (-1e-12..=len * (1.0 + 1e-12)).contains(&x)) {
-                return Err(InputError::new_err(format!(
-                    "invalid value for `s[{i}]`: {x} (a station in [0, {len}])"
-                )));
+                return Err(InputError::new_err(format!("invalid value for `s[{i}]`: {x} (a station in [0, {len}])")));
             }
         }
         let sh = self.inner.shape(&s);
-        let conv = |m: &Vec<Vec<Complex64>>| {
-            Array2::from_shape_fn((m.len(), s.len()), |(i, j)| m[i][j]).into_pyarray(py)
-        };
+        let conv =
+            |m: &Vec<Vec<Complex64>>| Array2::from_shape_fn((m.len(), s.len()), |(i, j)| m[i][j]).into_pyarray(py);
         PyTuple::new(py, [conv(&sh.v), conv(&sh.w), conv(&sh.phi)])
     }
     /// A printable table of the modes.
@@ -877,20 +1012,14 @@ impl Modes {
 /// A paper case (Tables 1 and 2) as a Rotor, Table 1 parameters overridable by name.
 #[pyfunction]
 #[pyo3(signature = (name, modes=None, **overrides))]
-fn paper_case(
-    name: &str,
-    modes: Option<&Bound<'_, PyAny>>,
-    overrides: Option<&Bound<'_, PyDict>>,
-) -> PyResult<Rotor> {
+fn paper_case(name: &str, modes: Option<&Bound<'_, PyAny>>, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
     let modes = match modes {
         Some(m) if !m.is_none() => mode_counts(m)?,
         _ => ModeCounts::default(),
     };
     let changes = dict_params(overrides)?;
     let refs: Vec<(&str, f64)> = changes.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-    Ok(Rotor {
-        inner: crate::paper::case(name, modes, &refs)?,
-    })
+    Ok(Rotor { inner: crate::paper::case(name, modes, &refs)? })
 }
 
 /// The native module.

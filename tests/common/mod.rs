@@ -96,20 +96,12 @@ impl FeBeam<'_> {
                     (6.0 - 12.0 * xi) / (h * h),
                     (-2.0 + 6.0 * xi) / (h * h),
                 ];
-                let (mx, eix, tx) = (
-                    (self.mass)(x),
-                    (self.ei)(x),
-                    omega * omega * self.tension(x),
-                );
+                let (mx, eix, tx) = ((self.mass)(x), (self.ei)(x), omega * omega * self.tension(x));
                 for a in 0..4 {
                     for b in 0..4 {
                         let (ia, ib) = (2 * e + a, 2 * e + b);
                         m[(ia, ib)] += wt * mx * n[a] * n[b];
-                        let soft = if self.lag {
-                            omega * omega * mx * n[a] * n[b]
-                        } else {
-                            0.0
-                        };
+                        let soft = if self.lag { omega * omega * mx * n[a] * n[b] } else { 0.0 };
                         k[(ia, ib)] += wt * (eix * d2[a] * d2[b] + tx * d1[a] * d1[b] - soft);
                     }
                 }
@@ -122,29 +114,16 @@ impl FeBeam<'_> {
         }
         // Boundary conditions: w(0) = 0 always; w'(0) = 0 when clamped.
         let first = if self.clamped { 2 } else { 1 };
-        let keep: Vec<usize> = if self.clamped {
-            (first..ndof).collect()
-        } else {
-            std::iter::once(1).chain(2..ndof).collect()
-        };
+        let keep: Vec<usize> =
+            if self.clamped { (first..ndof).collect() } else { std::iter::once(1).chain(2..ndof).collect() };
         let nk = keep.len();
-        let kr = Mat::<f64>::from_fn(nk, nk, |i, j| {
-            k[(keep[i], keep[j])] + sigma * m[(keep[i], keep[j])]
-        });
+        let kr = Mat::<f64>::from_fn(nk, nk, |i, j| k[(keep[i], keep[j])] + sigma * m[(keep[i], keep[j])]);
         let mr = Mat::<f64>::from_fn(nk, nk, |i, j| m[(keep[i], keep[j])]);
         // Flexibility form (K = LLᵀ, L⁻¹ M L⁻ᵀ y = y/ω²): the lowest modes
         // become the largest eigenvalues and keep full relative accuracy.
-        let l = kr
-            .llt(Side::Lower)
-            .expect("FE stiffness SPD")
-            .L()
-            .to_owned();
+        let l = kr.llt(Side::Lower).expect("FE stiffness SPD").L().to_owned();
         let mut li = Mat::<f64>::identity(nk, nk);
-        faer::linalg::triangular_solve::solve_lower_triangular_in_place(
-            l.as_ref(),
-            li.as_mut(),
-            faer::Par::Seq,
-        );
+        faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), li.as_mut(), faer::Par::Seq);
         let c = &li * &mr * li.transpose();
         let c = Mat::<f64>::from_fn(nk, nk, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
         let mut ev: Vec<f64> = c
