@@ -271,7 +271,6 @@ fn collective_turns_modes_but_not_the_spectrum_at_rest() {
         assert_relative_eq!(*a, b, max_relative = 1e-9);
     }
 }
-use std::f64::consts::FRAC_PI_2;
 
 #[test]
 fn free_root_rigid_body_modes_are_reported_as_zero_roots() {
