@@ -32,14 +32,24 @@ use crate::error::{Error, Result};
 use crate::retention::{AngularDof, HingeKind, PartKind, Retention};
 use crate::rotor::{Operating, Rotor};
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Serialize)]
 struct FileSpec {
     blade: BladeSpec,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
+    operating: Option<OperatingSpec>,
+    retention: Vec<PartSpec>,
+}
+
+/// As read: retention entries stay raw until their `type` picks a struct,
+/// so every error can name its key path.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileIn {
+    blade: BladeSpec,
+    #[serde(default)]
     operating: Option<OperatingSpec>,
     #[serde(default)]
-    retention: Vec<PartSpec>,
+    retention: Vec<toml::Value>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -121,101 +131,182 @@ fn zero() -> f64 {
     0.0
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
 enum PartSpec {
-    Point {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        at: [f64; 3],
-        direction: [f64; 3],
-        #[serde(default = "zero")]
-        k: f64,
-        #[serde(default = "zero")]
-        c: f64,
-    },
-    Angular {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        dof: String,
-        #[serde(default = "zero")]
-        k: f64,
-        #[serde(default = "zero")]
-        c: f64,
-    },
-    RootStiffness {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        k: [[f64; 5]; 5],
-    },
-    Clamp {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-    },
-    Hinge {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        #[serde(default = "zero")]
-        at: f64,
-        #[serde(default = "both")]
-        kind: String,
-    },
-    RootSprings {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        #[serde(default = "zero")]
-        k_y: f64,
-        #[serde(default = "zero")]
-        k_z: f64,
-        #[serde(default = "zero")]
-        k_xi: f64,
-        #[serde(default = "zero")]
-        k_beta: f64,
-        #[serde(default = "zero")]
-        k_theta: f64,
-    },
-    PitchLink {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        k_c: f64,
-        e_theta: f64,
-        #[serde(default = "zero")]
-        delta3_deg: f64,
-        #[serde(default = "zero")]
-        hinge: f64,
-    },
-    LagSnubber {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        k_sxi: f64,
-        lever: f64,
-        h: f64,
-        #[serde(default = "zero")]
-        hinge: f64,
-    },
-    FlapSnubber {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        k_sbeta: f64,
-        lever: f64,
-        h: f64,
-        #[serde(default = "zero")]
-        hinge: f64,
-    },
-    LagDamper {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        c_xi: f64,
-        eps_xi: f64,
-    },
-    Flexstrap {
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        name: Option<String>,
-        length: f64,
-        ei_lag: f64,
-        ei_flap: f64,
-        gj: f64,
-    },
+    Point(PointSpec),
+    Angular(AngularSpec),
+    RootStiffness(RootStiffnessSpec),
+    Clamp(ClampSpec),
+    Hinge(HingeSpec),
+    RootSprings(RootSpringsSpec),
+    PitchLink(PitchLinkSpec),
+    LagSnubber(LagSnubberSpec),
+    FlapSnubber(FlapSnubberSpec),
+    LagDamper(LagDamperSpec),
+    Flexstrap(FlexstrapSpec),
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PointSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub at: [f64; 3],
+    pub direction: [f64; 3],
+    #[serde(default = "zero")]
+    pub k: f64,
+    #[serde(default = "zero")]
+    pub c: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AngularSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub dof: String,
+    #[serde(default = "zero")]
+    pub k: f64,
+    #[serde(default = "zero")]
+    pub c: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RootStiffnessSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub k: [[f64; 5]; 5],
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ClampSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HingeSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    #[serde(default = "zero")]
+    pub at: f64,
+    #[serde(default = "both")]
+    pub kind: String,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RootSpringsSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    #[serde(default = "zero")]
+    pub k_y: f64,
+    #[serde(default = "zero")]
+    pub k_z: f64,
+    #[serde(default = "zero")]
+    pub k_xi: f64,
+    #[serde(default = "zero")]
+    pub k_beta: f64,
+    #[serde(default = "zero")]
+    pub k_theta: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PitchLinkSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub k_c: f64,
+    pub e_theta: f64,
+    #[serde(default = "zero")]
+    pub delta3_deg: f64,
+    #[serde(default = "zero")]
+    pub hinge: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LagSnubberSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub k_sxi: f64,
+    pub lever: f64,
+    pub h: f64,
+    #[serde(default = "zero")]
+    pub hinge: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FlapSnubberSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub k_sbeta: f64,
+    pub lever: f64,
+    pub h: f64,
+    #[serde(default = "zero")]
+    pub hinge: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LagDamperSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub c_xi: f64,
+    pub eps_xi: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FlexstrapSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub length: f64,
+    pub ei_lag: f64,
+    pub ei_flap: f64,
+    pub gj: f64,
+}
+
+/// Reads one `[[retention]]` table: its `type` picks the struct, and a bad
+/// key is reported with its path.
+fn part_from_value(v: toml::Value) -> std::result::Result<PartSpec, (String, String)> {
+    fn de<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::Result<T, (String, String)> {
+        serde_path_to_error::deserialize(toml::Value::Table(t))
+            .map_err(|e| (e.path().to_string(), e.inner().to_string()))
+    }
+    let toml::Value::Table(mut t) = v else { return Err((String::new(), "expected a table".into())) };
+    let ty = match t.remove("type") {
+        Some(toml::Value::String(s)) => s,
+        Some(other) => return Err(("type".into(), format!("expected a string, got {}", other.type_str()))),
+        None => return Err(("type".into(), "missing `type` (point, angular, root_springs, pitch_link, ...)".into())),
+    };
+    Ok(match ty.as_str() {
+        "point" => PartSpec::Point(de(t)?),
+        "angular" => PartSpec::Angular(de(t)?),
+        "root_stiffness" => PartSpec::RootStiffness(de(t)?),
+        "clamp" => PartSpec::Clamp(de(t)?),
+        "hinge" => PartSpec::Hinge(de(t)?),
+        "root_springs" => PartSpec::RootSprings(de(t)?),
+        "pitch_link" => PartSpec::PitchLink(de(t)?),
+        "lag_snubber" => PartSpec::LagSnubber(de(t)?),
+        "flap_snubber" => PartSpec::FlapSnubber(de(t)?),
+        "lag_damper" => PartSpec::LagDamper(de(t)?),
+        "flexstrap" => PartSpec::Flexstrap(de(t)?),
+        other => {
+            return Err((
+                "type".into(),
+                format!(
+                    "unknown part type `{other}`; expected one of: point, angular, root_stiffness, clamp, hinge, \
+                     root_springs, pitch_link, lag_snubber, flap_snubber, lag_damper, flexstrap"
+                ),
+            ))
+        }
+    })
 }
 
 fn both() -> String {
@@ -225,25 +316,29 @@ fn both() -> String {
 impl PartSpec {
     fn into_part(self) -> Result<(Option<String>, PartKind)> {
         Ok(match self {
-            PartSpec::Point { name, at, direction, k, c } => (name, PartKind::Point { at, direction, k, c }),
-            PartSpec::Angular { name, dof, k, c } => (name, PartKind::Angular { dof: AngularDof::parse(&dof)?, k, c }),
-            PartSpec::RootStiffness { name, k } => (name, PartKind::RootStiffness(k)),
-            PartSpec::Clamp { name } => (name, PartKind::Clamp),
-            PartSpec::Hinge { name, at, kind } => (name, PartKind::Hinge { at, kind: HingeKind::parse(&kind)? }),
-            PartSpec::RootSprings { name, k_y, k_z, k_xi, k_beta, k_theta } => {
+            PartSpec::Point(PointSpec { name, at, direction, k, c }) => (name, PartKind::Point { at, direction, k, c }),
+            PartSpec::Angular(AngularSpec { name, dof, k, c }) => {
+                (name, PartKind::Angular { dof: AngularDof::parse(&dof)?, k, c })
+            }
+            PartSpec::RootStiffness(RootStiffnessSpec { name, k }) => (name, PartKind::RootStiffness(k)),
+            PartSpec::Clamp(ClampSpec { name }) => (name, PartKind::Clamp),
+            PartSpec::Hinge(HingeSpec { name, at, kind }) => {
+                (name, PartKind::Hinge { at, kind: HingeKind::parse(&kind)? })
+            }
+            PartSpec::RootSprings(RootSpringsSpec { name, k_y, k_z, k_xi, k_beta, k_theta }) => {
                 (name, PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta })
             }
-            PartSpec::PitchLink { name, k_c, e_theta, delta3_deg, hinge } => {
+            PartSpec::PitchLink(PitchLinkSpec { name, k_c, e_theta, delta3_deg, hinge }) => {
                 (name, PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge })
             }
-            PartSpec::LagSnubber { name, k_sxi, lever, h, hinge } => {
+            PartSpec::LagSnubber(LagSnubberSpec { name, k_sxi, lever, h, hinge }) => {
                 (name, PartKind::LagSnubber { k_sxi, lever, h, hinge })
             }
-            PartSpec::FlapSnubber { name, k_sbeta, lever, h, hinge } => {
+            PartSpec::FlapSnubber(FlapSnubberSpec { name, k_sbeta, lever, h, hinge }) => {
                 (name, PartKind::FlapSnubber { k_sbeta, lever, h, hinge })
             }
-            PartSpec::LagDamper { name, c_xi, eps_xi } => (name, PartKind::LagDamper { c_xi, eps_xi }),
-            PartSpec::Flexstrap { name, length, ei_lag, ei_flap, gj } => {
+            PartSpec::LagDamper(LagDamperSpec { name, c_xi, eps_xi }) => (name, PartKind::LagDamper { c_xi, eps_xi }),
+            PartSpec::Flexstrap(FlexstrapSpec { name, length, ei_lag, ei_flap, gj }) => {
                 (name, PartKind::Flexstrap { length_f: length, ei_lag_f: ei_lag, ei_flap_f: ei_flap, gj_f: gj })
             }
         })
@@ -252,32 +347,38 @@ impl PartSpec {
     fn from_part(name: &str, kind: &PartKind) -> PartSpec {
         let name = Some(name.to_string());
         match kind.clone() {
-            PartKind::Point { at, direction, k, c } => PartSpec::Point { name, at, direction, k, c },
+            PartKind::Point { at, direction, k, c } => PartSpec::Point(PointSpec { name, at, direction, k, c }),
             PartKind::Angular { dof, k, c } => {
                 let dof = match dof {
                     AngularDof::Xi => "xi",
                     AngularDof::Beta => "beta",
                     AngularDof::Phi => "phi",
                 };
-                PartSpec::Angular { name, dof: dof.into(), k, c }
+                PartSpec::Angular(AngularSpec { name, dof: dof.into(), k, c })
             }
-            PartKind::RootStiffness(k) => PartSpec::RootStiffness { name, k },
-            PartKind::Clamp => PartSpec::Clamp { name },
-            PartKind::Hinge { at, kind } => PartSpec::Hinge { name, at, kind: kind.name().into() },
+            PartKind::RootStiffness(k) => PartSpec::RootStiffness(RootStiffnessSpec { name, k }),
+            PartKind::Clamp => PartSpec::Clamp(ClampSpec { name }),
+            PartKind::Hinge { at, kind } => PartSpec::Hinge(HingeSpec { name, at, kind: kind.name().into() }),
             PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
-                PartSpec::RootSprings { name, k_y, k_z, k_xi, k_beta, k_theta }
+                PartSpec::RootSprings(RootSpringsSpec { name, k_y, k_z, k_xi, k_beta, k_theta })
             }
             PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
-                PartSpec::PitchLink { name, k_c, e_theta, delta3_deg, hinge }
+                PartSpec::PitchLink(PitchLinkSpec { name, k_c, e_theta, delta3_deg, hinge })
             }
-            PartKind::LagSnubber { k_sxi, lever, h, hinge } => PartSpec::LagSnubber { name, k_sxi, lever, h, hinge },
+            PartKind::LagSnubber { k_sxi, lever, h, hinge } => {
+                PartSpec::LagSnubber(LagSnubberSpec { name, k_sxi, lever, h, hinge })
+            }
             PartKind::FlapSnubber { k_sbeta, lever, h, hinge } => {
-                PartSpec::FlapSnubber { name, k_sbeta, lever, h, hinge }
+                PartSpec::FlapSnubber(FlapSnubberSpec { name, k_sbeta, lever, h, hinge })
             }
-            PartKind::LagDamper { c_xi, eps_xi } => PartSpec::LagDamper { name, c_xi, eps_xi },
-            PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => {
-                PartSpec::Flexstrap { name, length: length_f, ei_lag: ei_lag_f, ei_flap: ei_flap_f, gj: gj_f }
-            }
+            PartKind::LagDamper { c_xi, eps_xi } => PartSpec::LagDamper(LagDamperSpec { name, c_xi, eps_xi }),
+            PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => PartSpec::Flexstrap(FlexstrapSpec {
+                name,
+                length: length_f,
+                ei_lag: ei_lag_f,
+                ei_flap: ei_flap_f,
+                gj: gj_f,
+            }),
         }
     }
 }
@@ -331,7 +432,7 @@ impl Rotor {
     /// Reads a rotor (blade, retention, default operating point) from TOML.
     /// Errors carry the key path and line.
     pub fn from_toml(text: &str) -> Result<Rotor> {
-        let spec: FileSpec = toml::from_str(text).map_err(|e| Error::Input(format!("TOML: {e}")))?;
+        let spec: FileIn = toml::from_str(text).map_err(|e| Error::Input(format!("TOML: {e}")))?;
         let b = spec.blade;
         let modes = ModeCounts::new(b.modes[0], b.modes[1], b.modes[2]);
         let pm: Vec<(f64, f64)> = b.point_masses.iter().map(|p| (p.s, p.mass)).collect();
@@ -374,7 +475,16 @@ impl Rotor {
             Blade::new(b.radius, b.attachment, sections, pm, modes).map_err(|e| with_line(e, text, "blade."))?
         };
         let mut retention = Retention::free();
-        for (i, p) in spec.retention.into_iter().enumerate() {
+        for (i, v) in spec.retention.into_iter().enumerate() {
+            let p = part_from_value(v).map_err(|(path, msg)| {
+                let key = if path.is_empty() || path == "." {
+                    format!("retention[{i}]")
+                } else {
+                    format!("retention[{i}].{path}")
+                };
+                let at = locate(text, &key).or_else(|| locate(text, &format!("retention[{i}].type")));
+                Error::Input(format!("TOML: `{key}`{}: {msg}", at.map(|l| format!(" (line {l})")).unwrap_or_default()))
+            })?;
             let (name, kind) = p.into_part().map_err(|e| with_line(e, text, &format!("retention[{i}].")))?;
             retention.add(name.as_deref(), kind).map_err(|e| {
                 // Field paths from validation read `part.param`: keep the param.

@@ -10,6 +10,7 @@ import tempfile
 
 import numpy as np
 import pytest
+
 import rotormodes as rm
 
 pybmodes = pytest.importorskip("pybmodes", reason="pybmodes (the peer program) is not installed")

@@ -30,15 +30,21 @@ from ._core import (
     SolverError,
     __version__,
 )
+from .io import load, save
+from .results import Campbell, Sweep
 
 __all__ = [
     "Blade",
+    "Campbell",
     "InputError",
     "InputTypeError",
     "Modes",
     "Retention",
     "Rotor",
     "SolverError",
+    "Sweep",
     "__version__",
+    "load",
     "paper",
+    "save",
 ]

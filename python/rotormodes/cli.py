@@ -1,60 +1,355 @@
-"""The ``rotormodes`` command line."""
+"""The ``rotormodes`` command line.
+
+``rotormodes paper --out DIR`` reruns the paper's studies and writes a
+report; ``modes``, ``campbell``, ``sweep`` and ``divergence`` work on an input
+file (TOML, see docs/input-format.md) or a built-in paper case
+(``--case I``). Exit codes: 0 done, 2 bad input (a message, no traceback).
+"""
 
 from __future__ import annotations
 
 import argparse
+import csv
+import json
+import math
 import sys
 
-from . import paper
+import numpy as np
+
+from . import _core, paper
+from .io import load, load_example
+
+
+class CliError(Exception):
+    """A usage error reported as one line."""
 
 
 def _modes_arg(text: str) -> tuple[int, int, int]:
-    parts = [int(p) for p in text.replace(" ", "").split(",")]
+    try:
+        parts = tuple(int(p) for p in text.replace(" ", "").split(","))
+    except ValueError:
+        parts = ()
     if len(parts) != 3:
-        raise argparse.ArgumentTypeError("expected LAG,FLAP,TORSION, e.g. 4,4,2")
-    return tuple(parts)
+        raise argparse.ArgumentTypeError(f"expected LAG,FLAP,TORSION (e.g. 4,4,2), got {text!r}")
+    return parts
+
+
+def parse_values(text: str) -> np.ndarray:
+    """``a,b,c`` (a list), ``start:stop:count`` (inclusive, like
+    numpy.linspace) or ``log:start:stop:count`` (geometric)."""
+    try:
+        if text.startswith("log:"):
+            a, b, n = text[4:].split(":")
+            return np.geomspace(float(a), float(b), int(n))
+        if ":" in text:
+            a, b, n = text.split(":")
+            return np.linspace(float(a), float(b), int(n))
+        return np.array([float(x) for x in text.split(",") if x.strip()])
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(
+            f"expected a,b,c or start:stop:count or log:start:stop:count, got {text!r}"
+        ) from e
+
+
+def _add_source(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", nargs="?", help="input file (TOML); or use --case")
+    p.add_argument("--case", choices=paper.CASES, help="a built-in paper case instead of FILE")
+    p.add_argument(
+        "--modes", type=_modes_arg, help="override the cantilever modes LAG,FLAP,TORSION"
+    )
+    p.add_argument(
+        "--method",
+        choices=("lagrange", "descriptor", "pseudo"),
+        default="lagrange",
+        help="constraint formulation (default lagrange)",
+    )
+    p.add_argument("--json", action="store_true", help="machine-readable output on stdout")
+
+
+def _add_operating(p: argparse.ArgumentParser, rpm: bool = True) -> None:
+    if rpm:
+        p.add_argument(
+            "--rpm", type=float, help="rotor speed, rpm (default: the file's [operating])"
+        )
+    p.add_argument("--collective-deg", type=float, help="collective pitch, degrees")
+    p.add_argument("--coning-deg", type=float, help="coning (precone), degrees")
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="rotormodes",
-        description="In-vacuo modes of rotor blades on their root retention systems.",
+        description="In-vacuo modes of helicopter rotor blades on their root retention systems.",
     )
-    sub = p.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("paper", help="rerun the paper's studies and write a report")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    rep = sub.add_parser(
+        "paper",
+        help="rerun the paper's studies and write a report",
+        description="Rerun the paper's studies on its three cases and write "
+        "figures (PNG), curves (CSV) and index.html/index.md to DIR.",
+    )
     rep.add_argument("--out", required=True, help="directory for the report (created)")
     rep.add_argument(
         "--modes",
         type=_modes_arg,
         default=(4, 4, 2),
-        help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)",
+        help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2, as the paper)",
     )
-    m = sub.add_parser("modes", help="modes of a paper case at one rotor speed")
-    m.add_argument("--case", choices=paper.CASES, default="I", help="paper case (default I)")
-    m.add_argument("--rpm", type=float, default=286.0, help="rotor speed, rpm (default 286)")
-    m.add_argument(
-        "--modes",
-        type=_modes_arg,
-        default=(4, 4, 2),
-        help="cantilever modes per family LAG,FLAP,TORSION (default 4,4,2)",
+
+    m = sub.add_parser(
+        "modes",
+        help="modes at one operating point",
+        description="Frequencies, damping ratios and mode names at one speed.",
     )
+    _add_source(m)
+    _add_operating(m)
+
+    c = sub.add_parser(
+        "campbell",
+        help="Campbell diagram over rotor speed",
+        description="Modes tracked over rotor speed (by shape correlation).",
+    )
+    _add_source(c)
+    c.add_argument(
+        "--rpm",
+        type=parse_values,
+        default=parse_values("0:400:41"),
+        help="speeds: start:stop:count (inclusive) or a,b,c (default 0:400:41)",
+    )
+    _add_operating(c, rpm=False)
+    c.add_argument("--n-modes", type=int, default=8, help="modes to track (default 8)")
+    c.add_argument("--plot", help="write the diagram to this PNG")
+    c.add_argument("--csv", help="write the curves to this CSV")
+
+    s = sub.add_parser(
+        "sweep",
+        help="sweep a retention or operating parameter",
+        description="Modes tracked over the values of one parameter: any "
+        "retention parameter by name (k_c, delta3_deg, h, k_xi, k_y, ...; "
+        "part.param for any part) or rpm, collective_deg, coning_deg.",
+    )
+    _add_source(s)
+    s.add_argument("--param", required=True, help="parameter name, e.g. k_c or delta3_deg")
+    s.add_argument(
+        "--values",
+        required=True,
+        type=parse_values,
+        help="a,b,c or start:stop:count or log:start:stop:count",
+    )
+    _add_operating(s)
+    s.add_argument("--n-modes", type=int, default=8, help="modes to track (default 8)")
+    s.add_argument("--plot", help="write the curves to this PNG")
+    s.add_argument("--csv", help="write the curves to this CSV")
+
+    d = sub.add_parser(
+        "divergence",
+        help="centrifugal divergence speed",
+        description="The speed where the stiffness turns singular (found "
+        "directly), beside the rigid-blade value of paper Eq. 15.",
+    )
+    _add_source(d)
+    _add_operating(d, rpm=False)
+
+    e = sub.add_parser(
+        "example",
+        help="print a paper case as an input file",
+        description="Print a built-in paper case's input file (TOML).",
+    )
+    e.add_argument("name", choices=paper.CASES)
     return p
 
 
+def _rotor(args):
+    if args.file and args.case:
+        raise CliError("give FILE or --case, not both")
+    if args.case:
+        rotor = load_example(args.case)
+    elif args.file:
+        rotor = load(args.file)
+    else:
+        raise CliError("an input FILE or --case NAME is required")
+    if args.modes:
+        rotor = rotor.with_modes(args.modes)
+    return rotor
+
+
+def _op(args, rotor):
+    o = rotor.operating
+    out = {
+        "collective_deg": o["collective_deg"]
+        if args.collective_deg is None
+        else args.collective_deg,
+        "coning_deg": o["coning_deg"] if args.coning_deg is None else args.coning_deg,
+    }
+    if hasattr(args, "rpm") and not isinstance(args.rpm, np.ndarray):
+        out["rpm"] = o["rpm"] if args.rpm is None else args.rpm
+    return out
+
+
+def _finite(x):
+    return None if x is None or not math.isfinite(x) else float(x)
+
+
+def _write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def _cmd_modes(args) -> None:
+    rotor = _rotor(args)
+    op = _op(args, rotor)
+    m = rotor.modes(op["rpm"], op["collective_deg"], op["coning_deg"], method=args.method)
+    if args.json:
+        json.dump(
+            {
+                **op,
+                "frequency_rad_s": m.frequency.tolist(),
+                "frequency_hz": m.frequency_hz.tolist(),
+                "per_rev": None if m.per_rev is None else m.per_rev.tolist(),
+                "damping_ratio": m.damping_ratio.tolist(),
+                "kind": m.kind,
+                "real_roots": m.real_roots.tolist(),
+                "warnings": m.warnings,
+            },
+            sys.stdout,
+            indent=1,
+        )
+        print()
+    else:
+        print(m.table(), end="")
+
+
+def _cmd_campbell(args) -> None:
+    rotor = _rotor(args)
+    op = _op(args, rotor)
+    c = rotor.campbell(
+        args.rpm,
+        n_modes=args.n_modes,
+        collective_deg=op["collective_deg"],
+        coning_deg=op["coning_deg"],
+        method=args.method,
+    )
+    if args.csv:
+        _write_csv(args.csv, *c.rows())
+    if args.plot:
+        ax = c.plot(title="Campbell diagram")
+        ax.figure.savefig(args.plot, dpi=120, bbox_inches="tight")
+    if args.json:
+        json.dump(
+            {
+                "rpm": c.rpm.tolist(),
+                "kind": c.kind,
+                "frequency_rad_s": c.frequency.tolist(),
+                "damping_ratio": c.damping_ratio.tolist(),
+            },
+            sys.stdout,
+            indent=1,
+        )
+        print()
+    elif not (args.csv or args.plot):
+        header, rows = c.rows()
+        n = len(c.kind)
+        print("  rpm  " + "  ".join(f"{k:>10}" for k in c.kind))
+        for r in rows:
+            print(f"{r[0]:5.0f}  " + "  ".join(f"{x:10.3f}" for x in r[1 : n + 1]))
+
+
+def _cmd_sweep(args) -> None:
+    rotor = _rotor(args)
+    op = _op(args, rotor)
+    s = rotor.sweep(
+        args.param,
+        args.values,
+        rpm=op["rpm"],
+        n_modes=args.n_modes,
+        collective_deg=op["collective_deg"],
+        coning_deg=op["coning_deg"],
+        method=args.method,
+    )
+    header = [args.param] + [f"{k} (rad/s)" for k in s.kind] + [f"{k} zeta" for k in s.kind]
+    rows = [
+        [float(v), *map(float, s.frequency[i]), *map(float, s.damping_ratio[i])]
+        for i, v in enumerate(s.values)
+    ]
+    if args.csv:
+        _write_csv(args.csv, header, rows)
+    if args.plot:
+        ax = s.plot()
+        ax.figure.savefig(args.plot, dpi=120, bbox_inches="tight")
+    if args.json:
+        json.dump(
+            {
+                "parameter": args.param,
+                "values": s.values.tolist(),
+                "kind": s.kind,
+                "frequency_rad_s": s.frequency.tolist(),
+                "damping_ratio": s.damping_ratio.tolist(),
+            },
+            sys.stdout,
+            indent=1,
+        )
+        print()
+    elif not (args.csv or args.plot):
+        print(f"{args.param:>12}  " + "  ".join(f"{k:>10}" for k in s.kind))
+        for r in rows:
+            print(f"{r[0]:12.5g}  " + "  ".join(f"{x:10.3f}" for x in r[1 : len(s.kind) + 1]))
+
+
+def _cmd_divergence(args) -> None:
+    rotor = _rotor(args)
+    op = _op(args, rotor)
+    d = rotor.divergence(collective_deg=op["collective_deg"], coning_deg=op["coning_deg"])
+    if args.json:
+        json.dump(
+            {
+                "divergence_rpm": _finite(d["rpm"]),
+                "rigid_eq15_rpm": _finite(d["rigid_rpm"]),
+                "neutral_directions": d["neutral"],
+            },
+            sys.stdout,
+            indent=1,
+        )
+        print()
+        return
+    rpm = d["rpm"]
+    if rpm is None:
+        print("divergence: none (the stiffness stays positive at every speed)")
+    elif rpm == 0.0:
+        print("divergence: statically unstable at any speed")
+    else:
+        print(f"divergence: {rpm:.2f} rpm ({rpm * math.pi / 30:.3f} rad/s)")
+    rigid = d["rigid_rpm"]
+    print("rigid blade, paper Eq. 15: " + ("none" if rigid is None else f"{rigid:.2f} rpm"))
+    if d["neutral"]:
+        print(f"neutral directions (no stiffness at any speed): {d['neutral']}")
+
+
+def _cmd_paper(args) -> None:
+    from .report import write_paper_report
+
+    index = write_paper_report(args.out, modes=args.modes)
+    print(f"report written: {index}")
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
-    from . import _core
-
+    parser = build_parser()
+    args = parser.parse_args(argv)
     try:
-        if args.command == "paper":
-            from .report import write_paper_report
+        if args.command == "example":
+            from .io import example_text
 
-            index = write_paper_report(args.out, modes=args.modes)
-            print(f"report written: {index}")
-        elif args.command == "modes":
-            rotor = paper.case(args.case, modes=args.modes)
-            print(rotor.modes(rpm=args.rpm).table(), end="")
-    except (_core.InputError, _core.InputTypeError, _core.SolverError) as e:
+            print(example_text(args.name), end="")
+            return 0
+        {
+            "modes": _cmd_modes,
+            "campbell": _cmd_campbell,
+            "sweep": _cmd_sweep,
+            "divergence": _cmd_divergence,
+            "paper": _cmd_paper,
+        }[args.command](args)
+    except (_core.InputError, _core.InputTypeError, _core.SolverError, CliError, OSError) as e:
         print(f"rotormodes: error: {e}", file=sys.stderr)
         return 2
     return 0

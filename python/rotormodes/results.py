@@ -15,7 +15,10 @@ def _pyplot():
     try:
         import matplotlib
 
-        if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
+        if matplotlib.get_backend().lower() not in (
+            "agg",
+            "module://matplotlib_inline.backend_inline",
+        ):
             matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as e:  # pragma: no cover - depends on the install
@@ -60,7 +63,9 @@ class Campbell:
             for i, r in enumerate(self.rpm)
             for j in range(len(self.kind))
         ]
-        return pd.DataFrame(rows, columns=["rpm", "mode", "kind", "frequency_rad_s", "damping_ratio"])
+        return pd.DataFrame(
+            rows, columns=["rpm", "mode", "kind", "frequency_rad_s", "damping_ratio"]
+        )
 
     def rows(self):
         """Header and rows for a CSV: one row per rpm."""
@@ -137,7 +142,14 @@ class Sweep:
                     for j, k in enumerate(self.kind):
                         f, z = self.frequency[i2, i, j], self.damping_ratio[i2, i, j]
                         rows.append((v, v2, j, k, f, z))
-            cols = [self.parameter, self.parameter2, "mode", "kind", "frequency_rad_s", "damping_ratio"]
+            cols = [
+                self.parameter,
+                self.parameter2,
+                "mode",
+                "kind",
+                "frequency_rad_s",
+                "damping_ratio",
+            ]
         return pd.DataFrame(rows, columns=cols)
 
     def plot(self, ax=None, quantity="frequency"):

@@ -1,0 +1,50 @@
+"""Input files (TOML; see docs/input-format.md) and the shipped examples."""
+
+from __future__ import annotations
+
+import pathlib
+from importlib import resources
+
+from . import _core
+
+#: The paper's cases shipped as input files, by case name.
+EXAMPLES = {
+    "I": "case_I.toml",
+    "II": "case_II.toml",
+    "III": "case_III.toml",
+    "I-special": "case_I-special.toml",
+}
+
+
+def load(path) -> _core.Rotor:
+    """Reads a rotor from a TOML input file. A malformed file raises
+    :class:`rotormodes.InputError` naming the file, the key path and line."""
+    path = pathlib.Path(path)
+    text = path.read_text()
+    try:
+        return _core.Rotor.from_toml(text)
+    except _core.InputError as e:
+        raise _core.InputError(f"{path}: {e}") from None
+
+
+def save(rotor: _core.Rotor, path) -> None:
+    """Writes a rotor to a TOML input file (``Rotor.to_toml``)."""
+    pathlib.Path(path).write_text(rotor.to_toml())
+
+
+def example_text(name: str) -> str:
+    """The TOML text of a shipped paper case (``"I"``, ``"II"``, ``"III"``, ``"I-special"``)."""
+    if name not in EXAMPLES:
+        raise _core.InputError(f"unknown example `{name}`; expected one of: {', '.join(EXAMPLES)}")
+    return resources.files("rotormodes").joinpath("examples", EXAMPLES[name]).read_text()
+
+
+def example_path(name: str) -> pathlib.Path:
+    """Path of a shipped example file."""
+    example_text(name)
+    return pathlib.Path(str(resources.files("rotormodes").joinpath("examples", EXAMPLES[name])))
+
+
+def load_example(name: str) -> _core.Rotor:
+    """A shipped paper case as a Rotor (the same as ``paper.case(name)``)."""
+    return _core.Rotor.from_toml(example_text(name))
