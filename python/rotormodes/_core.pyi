@@ -1,0 +1,255 @@
+"""Type stubs for the native module (PyO3). SI units throughout."""
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from .results import Campbell, Sweep
+
+__version__: str
+
+ArrayLike = npt.ArrayLike
+Modes3 = tuple[int, int, int]
+
+class InputError(ValueError): ...
+class InputTypeError(TypeError): ...
+class SolverError(RuntimeError): ...
+
+class Blade:
+    def __init__(
+        self,
+        *,
+        radius: float,
+        attachment: float,
+        span: ArrayLike,
+        mass: ArrayLike,
+        i_yy: ArrayLike,
+        i_zz: ArrayLike,
+        ei_flap: ArrayLike,
+        ei_lag: ArrayLike,
+        gj: ArrayLike,
+        twist_deg: ArrayLike | None = None,
+        modes: Modes3 | None = (4, 4, 2),
+        point_masses: Iterable[tuple[float, float]] | None = None,
+    ) -> None: ...
+    @staticmethod
+    def uniform(
+        *,
+        radius: float,
+        attachment: float,
+        mass: float,
+        i_yy: float,
+        i_zz: float,
+        ei_flap: float,
+        ei_lag: float,
+        gj: float,
+        modes: Modes3 | None = (4, 4, 2),
+        point_masses: Iterable[tuple[float, float]] | None = None,
+    ) -> Blade: ...
+    @staticmethod
+    def from_frequencies(
+        *,
+        radius: float,
+        attachment: float,
+        mass: float,
+        i_yy: float,
+        i_zz: float,
+        lag_rad_s: float,
+        flap_rad_s: float,
+        torsion_rad_s: float,
+        modes: Modes3 | None = (4, 4, 2),
+        point_masses: Iterable[tuple[float, float]] | None = None,
+    ) -> Blade: ...
+    def cantilever_frequencies(self) -> dict[str, npt.NDArray[np.float64]]: ...
+    def matrices(self, collective_deg: float = 0.0, coning_deg: float = 0.0) -> dict[str, Any]: ...
+    @property
+    def radius(self) -> float: ...
+    @property
+    def attachment(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def modes(self) -> Modes3: ...
+    @property
+    def n_dof(self) -> int: ...
+    @property
+    def total_mass(self) -> float: ...
+
+class Retention:
+    def __init__(self) -> None: ...
+    @staticmethod
+    def clamped() -> Retention: ...
+    def point(
+        self,
+        *,
+        at: Sequence[float],
+        direction: Sequence[float],
+        k: float | None = 0.0,
+        c: float | None = 0.0,
+        name: str | None = None,
+    ) -> Retention: ...
+    def angular(
+        self, dof: str, *, k: float | None = 0.0, c: float | None = 0.0, name: str | None = None
+    ) -> Retention: ...
+    def root_springs(
+        self,
+        *,
+        k_y: float | None = 0.0,
+        k_z: float | None = 0.0,
+        k_xi: float | None = 0.0,
+        k_beta: float | None = 0.0,
+        k_theta: float | None = 0.0,
+        name: str | None = None,
+    ) -> Retention: ...
+    def root_stiffness(self, k: ArrayLike, *, name: str | None = None) -> Retention: ...
+    def flexstrap(
+        self, *, length: float, ei_lag: float, ei_flap: float, gj: float, name: str | None = None
+    ) -> Retention: ...
+    def hinge(
+        self, *, at: float | None = 0.0, kind: str = "both", name: str | None = None
+    ) -> Retention: ...
+    def pitch_link(
+        self,
+        *,
+        k_c: float,
+        e_theta: float,
+        delta3_deg: float | None = 0.0,
+        hinge: float | None = 0.0,
+        name: str | None = None,
+    ) -> Retention: ...
+    def lag_snubber(
+        self,
+        *,
+        k_sxi: float,
+        lever: float,
+        h: float,
+        hinge: float | None = 0.0,
+        name: str | None = None,
+    ) -> Retention: ...
+    def flap_snubber(
+        self,
+        *,
+        k_sbeta: float,
+        lever: float,
+        h: float,
+        hinge: float | None = 0.0,
+        name: str | None = None,
+    ) -> Retention: ...
+    def lag_damper(self, *, c_xi: float, eps_xi: float, name: str | None = None) -> Retention: ...
+    def with_params(self, **params: float) -> Retention: ...
+    @property
+    def params(self) -> dict[str, float]: ...
+    @property
+    def part_names(self) -> list[str]: ...
+    def __len__(self) -> int: ...
+
+class Modes:
+    @property
+    def frequency(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def damped_frequency(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def frequency_hz(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def per_rev(self) -> npt.NDArray[np.float64] | None: ...
+    @property
+    def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def kind(self) -> list[str]: ...
+    @property
+    def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+    @property
+    def real_roots(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def n_zero_roots(self) -> int: ...
+    @property
+    def omega(self) -> float: ...
+    @property
+    def rpm(self) -> float: ...
+    @property
+    def vectors(self) -> npt.NDArray[np.complex128]: ...
+    @property
+    def energy_fractions(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    def shape(
+        self, s: ArrayLike
+    ) -> tuple[
+        npt.NDArray[np.complex128], npt.NDArray[np.complex128], npt.NDArray[np.complex128]
+    ]: ...
+    def table(self) -> str: ...
+    def __len__(self) -> int: ...
+
+class Rotor:
+    def __init__(self, blade: Blade, retention: Retention | None = None) -> None: ...
+    def modes(
+        self,
+        rpm: float,
+        collective_deg: float | None = 0.0,
+        coning_deg: float | None = 0.0,
+        method: str = "lagrange",
+    ) -> Modes: ...
+    def campbell(
+        self,
+        rpm: ArrayLike,
+        n_modes: int = 8,
+        collective_deg: float | None = 0.0,
+        coning_deg: float | None = 0.0,
+        method: str = "lagrange",
+    ) -> Campbell: ...
+    def sweep(
+        self,
+        parameter: str,
+        values: ArrayLike,
+        rpm: float | None = None,
+        n_modes: int = 8,
+        parameter2: str | None = None,
+        values2: ArrayLike | None = None,
+        collective_deg: float | None = 0.0,
+        coning_deg: float | None = 0.0,
+        method: str = "lagrange",
+    ) -> Sweep: ...
+    def effective_delta3_ratio(
+        self,
+        rpm: float,
+        collective_deg: float | None = 0.0,
+        coning_deg: float | None = 0.0,
+        method: str = "lagrange",
+    ) -> float | None: ...
+    def effective_alpha2_ratio(
+        self,
+        rpm: float,
+        collective_deg: float | None = 0.0,
+        coning_deg: float | None = 0.0,
+        method: str = "lagrange",
+    ) -> float | None: ...
+    def restraint_ratios(self, rpm: float | None = 0.0) -> dict[str, float]: ...
+    def root_stiffness(self, rpm: float | None = 0.0) -> npt.NDArray[np.float64]: ...
+    def lag_sdof_ratio(
+        self, rpm: float, include_snubber: bool = True, method: str = "lagrange"
+    ) -> tuple[float, float]: ...
+    def divergence_rpm(
+        self, collective_deg: float | None = 0.0, coning_deg: float | None = 0.0
+    ) -> float | None: ...
+    def divergence(
+        self, collective_deg: float | None = 0.0, coning_deg: float | None = 0.0
+    ) -> dict[str, Any]: ...
+    def rigid_divergence_rpm(self) -> float | None: ...
+    def with_modes(self, modes: Modes3) -> Rotor: ...
+    def with_retention(self, retention: Retention) -> Rotor: ...
+    def with_params(self, **params: float) -> Rotor: ...
+    @staticmethod
+    def from_toml(text: str) -> Rotor: ...
+    def to_toml(self) -> str: ...
+    @property
+    def operating(self) -> dict[str, float]: ...
+    @property
+    def blade(self) -> Blade: ...
+    @property
+    def retention(self) -> Retention: ...
+    @property
+    def matrix_builds(self) -> int: ...
+
+def paper_case(name: str, modes: Modes3 | None = (4, 4, 2), **overrides: float) -> Rotor: ...
