@@ -874,6 +874,33 @@ impl Rotor {
         Ok(d)
     }
 
+    /// Convergence study (paper Fig. 4): the lowest `n_modes` frequencies
+    /// (rad/s) with each basis in `modes` (a list of (lag, flap, torsion)),
+    /// as an array (basis × mode).
+    #[pyo3(signature = (modes, rpm, n_modes=6, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[allow(clippy::too_many_arguments)]
+    fn convergence<'py>(
+        &self,
+        py: Python<'py>,
+        modes: &Bound<'py, PyAny>,
+        rpm: &Bound<'py, PyAny>,
+        n_modes: usize,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let bases: Vec<ModeCounts> = modes
+            .try_iter()
+            .map_err(|_| type_err("modes", "a list of (lag, flap, torsion) tuples", modes))?
+            .map(|m| mode_counts(&m?))
+            .collect::<PyResult<_>>()?;
+        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
+        let method = Method::parse(method)?;
+        let rotor = &self.inner;
+        let f = py.detach(|| crate::analysis::convergence(rotor, &bases, &op, n_modes, method))?;
+        Ok(Array2::from_shape_fn((f.len(), n_modes), |(i, j)| f[i][j]).into_pyarray(py))
+    }
+
     /// The same rotor with another number of cantilever modes per family.
     fn with_modes(&self, modes: &Bound<'_, PyAny>) -> PyResult<Rotor> {
         Ok(Rotor { inner: self.inner.with_modes(mode_counts(modes)?)? })
