@@ -85,44 +85,172 @@ pub struct Spectrum {
     pub vectors: Mat<c64>,
 }
 
-/// Solves `A q̈ + B q̇ + C q = 0` through its state form. `A` must be
-/// symmetric positive definite. The state is mass-normalized (`p = Lᵀq`,
-/// `A = LLᵀ`) and scaled by `W = diag(√|K̃ᵢᵢ|)` so that an undamped system
-/// gives a nearly normal state matrix `[[−B̃, −K̃W⁻¹], [W, 0]]`.
-pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+/// The scaled state matrix of `A q̈ + B q̇ + C q = 0` and what maps its
+/// eigenvectors back to `q` (see [`quadratic`]).
+pub struct StateForm {
+    /// `[[−B̃, −K̃W⁻¹], [W, 0]]` (`2n × 2n`).
+    pub matrix: Mat<f64>,
+    /// `L⁻¹` with `A = LLᵀ`.
+    l_inv: Mat<f64>,
+    /// `W = diag(√|K̃ᵢᵢ|)`.
+    w: Vec<f64>,
+}
+
+/// Builds the state form: `A = LLᵀ`, `p = Lᵀq`, `B̃ = L⁻¹BL⁻ᵀ`,
+/// `K̃ = L⁻¹CL⁻ᵀ`, state `y = (ṗ, W p)` with `W = diag(√|K̃ᵢᵢ|)`, so an
+/// undamped system gives a nearly normal matrix and low frequencies keep
+/// their relative accuracy.
+pub fn state_form(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<StateForm> {
     let n = a.nrows();
     let l = cholesky(a, "mass matrix A")?;
-    let li = lower_inverse(&l);
-    let bt = congruence(&li, b);
-    let kt = congruence(&li, c);
+    let l_inv = lower_inverse(&l);
+    let bt = congruence(&l_inv, b);
+    let kt = congruence(&l_inv, c);
     let kmax = (0..n).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
     let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
     let w: Vec<f64> = (0..n).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
     let mut s = Mat::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        for j in 0..n {
+    for j in 0..n {
+        for i in 0..n {
             s[(i, j)] = -bt[(i, j)];
             s[(i, n + j)] = -kt[(i, j)] / w[j];
         }
-        s[(n + i, i)] = w[i];
+        s[(n + j, j)] = w[j];
     }
+    Ok(StateForm { matrix: s, l_inv, w })
+}
+
+thread_local! {
+    /// One eigen-solver workspace per thread, grown as needed and reused
+    /// across the solves of a sweep.
+    static WORKSPACE: std::cell::RefCell<(usize, faer::dyn_stack::MemBuffer)> =
+        std::cell::RefCell::new((0, faer::dyn_stack::MemBuffer::new(faer::dyn_stack::StackReq::EMPTY)));
+}
+
+/// Real eigen-decomposition of `m` with a per-thread workspace: `(Re λ,
+/// Im λ, right eigenvectors packed as faer packs them)`.
+fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>)> {
+    use faer::linalg::evd::{self, ComputeEigenvectors};
+    let n = m.nrows();
+    let want = if vectors { ComputeEigenvectors::Yes } else { ComputeEigenvectors::No };
+    let req = evd::evd_scratch::<f64>(n, ComputeEigenvectors::No, want, faer::Par::Seq, Default::default());
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let mut u = if vectors { Mat::<f64>::zeros(n, n) } else { Mat::<f64>::zeros(0, 0) };
+    WORKSPACE.with(|ws| {
+        let mut ws = ws.borrow_mut();
+        if ws.0 < req.unaligned_bytes_required() {
+            *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
+        }
+        let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
+        evd::evd_real(
+            m.as_ref(),
+            s_re.as_mut(),
+            s_im.as_mut(),
+            None,
+            if vectors { Some(u.as_mut()) } else { None },
+            faer::Par::Seq,
+            stack,
+            Default::default(),
+        )
+    })
+    .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    let re = (0..n).map(|i| s_re.column_vector()[i]).collect();
+    let im = (0..n).map(|i| s_im.column_vector()[i]).collect();
+    Ok((re, im, u))
+}
+
+/// Solves `A q̈ + B q̇ + C q = 0` through its [`state_form`]. `A` must be
+/// symmetric positive definite. Eigenvectors (in `q`) are formed only for
+/// roots with `Im λ ≥ 0`; the columns of their conjugates are left zero.
+pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    let n = a.nrows();
+    let sf = state_form(a, b, c)?;
+    let (re, im, u) = evd_real(&sf.matrix, vectors)?;
+    let lambda: Vec<c64> = re.iter().zip(&im).map(|(&r, &i)| c64::new(r, i)).collect();
     if !vectors {
-        let lambda = s.eigenvalues().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
         return Ok(Spectrum { lambda, vectors: Mat::zeros(0, 0) });
     }
-    let evd = s.eigen().map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
-    let lambda: Vec<c64> = (0..2 * n).map(|i| evd.S().column_vector()[i]).collect();
-    let u = evd.U();
-    // q = L⁻ᵀ W⁻¹ u₂
+    // q = L⁻ᵀ W⁻¹ u₂; faer packs a complex pair (j, j+1) as (Re, Im) columns.
     let mut q = Mat::<c64>::zeros(n, 2 * n);
-    for k in 0..2 * n {
-        for i in 0..n {
-            let mut acc = c64::new(0.0, 0.0);
+    let map = |col: usize, out: &mut [f64]| {
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut acc = 0.0;
             for j in i..n {
-                acc += u[(n + j, k)] * (li[(j, i)] / w[j]);
+                acc += u[(n + j, col)] * (sf.l_inv[(j, i)] / sf.w[j]);
             }
-            q[(i, k)] = acc;
+            *o = acc;
         }
+    };
+    let (mut xr, mut xi) = (vec![0.0; n], vec![0.0; n]);
+    let mut k = 0;
+    while k < 2 * n {
+        if im[k] == 0.0 {
+            map(k, &mut xr);
+            for i in 0..n {
+                q[(i, k)] = c64::new(xr[i], 0.0);
+            }
+            k += 1;
+        } else {
+            map(k, &mut xr);
+            map(k + 1, &mut xi);
+            let (pos, sign) = if im[k] > 0.0 { (k, 1.0) } else { (k + 1, -1.0) };
+            for i in 0..n {
+                q[(i, pos)] = c64::new(xr[i], sign * xi[i]);
+            }
+            k += 2;
+        }
+    }
+    Ok(Spectrum { lambda, vectors: q })
+}
+
+/// The undamped, non-gyroscopic special case `A q̈ + C q = 0` as the
+/// symmetric-definite problem `C x = ω² A x` (half the size of the state
+/// form), each eigenvalue refined by its Rayleigh quotient so low modes keep
+/// full relative accuracy. Returns the same [`Spectrum`] the state form gives:
+/// `±iω` for `ω² > 0`, `±√(−ω²)` for `ω² < 0`.
+pub fn symmetric_quadratic(a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    let n = a.nrows();
+    let l = cholesky(a, "mass matrix A")?;
+    let li = lower_inverse(&l);
+    let mut kt = congruence(&li, c);
+    symmetrize(&mut kt);
+    let evd = kt
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    let y = evd.U();
+    let mut lambda = Vec::with_capacity(2 * n);
+    let mut q = Mat::<c64>::zeros(if vectors { n } else { 0 }, if vectors { 2 * n } else { 0 });
+    let mut x = vec![0.0; n];
+    for k in 0..n {
+        // x = L⁻ᵀ y_k (A-orthonormal), then ω² = xᵀCx / xᵀAx.
+        for i in 0..n {
+            x[i] = (i..n).map(|j| li[(j, i)] * y[(j, k)]).sum();
+        }
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..n {
+            let (mut ci, mut ai) = (0.0, 0.0);
+            for j in 0..n {
+                ci += c[(i, j)] * x[j];
+                ai += a[(i, j)] * x[j];
+            }
+            num += x[i] * ci;
+            den += x[i] * ai;
+        }
+        let w2 = num / den;
+        let (l1, l2) = if w2 >= 0.0 {
+            (c64::new(0.0, w2.sqrt()), c64::new(0.0, -w2.sqrt()))
+        } else {
+            (c64::new((-w2).sqrt(), 0.0), c64::new(-(-w2).sqrt(), 0.0))
+        };
+        if vectors {
+            for i in 0..n {
+                q[(i, 2 * k)] = c64::new(x[i], 0.0);
+                q[(i, 2 * k + 1)] = c64::new(x[i], 0.0);
+            }
+        }
+        lambda.push(l1);
+        lambda.push(l2);
     }
     Ok(Spectrum { lambda, vectors: q })
 }

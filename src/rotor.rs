@@ -156,7 +156,13 @@ impl Rotor {
         let spec = match method {
             Method::Lagrange | Method::Pseudo => {
                 let (a, b, c) = sys.reduced();
-                let mut spec = eigen::quadratic(&a, &b, &c, vectors)?;
+                // No damping, no gyroscopic coupling: the symmetric-definite
+                // fast path (half the size, same answers).
+                let mut spec = if sys.is_undamped() {
+                    eigen::symmetric_quadratic(&a, &c, vectors)?
+                } else {
+                    eigen::quadratic(&a, &b, &c, vectors)?
+                };
                 if vectors {
                     spec.vectors = sys.z.map_complex() * &spec.vectors;
                 }

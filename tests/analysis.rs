@@ -171,3 +171,33 @@ fn toml_round_trip_and_errors() {
     let e = err(&good.replace("radius = 6.0", "radius = 6.0\nradiuss = 3"));
     assert!(e.contains("radiuss"), "{e}");
 }
+
+#[test]
+fn symmetric_fast_path_gives_the_state_form_answers() {
+    // Undamped, unconed systems take K x = ω² M x (half the size); it must
+    // agree with the general state form of the same matrices (issue 5),
+    // including a diverged (real-root) system.
+    use rotormodes::eigen::{quadratic, symmetric_quadratic};
+    for (name, over, rpm) in [
+        ("I-special", vec![], 286.0),
+        ("II", vec![("c_xi", 0.0)], 286.0),
+        ("I", vec![("c_xi", 0.0), ("k_y", paper::K_Y_I / 4.0)], 500.0),
+    ] {
+        let rotor = paper::case(name, ModeCounts::new(8, 8, 4), &over).unwrap();
+        let (_, sys) = rotor.system(&Operating::rpm(rpm), Method::Lagrange).unwrap();
+        assert!(sys.is_undamped());
+        let (a, b, c) = sys.reduced();
+        let key = |l: &faer::c64| (l.im.abs() > 0.0, l.norm());
+        // Static zero roots (the neutral centre-hinge lag) are noise of size
+        // √ε in the state form: compare the rest.
+        let keep = |v: Vec<faer::c64>| v.into_iter().filter(|l| l.norm() > 1e-3).collect::<Vec<_>>();
+        let mut g = keep(quadratic(&a, &b, &c, false).unwrap().lambda);
+        let mut s = keep(symmetric_quadratic(&a, &c, false).unwrap().lambda);
+        assert_eq!(g.len(), s.len(), "{name}");
+        g.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap().then(x.im.total_cmp(&y.im)).then(x.re.total_cmp(&y.re)));
+        s.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap().then(x.im.total_cmp(&y.im)).then(x.re.total_cmp(&y.re)));
+        for (x, y) in g.iter().zip(&s) {
+            assert!((x - y).norm() <= 1e-9 * x.norm().max(1.0), "{name}: {x} vs {y}");
+        }
+    }
+}
