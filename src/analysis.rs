@@ -228,9 +228,13 @@ pub fn track(steps: &[(Rotor, Operating)], n_modes: usize, method: Method) -> Re
         names: vec![],
         omega: vec![],
     };
+    use rayon::prelude::*;
     let mut reference: Vec<Vec<c64>> = vec![];
-    for (s, (rotor, op)) in steps.iter().enumerate() {
-        let m = rotor.modes(op, method)?;
+    if let Some((rotor, op)) = steps.first() {
+        rotor.blade_matrices(op.collective(), op.coning())?;
+    }
+    let solved: Vec<Modes> = steps.par_iter().map(|(rotor, op)| rotor.modes(op, method)).collect::<Result<_>>()?;
+    for (s, ((rotor, op), m)) in steps.iter().zip(solved).enumerate() {
         let cands = candidates(&m);
         let mass = rotor.blade_matrices(op.collective(), op.coning())?.a.clone();
         let picked: Vec<usize> = if s == 0 {

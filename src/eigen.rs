@@ -137,24 +137,25 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = if vectors { Mat::<f64>::zeros(n, n) } else { Mat::<f64>::zeros(0, 0) };
-    WORKSPACE.with(|ws| {
-        let mut ws = ws.borrow_mut();
-        if ws.0 < req.unaligned_bytes_required() {
-            *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
-        }
-        let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-        evd::evd_real(
-            m.as_ref(),
-            s_re.as_mut(),
-            s_im.as_mut(),
-            None,
-            if vectors { Some(u.as_mut()) } else { None },
-            faer::Par::Seq,
-            stack,
-            Default::default(),
-        )
-    })
-    .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    WORKSPACE
+        .with(|ws| {
+            let mut ws = ws.borrow_mut();
+            if ws.0 < req.unaligned_bytes_required() {
+                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
+            }
+            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
+            evd::evd_real(
+                m.as_ref(),
+                s_re.as_mut(),
+                s_im.as_mut(),
+                None,
+                if vectors { Some(u.as_mut()) } else { None },
+                faer::Par::Seq,
+                stack,
+                Default::default(),
+            )
+        })
+        .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
     let re = (0..n).map(|i| s_re.column_vector()[i]).collect();
     let im = (0..n).map(|i| s_im.column_vector()[i]).collect();
     Ok((re, im, u))
@@ -166,11 +167,12 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
 pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
     let n = a.nrows();
     let sf = state_form(a, b, c)?;
+    if !vectors {
+        // Eigenvalues only: the small-matrix Hessenberg QR (src/hqr.rs).
+        return Ok(Spectrum { lambda: crate::hqr::eigenvalues(&sf.matrix)?, vectors: Mat::zeros(0, 0) });
+    }
     let (re, im, u) = evd_real(&sf.matrix, vectors)?;
     let lambda: Vec<c64> = re.iter().zip(&im).map(|(&r, &i)| c64::new(r, i)).collect();
-    if !vectors {
-        return Ok(Spectrum { lambda, vectors: Mat::zeros(0, 0) });
-    }
     // q = L⁻ᵀ W⁻¹ u₂; faer packs a complex pair (j, j+1) as (Re, Im) columns.
     let mut q = Mat::<c64>::zeros(n, 2 * n);
     let map = |col: usize, out: &mut [f64]| {
@@ -215,9 +217,8 @@ pub fn symmetric_quadratic(a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<
     let li = lower_inverse(&l);
     let mut kt = congruence(&li, c);
     symmetrize(&mut kt);
-    let evd = kt
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    let evd =
+        kt.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
     let y = evd.U();
     let mut lambda = Vec::with_capacity(2 * n);
     let mut q = Mat::<c64>::zeros(if vectors { n } else { 0 }, if vectors { 2 * n } else { 0 });

@@ -23,9 +23,11 @@
 
 pub mod analysis;
 pub mod assembly;
+pub mod batch;
 pub mod blade;
 pub mod eigen;
 pub mod error;
+pub mod hqr;
 pub mod input;
 pub mod modes;
 pub mod paper;

@@ -187,15 +187,15 @@ fn symmetric_fast_path_gives_the_state_form_answers() {
         let (_, sys) = rotor.system(&Operating::rpm(rpm), Method::Lagrange).unwrap();
         assert!(sys.is_undamped());
         let (a, b, c) = sys.reduced();
-        let key = |l: &faer::c64| (l.im.abs() > 0.0, l.norm());
         // Static zero roots (the neutral centre-hinge lag) are noise of size
         // √ε in the state form: compare the rest.
         let keep = |v: Vec<faer::c64>| v.into_iter().filter(|l| l.norm() > 1e-3).collect::<Vec<_>>();
         let mut g = keep(quadratic(&a, &b, &c, false).unwrap().lambda);
         let mut s = keep(symmetric_quadratic(&a, &c, false).unwrap().lambda);
         assert_eq!(g.len(), s.len(), "{name}");
-        g.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap().then(x.im.total_cmp(&y.im)).then(x.re.total_cmp(&y.re)));
-        s.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap().then(x.im.total_cmp(&y.im)).then(x.re.total_cmp(&y.re)));
+        let order = |x: &faer::c64, y: &faer::c64| (x.im + 0.0).total_cmp(&(y.im + 0.0)).then(x.re.total_cmp(&y.re));
+        g.sort_by(order);
+        s.sort_by(order);
         for (x, y) in g.iter().zip(&s) {
             assert!((x - y).norm() <= 1e-9 * x.norm().max(1.0), "{name}: {x} vs {y}");
         }

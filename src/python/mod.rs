@@ -583,6 +583,38 @@ fn operating(
     })
 }
 
+fn designs_arg(
+    rpm: &Bound<'_, PyAny>,
+    params: Option<&Bound<'_, PyDict>>,
+    collective_deg: Option<&Bound<'_, PyAny>>,
+    coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(crate::batch::Designs, Operating)> {
+    let mut names = vec![];
+    let mut cols: Vec<Vec<f64>> = vec![];
+    let mut op = operating(0.0, collective_deg, coning_deg)?;
+    if rpm.extract::<f64>().is_ok() && !rpm.is_instance_of::<pyo3::types::PyBool>() {
+        op.rpm = num("rpm", rpm)?;
+    } else {
+        names.push("rpm".to_string());
+        cols.push(array("rpm", rpm)?);
+    }
+    if let Some(d) = params {
+        for (k, v) in d.iter() {
+            let k: String = k.extract()?;
+            cols.push(array(&k, &v)?);
+            names.push(k);
+        }
+    }
+    let n = cols.iter().map(|c| c.len()).max().unwrap_or(1);
+    for (name, c) in names.iter().zip(&cols) {
+        if c.len() != n {
+            return Err(Error::LengthMismatch { field: name.clone(), got: c.len(), expected: n }.into());
+        }
+    }
+    let values = (0..n).map(|i| cols.iter().map(|c| c[i]).collect()).collect();
+    Ok((crate::batch::Designs { names, values }, op))
+}
+
 fn tracked_kwargs<'py>(py: Python<'py>, t: &crate::analysis::Tracked) -> PyResult<Bound<'py, PyDict>> {
     let kw = PyDict::new(py);
     let grid = |v: &Vec<Vec<f64>>| {
@@ -682,7 +714,8 @@ impl Rotor {
 
     /// Campbell diagram: the lowest `n_modes` modes at each of `rpm`
     /// (array), tracked by mass-weighted MAC; returns a `Campbell`.
-    #[pyo3(signature = (rpm, n_modes=8, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(signature = (rpm, n_modes=8, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
+    #[allow(clippy::too_many_arguments)]
     fn campbell<'py>(
         &self,
         py: Python<'py>,
@@ -691,12 +724,15 @@ impl Rotor {
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
+        threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let rpms = array("rpm", rpm)?;
         let op = operating(0.0, collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
-        let t = py.detach(|| crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))?;
+        let t = py.detach(|| {
+            crate::batch::with_threads(threads, || crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))
+        })??;
         let kw = tracked_kwargs(py, &t)?;
         kw.set_item("rpm", vec1(py, rpms))?;
         py.import("rotormodes.results")?.getattr("Campbell")?.call((), Some(&kw))
@@ -747,6 +783,63 @@ impl Rotor {
         kw.set_item("values2", v2.map(|v| vec1(py, v)))?;
         kw.set_item("rpm_base", rpm)?;
         py.import("rotormodes.results")?.getattr("Sweep")?.call((), Some(&kw))
+    }
+
+    /// Batched solve of many variants in one call, in parallel with the GIL
+    /// released: `params` maps parameter names (retention parameters, or
+    /// `collective_deg`, `coning_deg`) to arrays of equal length; `rpm` is a
+    /// number or an array of that length. Returns a dict with `frequency`
+    /// and `damping_ratio` (variants × `n_modes`, NaN-padded), plus `modes`
+    /// (a list of `Modes`) when `vectors=True`. `threads=None` uses all cores.
+    #[pyo3(signature = (rpm, params=None, n_modes=8, vectors=false, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn batch<'py>(
+        &self,
+        py: Python<'py>,
+        rpm: &Bound<'py, PyAny>,
+        params: Option<&Bound<'py, PyDict>>,
+        n_modes: usize,
+        vectors: bool,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let (designs, op) = designs_arg(rpm, params, collective_deg, coning_deg)?;
+        let method = Method::parse(method)?;
+        let rotor = &self.inner;
+        let r = py.detach(|| {
+            crate::batch::with_threads(threads, || crate::batch::solve(rotor, &op, &designs, n_modes, vectors, method))
+        })??;
+        let n = designs.len();
+        let out = PyDict::new(py);
+        let grid = |v: &Vec<f64>| Array2::from_shape_fn((n, n_modes), |(i, j)| v[i * n_modes + j]).into_pyarray(py);
+        out.set_item("frequency", grid(&r.frequency))?;
+        out.set_item("damping_ratio", grid(&r.damping_ratio))?;
+        if let Some(all) = r.modes {
+            let list: Vec<Modes> = all.into_iter().map(|m| Modes { inner: m }).collect();
+            out.set_item("modes", list)?;
+        }
+        Ok(out)
+    }
+
+    /// Divergence speed (rpm) of many variants in parallel (NaN where none,
+    /// 0 where statically unstable at any speed); `params` as for `batch`.
+    #[pyo3(signature = (params, collective_deg=None, coning_deg=None, threads=None))]
+    fn batch_divergence<'py>(
+        &self,
+        py: Python<'py>,
+        params: &Bound<'py, PyDict>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let zero = 0.0f64.into_pyobject(py)?.into_any();
+        let (designs, op) = designs_arg(&zero, Some(params), collective_deg, coning_deg)?;
+        let rotor = &self.inner;
+        let r =
+            py.detach(|| crate::batch::with_threads(threads, || crate::batch::divergence(rotor, &op, &designs)))??;
+        Ok(vec1(py, r))
     }
 
     /// Effective δ3 as a fraction of its kinematic value in the first flap
@@ -1049,6 +1142,18 @@ fn paper_case(name: &str, modes: Option<&Bound<'_, PyAny>>, overrides: Option<&B
     Ok(Rotor { inner: crate::paper::case(name, modes, &refs)? })
 }
 
+/// Benchmark hook: faer's bare eigen-decomposition (values and right
+/// vectors) of a square matrix, for `benches/compare.py` to time against
+/// LAPACK in the same process. Returns the eigenvalues.
+#[pyfunction]
+fn _faer_eig<'py>(py: Python<'py>, a: numpy::PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+    let a = a.as_array();
+    let m = faer::Mat::<f64>::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]);
+    let e = py.detach(|| m.eigen()).map_err(|e| SolverError::new_err(format!("{e:?}")))?;
+    let s: Vec<Complex64> = (0..m.nrows()).map(|i| e.S().column_vector()[i]).collect();
+    Ok(s.into_pyarray(py))
+}
+
 /// The native module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -1057,6 +1162,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Rotor>()?;
     m.add_class::<Modes>()?;
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
+    m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
     m.add("InputError", m.py().get_type::<InputError>())?;
     m.add("InputTypeError", m.py().get_type::<InputTypeError>())?;
     m.add("SolverError", m.py().get_type::<SolverError>())?;

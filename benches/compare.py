@@ -1,0 +1,204 @@
+"""Speed of rotormodes against what a user would otherwise run, all measured
+in this one process on this machine, reported as ratios (issue 5).
+
+1. faer against LAPACK: the bare eigen-decomposition of one 30x30 state matrix.
+2. One ``rotor.modes(...)`` call (N = 15, with shapes) against
+   ``scipy.linalg.eig`` of the same-size matrix.
+3. A 10,000-variant retention sweep (k_c and delta3 of paper Case I, N = 15,
+   eigenvalues only) against numpy/scipy assembling the same state matrix and
+   calling ``scipy.linalg.eig`` in a Python loop; results cross-checked.
+4. A 100-speed Campbell diagram of the cantilevered Case I blade against
+   pybmodes at equal accuracy: each at the smallest size that puts its first
+   six frequencies within 1e-4 of a converged reference at every speed.
+5. Thread scaling of the batch sweep.
+
+Run: ``python benches/compare.py`` (about a minute). Needs scipy, pybmodes.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import tempfile
+import time
+import tomllib
+import warnings
+
+import numpy as np
+import scipy.linalg
+
+import rotormodes as rm
+from rotormodes import _core
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
+
+RPM = 286.0
+OM = RPM * math.pi / 30
+
+
+def best(f, repeat=5, number=1):
+    """Best mean time (s) of ``number`` calls over ``repeat`` runs."""
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for _ in range(number):
+            f()
+        times.append((time.perf_counter() - t) / number)
+    return min(times)
+
+
+def row(label, ours, base, base_label):
+    print(f"  {label:46} {ours * 1e6:12.1f} us   {base_label:34} {base * 1e6:12.1f} us"
+          f"   ratio {base / ours:8.2f}x")
+
+
+# --- numpy/scipy reimplementation of paper Case I (what a user would write) ---
+def case_i_numpy(blade_m, k_c, d3_deg, omega):
+    """State matrix of Case I at one (k_c, delta3) in numpy, from the blade's
+    modal matrices: the retention rows written out by hand."""
+    p = rm.paper.TABLE1["I"]
+    A, G, Ke, Ko = blade_m["A"], blade_m["G"], blade_m["K_e"], blade_m["K_omega"]
+    n = A.shape[0]
+    nv = nw = 6
+    idx = [0, 1, nv, nv + 1, nv + nw]
+    K5 = np.diag([p["k_y"], p["k_xi"], p["k_z"], p["k_beta"], p["k_theta"]])
+    x = p["e_theta"] * math.tan(math.radians(d3_deg))
+    for g, k in (([0, 0, 1, x, p["e_theta"]], k_c),
+                 ([1, -p["e"], 0, 0, p["h"]], p["k_sxi"]),
+                 ([0, 0, 1, -p["e"], 0], p["k_sbeta"])):
+        g = np.array(g, float)
+        K5 += k * np.outer(g, g)
+    C5 = np.zeros((5, 5))
+    C5[1, 1] = p["c_xi"] * p["eps_xi"] ** 2
+    C = Ke + omega**2 * Ko
+    B = omega * G
+    C[np.ix_(idx, idx)] += K5
+    B[np.ix_(idx, idx)] += C5
+    Ainv = np.linalg.inv(A)
+    S = np.zeros((2 * n, 2 * n))
+    S[:n, :n] = -Ainv @ B
+    S[:n, n:] = -Ainv @ C
+    S[n:, :n] = np.eye(n)
+    return S
+
+
+def oscillatory(lam, k):
+    lam = lam[lam.imag > 1e-9 * np.abs(lam)]
+    return np.sort(np.abs(lam))[:k]
+
+
+def main():
+    print(f"rotormodes {rm.__version__}; numpy {np.__version__}, scipy {scipy.__version__}; "
+          f"{os.cpu_count()} cores")
+    rotor = rm.paper.case("I")
+    rotor.modes(rpm=RPM)
+
+    print("\n1-2. one solve, N = 15 (30x30 state matrix)")
+    bm = rotor.blade.matrices()
+    S = case_i_numpy(bm, 0.1749e7, 0.0, OM)
+    t_lapack = best(lambda: scipy.linalg.eig(S), repeat=7, number=200)
+    t_faer = best(lambda: _core._faer_eig(S), repeat=7, number=200)
+    row("faer bare eig (values + vectors)", t_faer, t_lapack, "scipy.linalg.eig (LAPACK)")
+    t_modes = best(lambda: rotor.modes(rpm=RPM), repeat=7, number=200)
+    row("rotor.modes(rpm) with shapes and names", t_modes, t_lapack, "scipy.linalg.eig (LAPACK)")
+    und = rm.paper.case("I", c_xi=0.0)
+    und.modes(rpm=RPM)
+    t_und = best(lambda: und.modes(rpm=RPM), repeat=7, number=200)
+    row("rotor.modes(rpm), undamped (symmetric path)", t_und, t_lapack, "scipy.linalg.eig (LAPACK)")
+
+    print("\n3. 10,000-variant retention sweep (k_c x delta3), eigenvalues only")
+    n = 10_000
+    kc = np.geomspace(1e4, 1e8, n)
+    d3 = np.linspace(-40.0, 40.0, n)
+    ours = rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6, threads=1)
+    t_ours1 = best(lambda: rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6, threads=1),
+                   repeat=3)
+    t_ours = best(lambda: rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6), repeat=3)
+    m = 1000  # the Python loop on a tenth, scaled per variant
+    t0 = time.perf_counter()
+    ref = [oscillatory(scipy.linalg.eig(case_i_numpy(bm, kc[i], d3[i], OM), right=False), 6)
+           for i in range(0, n, n // m)]
+    t_numpy = (time.perf_counter() - t0) / m
+    err = max(np.max(np.abs(ours["frequency"][i * (n // m)] / r - 1)) for i, r in enumerate(ref))
+    print(f"  cross-check: numpy/scipy and rotormodes agree to {err:.1e} (relative)")
+    row("batch, 1 thread, per variant", t_ours1 / n, t_numpy, "numpy + scipy.linalg.eig loop")
+    row(f"batch, {os.cpu_count()} threads, per variant", t_ours / n, t_numpy,
+        "numpy + scipy.linalg.eig loop")
+    print(f"  10,000 variants: ours {t_ours:.3f} s ({t_ours1:.3f} s on 1 thread), "
+          f"numpy/scipy loop {t_numpy * n:.2f} s")
+    print(f"\n5. thread scaling: 1 thread / all threads = {t_ours1 / t_ours:.2f}x")
+
+    campbell_vs_pybmodes()
+
+
+def campbell_vs_pybmodes():
+    print("\n4. 100-speed Campbell diagram, cantilevered Case I blade, equal accuracy (1e-4)")
+    try:
+        from pybmodes.campbell import campbell_sweep
+        from pybmodes.models import RotatingBlade
+        from pybmodes_deck import write_deck
+    except ImportError:
+        print("  pybmodes not installed: skipped")
+        return
+    spec = tomllib.loads(rm.paper.case("I").to_toml())["blade"]
+    sec = spec["sections"]
+    blade = rm.paper.case("I").blade
+    rpm = np.linspace(0.0, 400.0, 100)
+    ref = rm.Rotor(blade.__class__.uniform(
+        radius=6.096, attachment=1.6383, mass=sec["mass"][0], i_yy=sec["i_yy"][0],
+        i_zz=sec["i_zz"][0], ei_flap=sec["ei_flap"][0], ei_lag=sec["ei_lag"][0], gj=sec["gj"][0],
+        modes=(30, 30, 20))).campbell(rpm, n_modes=6).frequency
+
+    def ours_at(n, m):
+        b = rm.Blade.uniform(radius=6.096, attachment=1.6383, mass=sec["mass"][0],
+                             i_yy=sec["i_yy"][0], i_zz=sec["i_zz"][0], ei_flap=sec["ei_flap"][0],
+                             ei_lag=sec["ei_lag"][0], gj=sec["gj"][0], modes=(n, n, m))
+        return rm.Rotor(b)
+
+    def err_of(f):
+        return np.max(np.abs(np.sort(f, axis=1)[:, :6] / np.sort(ref, axis=1)[:, :6] - 1))
+
+    pick = None
+    for n in range(2, 16):
+        for m in range(1, n + 1):
+            r = ours_at(n, m)
+            if r.blade.n_dof - 5 < 8:  # too few modes to track six
+                continue
+            if err_of(r.campbell(rpm, n_modes=6).frequency) <= 1e-4:
+                pick = (n, m, r)
+                break
+        if pick:
+            break
+    n, m, r = pick
+    t_ours = best(lambda: r.campbell(rpm, n_modes=6), repeat=5)
+    e_ours = err_of(r.campbell(rpm, n_modes=6).frequency)
+
+    tmp = tempfile.mkdtemp()
+
+    def pyb(nel):
+        bmi = write_deck(tmp, radius=6.096, hub_rad=1.6383, rpm=0.0, span_frac=[0.0, 1.0],
+                         twist_deg=[0.0, 0.0], mass=sec["mass"], flp_iner=sec["i_yy"],
+                         edge_iner=sec["i_zz"], flp_stff=sec["ei_flap"], edge_stff=sec["ei_lag"],
+                         tor_stff=sec["gj"], n_el=nel)
+        model = RotatingBlade(bmi)
+        return lambda: campbell_sweep(model, rpm, n_blade_modes=8, track_by_mac=True)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for nel in (6, 8, 10, 13, 16, 20, 25, 30, 40, 50, 60):
+            run = pyb(nel)
+            f = np.asarray(run().frequencies)[:, :8] * 2 * np.pi
+            e_pyb = err_of(f)
+            if e_pyb <= 1e-4:
+                break
+        t_pyb = best(run, repeat=3)
+    print(f"  converged reference: rotormodes (30, 30, 20); pybmodes at {nel} elements is within "
+          f"{e_pyb:.1e} of it")
+    print(f"  rotormodes at modes ({n}, {n}, {m}): worst error {e_ours:.1e}")
+    row(f"rotormodes campbell, modes ({n}, {n}, {m})", t_ours, t_pyb,
+        f"pybmodes campbell_sweep, {nel} elem.")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,143 @@
+//! Criterion benchmarks (issue 5). Each group times our code beside faer's
+//! bare eigen-decomposition of the same state matrix, so the overhead of
+//! assembly and bookkeeping shows as a ratio; `benches/ratios.py` prints the
+//! ratios from criterion's estimates.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use faer::Mat;
+use rotormodes::batch::{self, Designs};
+use rotormodes::eigen::{quadratic, state_form, symmetric_quadratic};
+use rotormodes::{paper, Method, ModeCounts, Operating, Rotor};
+
+fn op() -> Operating {
+    Operating::rpm(286.0)
+}
+
+/// The state matrix of a rotor's reduced system at 286 rpm.
+fn state(rotor: &Rotor) -> Mat<f64> {
+    let (_, sys) = rotor.system(&op(), Method::Lagrange).unwrap();
+    let (a, b, c) = sys.reduced();
+    state_form(&a, &b, &c).unwrap().matrix
+}
+
+fn bare(m: &Mat<f64>) {
+    black_box(m.eigen().unwrap());
+}
+
+fn bare_values(m: &Mat<f64>) {
+    black_box(m.eigenvalues().unwrap());
+}
+
+fn assembly(c: &mut Criterion) {
+    let mut g = c.benchmark_group("blade_matrices");
+    for (label, modes) in [("N15", ModeCounts::new(4, 4, 2)), ("N60", ModeCounts::new(18, 18, 19))] {
+        let blade = paper::blade(false, modes).unwrap();
+        g.bench_function(label, |b| b.iter(|| black_box(blade.matrices(0.05, 0.02).unwrap())));
+    }
+    g.finish();
+}
+
+fn retention(c: &mut Criterion) {
+    let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
+    rotor.modes(&op(), Method::Lagrange).unwrap();
+    let s = state(&rotor);
+    let mut g = c.benchmark_group("retention_reassembly");
+    g.bench_function("ours", |b| {
+        b.iter(|| {
+            let r = rotor.retention().with_params(&[("k_c", 1.2e6)]).unwrap();
+            black_box(rotor.with_retention(r).system(&op(), Method::Lagrange).unwrap())
+        })
+    });
+    g.bench_function("faer_bare_eigen", |b| b.iter(|| bare(&s)));
+    g.finish();
+}
+
+fn eigen_solve(c: &mut Criterion) {
+    let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
+    let (_, sys) = rotor.system(&op(), Method::Lagrange).unwrap();
+    let (a, bm, cm) = sys.reduced();
+    let s = state_form(&a, &bm, &cm).unwrap().matrix;
+    let mut g = c.benchmark_group("complex_eigen_N15");
+    g.bench_function("ours_quadratic", |b| b.iter(|| black_box(quadratic(&a, &bm, &cm, true).unwrap())));
+    g.bench_function("faer_bare_eigen", |b| b.iter(|| bare(&s)));
+    g.finish();
+    // The symmetric fast path against the bare state-form solve of the same system.
+    let und = paper::case("I", ModeCounts::default(), &[("c_xi", 0.0)]).unwrap();
+    let (_, sys) = und.system(&op(), Method::Lagrange).unwrap();
+    let (a, bm, cm) = sys.reduced();
+    let s = state_form(&a, &bm, &cm).unwrap().matrix;
+    let mut g = c.benchmark_group("undamped_N15");
+    g.bench_function("ours_symmetric", |b| b.iter(|| black_box(symmetric_quadratic(&a, &cm, true).unwrap())));
+    g.bench_function("faer_bare_eigen", |b| b.iter(|| bare(&s)));
+    g.finish();
+}
+
+fn rotor_solve(c: &mut Criterion) {
+    let mut g = c.benchmark_group("rotor_solve_N15");
+    let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
+    rotor.modes(&op(), Method::Lagrange).unwrap();
+    let s = state(&rotor);
+    g.bench_function("ours_modes_with_shapes", |b| b.iter(|| black_box(rotor.modes(&op(), Method::Lagrange).unwrap())));
+    g.bench_function("ours_eigenvalues_only", |b| {
+        b.iter(|| black_box(rotor.solve(&op(), Method::Lagrange, false).unwrap()))
+    });
+    g.bench_function("faer_bare_eigen", |b| b.iter(|| bare(&s)));
+    g.bench_function("faer_bare_eigenvalues", |b| b.iter(|| bare_values(&s)));
+    g.bench_function("hqr_eigenvalues", |b| b.iter(|| black_box(rotormodes::hqr::eigenvalues(&s).unwrap())));
+    g.finish();
+}
+
+fn campbell(c: &mut Criterion) {
+    let rotor = paper::case("III", ModeCounts::default(), &[]).unwrap();
+    let rpms: Vec<f64> = (0..100).map(|i| 4.0 * i as f64).collect();
+    let states: Vec<Mat<f64>> = rpms
+        .iter()
+        .map(|&r| {
+            let (_, sys) = rotor.system(&Operating::rpm(r), Method::Lagrange).unwrap();
+            let (a, b, cc) = sys.reduced();
+            state_form(&a, &b, &cc).unwrap().matrix
+        })
+        .collect();
+    let mut g = c.benchmark_group("campbell_100_speeds");
+    g.sample_size(20);
+    g.bench_function("ours_tracked", |b| {
+        b.iter(|| {
+            black_box(
+                rotormodes::analysis::campbell(&rotor, &rpms, 8, &Operating::default(), Method::Lagrange).unwrap(),
+            )
+        })
+    });
+    g.bench_function("faer_bare_eigen_x100_serial", |b| b.iter(|| states.iter().for_each(bare)));
+    g.finish();
+}
+
+fn sweep(c: &mut Criterion) {
+    let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
+    let n = 10_000;
+    let designs = Designs {
+        names: vec!["k_c".into(), "delta3_deg".into()],
+        values: (0..n)
+            .map(|i| vec![1e4 * 1e4f64.powf(i as f64 / n as f64), -40.0 + 80.0 * i as f64 / n as f64])
+            .collect(),
+    };
+    let s = state(&rotor);
+    let mut g = c.benchmark_group("sweep_10000_variants");
+    g.sample_size(10);
+    for threads in [1usize, 2] {
+        g.bench_function(format!("ours_eigenvalues_{threads}_threads"), |b| {
+            b.iter(|| {
+                batch::with_threads(Some(threads), || {
+                    black_box(batch::solve(&rotor, &op(), &designs, 8, false, Method::Lagrange).unwrap())
+                })
+                .unwrap()
+            })
+        });
+    }
+    g.bench_function("faer_bare_eigenvalues_x10000_serial", |b| b.iter(|| (0..n).for_each(|_| bare_values(&s))));
+    g.finish();
+}
+
+criterion_group!(benches, assembly, retention, eigen_solve, rotor_solve, campbell, sweep);
+criterion_main!(benches);

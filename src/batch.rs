@@ -1,0 +1,146 @@
+//! Batched solves: many retention variants and/or rotor speeds of one blade
+//! in one call, run in parallel with rayon. The blade's modal matrices are
+//! built once (the rotor's cache) and each thread reuses its eigen-solver
+//! workspace; a variant costs one retention reduction, one `N×N` assembly
+//! and one eigen-solve.
+
+use rayon::prelude::*;
+
+use crate::analysis::with_param;
+use crate::assembly::Method;
+use crate::error::{Error, Result};
+use crate::modes::Modes;
+use crate::rotor::{Operating, Rotor};
+
+/// Designs of a batch: for each variant, values of the named parameters
+/// (retention parameters, or `rpm`, `collective_deg`, `coning_deg`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Designs {
+    /// Parameter names.
+    pub names: Vec<String>,
+    /// `values[variant][parameter]`.
+    pub values: Vec<Vec<f64>>,
+}
+
+impl Designs {
+    /// Number of variants.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+    /// True when there is no variant.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+}
+
+/// Frequencies and damping ratios of the lowest `n_modes` oscillatory modes
+/// of each variant (NaN where a variant has fewer), and optionally the modes.
+#[derive(Debug, Clone)]
+pub struct BatchResult {
+    /// Number of modes per variant.
+    pub n_modes: usize,
+    /// Natural frequencies (rad/s), row-major `[variant * n_modes + mode]`.
+    pub frequency: Vec<f64>,
+    /// Damping ratios, same layout.
+    pub damping_ratio: Vec<f64>,
+    /// The full results, when asked for.
+    pub modes: Option<Vec<Modes>>,
+}
+
+/// Runs `f` on a pool of `threads` threads (`None`: rayon's global pool,
+/// all cores).
+pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+    match threads {
+        None => Ok(f()),
+        Some(0) => Err(Error::invalid("threads", 0, "at least 1 thread")),
+        Some(n) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
+            Ok(pool.install(f))
+        }
+    }
+}
+
+fn variant(rotor: &Rotor, op: &Operating, designs: &Designs, i: usize) -> Result<(Rotor, Operating)> {
+    let mut r = rotor.clone();
+    let mut o = *op;
+    let mut retention_changes = vec![];
+    for (name, &v) in designs.names.iter().zip(&designs.values[i]) {
+        if crate::analysis::OPERATING_PARAMS.contains(&name.as_str()) {
+            (r, o) = with_param(&r, &o, name, v)?;
+        } else {
+            retention_changes.push((name.as_str(), v));
+        }
+    }
+    if !retention_changes.is_empty() {
+        r = r.with_retention(r.retention().with_params(&retention_changes)?);
+    }
+    Ok((r, o))
+}
+
+/// Solves every variant of `designs` on `rotor` at `op` (whose fields the
+/// designs may override), in parallel; `vectors = false` skips eigenvectors
+/// (frequencies and damping only). The first failing variant's error is
+/// returned, naming its index.
+pub fn solve(
+    rotor: &Rotor,
+    op: &Operating,
+    designs: &Designs,
+    n_modes: usize,
+    vectors: bool,
+    method: Method,
+) -> Result<BatchResult> {
+    for (k, v) in designs.values.iter().enumerate() {
+        if v.len() != designs.names.len() {
+            return Err(Error::LengthMismatch {
+                field: format!("designs[{k}]"),
+                got: v.len(),
+                expected: designs.names.len(),
+            });
+        }
+    }
+    // Build the blade matrices once, before the threads need them.
+    rotor.blade_matrices(op.collective(), op.coning())?;
+    let results: Vec<Result<Modes>> = (0..designs.len())
+        .into_par_iter()
+        .map(|i| {
+            let (r, o) = variant(rotor, op, designs, i)?;
+            r.solve(&o, method, vectors)
+        })
+        .collect();
+    let mut frequency = vec![f64::NAN; designs.len() * n_modes];
+    let mut damping_ratio = vec![f64::NAN; designs.len() * n_modes];
+    let mut all = Vec::with_capacity(if vectors { designs.len() } else { 0 });
+    for (i, r) in results.into_iter().enumerate() {
+        let m = r.map_err(|e| match e {
+            Error::InvalidValue { field, value, expected } => {
+                Error::InvalidValue { field: format!("variant {i}: {field}"), value, expected }
+            }
+            Error::Numerical(s) => Error::Numerical(format!("variant {i}: {s}")),
+            other => other,
+        })?;
+        let (f, z) = (m.frequency(), m.damping_ratio());
+        for j in 0..n_modes.min(f.len()) {
+            frequency[i * n_modes + j] = f[j];
+            damping_ratio[i * n_modes + j] = z[j];
+        }
+        if vectors {
+            all.push(m);
+        }
+    }
+    Ok(BatchResult { n_modes, frequency, damping_ratio, modes: vectors.then_some(all) })
+}
+
+/// Divergence speed (rpm) of every variant, in parallel (NaN: none; 0:
+/// unstable at any speed).
+pub fn divergence(rotor: &Rotor, op: &Operating, designs: &Designs) -> Result<Vec<f64>> {
+    (0..designs.len())
+        .into_par_iter()
+        .map(|i| {
+            let (r, o) = variant(rotor, op, designs, i)?;
+            Ok(crate::analysis::divergence(&r, o.collective(), o.coning())?.rpm.unwrap_or(f64::NAN))
+        })
+        .collect()
+}
