@@ -22,7 +22,6 @@ import os
 import sys
 import tempfile
 import time
-import tomllib
 import warnings
 
 import numpy as np
@@ -49,8 +48,10 @@ def best(f, repeat=5, number=1):
 
 
 def row(label, ours, base, base_label):
-    print(f"  {label:46} {ours * 1e6:12.1f} us   {base_label:34} {base * 1e6:12.1f} us"
-          f"   ratio {base / ours:8.2f}x")
+    print(
+        f"  {label:46} {ours * 1e6:12.1f} us   {base_label:34} {base * 1e6:12.1f} us"
+        f"   ratio {base / ours:8.2f}x"
+    )
 
 
 # --- numpy/scipy reimplementation of paper Case I (what a user would write) ---
@@ -64,9 +65,11 @@ def case_i_numpy(blade_m, k_c, d3_deg, omega):
     idx = [0, 1, nv, nv + 1, nv + nw]
     K5 = np.diag([p["k_y"], p["k_xi"], p["k_z"], p["k_beta"], p["k_theta"]])
     x = p["e_theta"] * math.tan(math.radians(d3_deg))
-    for g, k in (([0, 0, 1, x, p["e_theta"]], k_c),
-                 ([1, -p["e"], 0, 0, p["h"]], p["k_sxi"]),
-                 ([0, 0, 1, -p["e"], 0], p["k_sbeta"])):
+    for g, k in (
+        ([0, 0, 1, x, p["e_theta"]], k_c),
+        ([1, -p["e"], 0, 0, p["h"]], p["k_sxi"]),
+        ([0, 0, 1, -p["e"], 0], p["k_sbeta"]),
+    ):
         g = np.array(g, float)
         K5 += k * np.outer(g, g)
     C5 = np.zeros((5, 5))
@@ -89,8 +92,10 @@ def oscillatory(lam, k):
 
 
 def main():
-    print(f"rotormodes {rm.__version__}; numpy {np.__version__}, scipy {scipy.__version__}; "
-          f"{os.cpu_count()} cores")
+    print(
+        f"rotormodes {rm.__version__}; numpy {np.__version__}, scipy {scipy.__version__}; "
+        f"{os.cpu_count()} cores"
+    )
     rotor = rm.paper.case("I")
     rotor.modes(rpm=RPM)
 
@@ -112,21 +117,30 @@ def main():
     kc = np.geomspace(1e4, 1e8, n)
     d3 = np.linspace(-40.0, 40.0, n)
     ours = rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6, threads=1)
-    t_ours1 = best(lambda: rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6, threads=1),
-                   repeat=3)
+    t_ours1 = best(
+        lambda: rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6, threads=1), repeat=3
+    )
     t_ours = best(lambda: rotor.batch(RPM, {"k_c": kc, "delta3_deg": d3}, n_modes=6), repeat=3)
     m = 1000  # the Python loop on a tenth, scaled per variant
     t0 = time.perf_counter()
-    ref = [oscillatory(scipy.linalg.eig(case_i_numpy(bm, kc[i], d3[i], OM), right=False), 6)
-           for i in range(0, n, n // m)]
+    ref = [
+        oscillatory(scipy.linalg.eig(case_i_numpy(bm, kc[i], d3[i], OM), right=False), 6)
+        for i in range(0, n, n // m)
+    ]
     t_numpy = (time.perf_counter() - t0) / m
     err = max(np.max(np.abs(ours["frequency"][i * (n // m)] / r - 1)) for i, r in enumerate(ref))
     print(f"  cross-check: numpy/scipy and rotormodes agree to {err:.1e} (relative)")
     row("batch, 1 thread, per variant", t_ours1 / n, t_numpy, "numpy + scipy.linalg.eig loop")
-    row(f"batch, {os.cpu_count()} threads, per variant", t_ours / n, t_numpy,
-        "numpy + scipy.linalg.eig loop")
-    print(f"  10,000 variants: ours {t_ours:.3f} s ({t_ours1:.3f} s on 1 thread), "
-          f"numpy/scipy loop {t_numpy * n:.2f} s")
+    row(
+        f"batch, {os.cpu_count()} threads, per variant",
+        t_ours / n,
+        t_numpy,
+        "numpy + scipy.linalg.eig loop",
+    )
+    print(
+        f"  10,000 variants: ours {t_ours:.3f} s ({t_ours1:.3f} s on 1 thread), "
+        f"numpy/scipy loop {t_numpy * n:.2f} s"
+    )
     print(f"\n5. thread scaling: 1 thread / all threads = {t_ours1 / t_ours:.2f}x")
 
     campbell_vs_pybmodes()
@@ -141,46 +155,86 @@ def campbell_vs_pybmodes():
     except ImportError:
         print("  pybmodes not installed: skipped")
         return
-    spec = tomllib.loads(rm.paper.case("I").to_toml())["blade"]
-    sec = spec["sections"]
     blade = rm.paper.case("I").blade
+    sec = {k: v.tolist() for k, v in blade.sections.items()}
     rpm = np.linspace(0.0, 400.0, 100)
-    ref = rm.Rotor(blade.__class__.uniform(
-        radius=6.096, attachment=1.6383, mass=sec["mass"][0], i_yy=sec["i_yy"][0],
-        i_zz=sec["i_zz"][0], ei_flap=sec["ei_flap"][0], ei_lag=sec["ei_lag"][0], gj=sec["gj"][0],
-        modes=(30, 30, 20))).campbell(rpm, n_modes=6).frequency
+    ref = (
+        rm.Rotor(
+            blade.__class__.uniform(
+                radius=6.096,
+                attachment=1.6383,
+                mass=sec["mass"][0],
+                i_yy=sec["i_yy"][0],
+                i_zz=sec["i_zz"][0],
+                ei_flap=sec["ei_flap"][0],
+                ei_lag=sec["ei_lag"][0],
+                gj=sec["gj"][0],
+                modes=(30, 30, 20),
+            )
+        )
+        .campbell(rpm, n_modes=6)
+        .frequency
+    )
 
-    def ours_at(n, m):
-        b = rm.Blade.uniform(radius=6.096, attachment=1.6383, mass=sec["mass"][0],
-                             i_yy=sec["i_yy"][0], i_zz=sec["i_zz"][0], ei_flap=sec["ei_flap"][0],
-                             ei_lag=sec["ei_lag"][0], gj=sec["gj"][0], modes=(n, n, m))
+    def ours_at(lag, flap, tor):
+        b = rm.Blade.uniform(
+            radius=6.096,
+            attachment=1.6383,
+            mass=sec["mass"][0],
+            i_yy=sec["i_yy"][0],
+            i_zz=sec["i_zz"][0],
+            ei_flap=sec["ei_flap"][0],
+            ei_lag=sec["ei_lag"][0],
+            gj=sec["gj"][0],
+            modes=(lag, flap, tor),
+        )
         return rm.Rotor(b)
 
     def err_of(f):
         return np.max(np.abs(np.sort(f, axis=1)[:, :6] / np.sort(ref, axis=1)[:, :6] - 1))
 
-    pick = None
-    for n in range(2, 16):
-        for m in range(1, n + 1):
-            r = ours_at(n, m)
-            if r.blade.n_dof - 5 < 8:  # too few modes to track six
-                continue
-            if err_of(r.campbell(rpm, n_modes=6).frequency) <= 1e-4:
-                pick = (n, m, r)
+    # Unpitched and unconed, the three families are uncoupled: find each
+    # family's smallest count (the others converged), then check the whole.
+    def ok(counts):
+        r = ours_at(*counts)
+        if r.blade.n_dof - 5 < 8:
+            return False
+        return err_of(r.campbell(rpm, n_modes=6).frequency) <= 1e-4
+
+    full = [30, 30, 20]
+    counts = []
+    for fam in range(3):
+        for c in range(1, full[fam] + 1):
+            trial = list(full)
+            trial[fam] = c
+            if ok(trial):
+                counts.append(c)
                 break
-        if pick:
-            break
-    n, m, r = pick
+    while not ok(counts):  # (not expected) grow all until the whole passes
+        counts = [c + 1 for c in counts]
+    r = ours_at(*counts)
+    n = tuple(counts)
     t_ours = best(lambda: r.campbell(rpm, n_modes=6), repeat=5)
     e_ours = err_of(r.campbell(rpm, n_modes=6).frequency)
 
     tmp = tempfile.mkdtemp()
 
     def pyb(nel):
-        bmi = write_deck(tmp, radius=6.096, hub_rad=1.6383, rpm=0.0, span_frac=[0.0, 1.0],
-                         twist_deg=[0.0, 0.0], mass=sec["mass"], flp_iner=sec["i_yy"],
-                         edge_iner=sec["i_zz"], flp_stff=sec["ei_flap"], edge_stff=sec["ei_lag"],
-                         tor_stff=sec["gj"], n_el=nel)
+        bmi = write_deck(
+            tmp,
+            radius=6.096,
+            hub_rad=1.6383,
+            rpm=0.0,
+            span_frac=[0.0, 1.0],
+            twist_deg=[0.0, 0.0],
+            mass=sec["mass"],
+            flp_iner=sec["i_yy"],
+            edge_iner=sec["i_zz"],
+            flp_stff=sec["ei_flap"],
+            edge_stff=sec["ei_lag"],
+            tor_stff=sec["gj"],
+            n_el=nel,
+        )
         model = RotatingBlade(bmi)
         return lambda: campbell_sweep(model, rpm, n_blade_modes=8, track_by_mac=True)
 
@@ -193,11 +247,19 @@ def campbell_vs_pybmodes():
             if e_pyb <= 1e-4:
                 break
         t_pyb = best(run, repeat=3)
-    print(f"  converged reference: rotormodes (30, 30, 20); pybmodes at {nel} elements is within "
-          f"{e_pyb:.1e} of it")
-    print(f"  rotormodes at modes ({n}, {n}, {m}): worst error {e_ours:.1e}")
-    row(f"rotormodes campbell, modes ({n}, {n}, {m})", t_ours, t_pyb,
-        f"pybmodes campbell_sweep, {nel} elem.")
+    print(
+        f"  converged reference: rotormodes (30, 30, 20); pybmodes at {nel} elements is within "
+        f"{e_pyb:.1e} of it"
+    )
+    print(f"  rotormodes at modes {n}: worst error {e_ours:.1e}")
+    row(f"rotormodes campbell, modes {n}", t_ours, t_pyb, f"pybmodes campbell_sweep, {nel} elem.")
+    r1 = best(lambda: r.campbell(rpm, n_modes=6, threads=1), repeat=5)
+    row(
+        f"rotormodes campbell, modes {n}, 1 thread",
+        r1,
+        t_pyb,
+        f"pybmodes campbell_sweep, {nel} elem.",
+    )
 
 
 if __name__ == "__main__":

@@ -18,7 +18,9 @@ def show(group, ours, base):
     a, b = est(group, ours), est(group, base)
     if a is None or b is None:
         return
-    print(f"{group:24} {ours:34} {a / 1e3:11.2f} us  / {base:34} {b / 1e3:11.2f} us  = {a / b:6.2f}x")
+    print(
+        f"{group:24} {ours:34} {a / 1e3:11.2f} us  / {base:34} {b / 1e3:11.2f} us  = {a / b:6.2f}x"
+    )
 
 
 for g in ("blade_matrices",):

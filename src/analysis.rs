@@ -81,21 +81,32 @@ use crate::rotor::{Operating, Rotor};
 /// Mass-weighted modal assurance criterion of two complex vectors:
 /// `|aᴴ A b|² / ((aᴴ A a)(bᴴ A b))`.
 pub fn mac(a: &[c64], b: &[c64], mass: &Mat<f64>) -> f64 {
-    let n = a.len();
-    let dot = |x: &[c64], y: &[c64]| {
-        let mut s = c64::new(0.0, 0.0);
-        for i in 0..n {
+    let (ma, mb) = (weighted(a, mass), weighted(b, mass));
+    mac_weighted(a, &ma, b, &mb)
+}
+
+/// `A x` for a real symmetric `A`.
+fn weighted(x: &[c64], mass: &Mat<f64>) -> Vec<c64> {
+    let n = x.len();
+    (0..n)
+        .map(|i| {
             let mut r = c64::new(0.0, 0.0);
             for j in 0..n {
-                r += y[j] * mass[(i, j)];
+                r += x[j] * mass[(i, j)];
             }
-            s += x[i].conj() * r;
-        }
-        s
-    };
-    let ab = dot(a, b).norm_sqr();
-    let aa = dot(a, a).re;
-    let bb = dot(b, b).re;
+            r
+        })
+        .collect()
+}
+
+fn dot(x: &[c64], y: &[c64]) -> c64 {
+    x.iter().zip(y).fold(c64::new(0.0, 0.0), |s, (a, b)| s + a.conj() * b)
+}
+
+/// MAC from the vectors and their mass products (`ma = A a`, `mb = A b`).
+fn mac_weighted(a: &[c64], ma: &[c64], b: &[c64], mb: &[c64]) -> f64 {
+    let ab = dot(a, mb).norm_sqr();
+    let (aa, bb) = (dot(a, ma).re, dot(b, mb).re);
     if aa <= 0.0 || bb <= 0.0 {
         0.0
     } else {
@@ -252,8 +263,14 @@ pub fn track(steps: &[(Rotor, Operating)], n_modes: usize, method: Method) -> Re
             if cands.len() < n_modes {
                 return Err(Error::Numerical(format!("only {} roots to track {} modes", cands.len(), n_modes)));
             }
-            let cost: Vec<Vec<f64>> =
-                reference.iter().map(|r| cands.iter().map(|c| 1.0 - mac(r, &c.vector, &mass)).collect()).collect();
+            // Mass products once per vector, then O(N) per pair.
+            let mref: Vec<Vec<c64>> = reference.iter().map(|r| weighted(r, &mass)).collect();
+            let mc: Vec<Vec<c64>> = cands.iter().map(|c| weighted(&c.vector, &mass)).collect();
+            let cost: Vec<Vec<f64>> = reference
+                .iter()
+                .zip(&mref)
+                .map(|(r, mr)| cands.iter().zip(&mc).map(|(c, m)| 1.0 - mac_weighted(r, mr, &c.vector, m)).collect())
+                .collect();
             assign(&cost)
         };
         reference = picked.iter().map(|&i| cands[i].vector.clone()).collect();

@@ -52,10 +52,15 @@ pub struct System {
     pub c: Mat<f64>,
     /// Independent constraint rows (`n_c × N`, orthonormal).
     pub r: Mat<f64>,
-    /// Null space of `r` (`N × (N − n_c)`, orthonormal columns).
+    /// Null space of `r` (`N × (N − n_c)`, orthonormal columns): the root
+    /// DOFs' null space `null5` in the first columns, the identity on the
+    /// other coordinates after it.
     pub z: Mat<f64>,
     /// Notes for the user (redundant constraints …).
     pub warnings: Vec<String>,
+    null5: Mat<f64>,
+    root: [usize; 5],
+    others: Vec<usize>,
 }
 
 impl System {
@@ -64,10 +69,31 @@ impl System {
         (0..self.b.nrows()).all(|i| (0..self.b.ncols()).all(|j| self.b[(i, j)] == 0.0))
     }
 
-    /// The system reduced to the null space: `ZᵀAZ`, `ZᵀBZ`, `ZᵀCZ`.
+    /// The system reduced to the null space: `ZᵀAZ`, `ZᵀBZ`, `ZᵀCZ`, formed
+    /// from `Z`'s structure (a 5-row block and an identity) in `O(N²)`.
     pub fn reduced(&self) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
-        let zt = self.z.transpose();
-        (zt * &self.a * &self.z, zt * &self.b * &self.z, zt * &self.c * &self.z)
+        (self.project(&self.a), self.project(&self.b), self.project(&self.c))
+    }
+
+    /// `Zᵀ M Z`.
+    pub fn project(&self, m: &Mat<f64>) -> Mat<f64> {
+        let k = self.null5.ncols();
+        let no = self.others.len();
+        let n5 = &self.null5;
+        let (root, others) = (&self.root, &self.others);
+        // M Z restricted to the root block columns: (M_{·R} N5).
+        let mut mz = Mat::<f64>::zeros(m.nrows(), k);
+        for c in 0..k {
+            for r in 0..m.nrows() {
+                mz[(r, c)] = (0..5).map(|i| m[(r, root[i])] * n5[(i, c)]).sum();
+            }
+        }
+        Mat::from_fn(k + no, k + no, |i, j| match (i < k, j < k) {
+            (true, true) => (0..5).map(|t| n5[(t, i)] * mz[(root[t], j)]).sum(),
+            (true, false) => (0..5).map(|t| n5[(t, i)] * m[(root[t], others[j - k])]).sum(),
+            (false, true) => mz[(others[i - k], j)],
+            (false, false) => m[(others[i - k], others[j - k])],
+        })
     }
 }
 
@@ -122,5 +148,5 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
     for (k, &i) in others.iter().enumerate() {
         z[(i, null5.ncols() + k)] = 1.0;
     }
-    Ok(System { a, b, c, r, z, warnings })
+    Ok(System { a, b, c, r, z, warnings, null5, root: idx, others })
 }

@@ -152,7 +152,7 @@ impl Sections {
             }
         }
         for (i, s) in self.span.iter().enumerate() {
-            finite(&format!("span[{i}]"), *s)?;
+            finite(format!("span[{i}]"), *s)?;
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
@@ -175,14 +175,14 @@ impl Sections {
             }
         }
         for i in 0..n {
-            positive(&format!("mass[{i}]"), self.mass[i])?;
-            non_negative(&format!("i_yy[{i}]"), self.i_yy[i])?;
-            non_negative(&format!("i_zz[{i}]"), self.i_zz[i])?;
-            positive(&format!("i_yy[{i}] + i_zz[{i}]"), self.i_yy[i] + self.i_zz[i])?;
-            positive(&format!("ei_flap[{i}]"), self.ei_flap[i])?;
-            positive(&format!("ei_lag[{i}]"), self.ei_lag[i])?;
-            positive(&format!("gj[{i}]"), self.gj[i])?;
-            finite(&format!("twist_deg[{i}]"), self.twist_deg[i])?;
+            positive(format!("mass[{i}]"), self.mass[i])?;
+            non_negative(format!("i_yy[{i}]"), self.i_yy[i])?;
+            non_negative(format!("i_zz[{i}]"), self.i_zz[i])?;
+            positive(format!("i_yy[{i}] + i_zz[{i}]"), self.i_yy[i] + self.i_zz[i])?;
+            positive(format!("ei_flap[{i}]"), self.ei_flap[i])?;
+            positive(format!("ei_lag[{i}]"), self.ei_lag[i])?;
+            positive(format!("gj[{i}]"), self.gj[i])?;
+            finite(format!("twist_deg[{i}]"), self.twist_deg[i])?;
         }
         Ok(())
     }
@@ -390,11 +390,11 @@ impl Blade {
         sections.span[0] = 0.0;
         sections.span[last] = length;
         for (i, &(s, m)) in point_masses.iter().enumerate() {
-            finite(&format!("point_masses[{i}].s"), s)?;
+            finite(format!("point_masses[{i}].s"), s)?;
             if !(0.0..=length * (1.0 + 1e-12)).contains(&s) {
                 return Err(Error::invalid(format!("point_masses[{i}].s"), s, format!("a station in [0, {length}]")));
             }
-            positive(&format!("point_masses[{i}].mass"), m)?;
+            positive(format!("point_masses[{i}].mass"), m)?;
         }
         let point_masses: Vec<(f64, f64)> = point_masses.into_iter().map(|(s, m)| (s.min(length), m)).collect();
 

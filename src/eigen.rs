@@ -13,20 +13,10 @@ fn cholesky(a: &Mat<f64>, what: &str) -> Result<Mat<f64>> {
     Ok(llt.L().to_owned())
 }
 
-/// Inverse of a lower-triangular matrix (forward substitution).
+/// Inverse of a lower-triangular matrix.
 fn lower_inverse(l: &Mat<f64>) -> Mat<f64> {
-    let n = l.nrows();
-    let mut inv = Mat::<f64>::zeros(n, n);
-    for j in 0..n {
-        inv[(j, j)] = 1.0 / l[(j, j)];
-        for i in (j + 1)..n {
-            let mut s = 0.0;
-            for k in j..i {
-                s += l[(i, k)] * inv[(k, j)];
-            }
-            inv[(i, j)] = -s / l[(i, i)];
-        }
-    }
+    let mut inv = Mat::<f64>::identity(l.nrows(), l.nrows());
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), inv.as_mut(), faer::Par::Seq);
     inv
 }
 
@@ -219,25 +209,15 @@ pub fn symmetric_quadratic(a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<
     symmetrize(&mut kt);
     let evd =
         kt.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
-    let y = evd.U();
+    // x_k = L⁻ᵀ y_k (A-orthonormal); ω² by the Rayleigh quotient xᵀCx / xᵀAx.
+    let x = li.transpose() * evd.U();
+    let (cx, ax) = (c * &x, a * &x);
     let mut lambda = Vec::with_capacity(2 * n);
     let mut q = Mat::<c64>::zeros(if vectors { n } else { 0 }, if vectors { 2 * n } else { 0 });
-    let mut x = vec![0.0; n];
     for k in 0..n {
-        // x = L⁻ᵀ y_k (A-orthonormal), then ω² = xᵀCx / xᵀAx.
-        for i in 0..n {
-            x[i] = (i..n).map(|j| li[(j, i)] * y[(j, k)]).sum();
-        }
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..n {
-            let (mut ci, mut ai) = (0.0, 0.0);
-            for j in 0..n {
-                ci += c[(i, j)] * x[j];
-                ai += a[(i, j)] * x[j];
-            }
-            num += x[i] * ci;
-            den += x[i] * ai;
-        }
+        let xk = x.col_as_slice(k);
+        let num: f64 = xk.iter().zip(cx.col_as_slice(k)).map(|(a, b)| a * b).sum();
+        let den: f64 = xk.iter().zip(ax.col_as_slice(k)).map(|(a, b)| a * b).sum();
         let w2 = num / den;
         let (l1, l2) = if w2 >= 0.0 {
             (c64::new(0.0, w2.sqrt()), c64::new(0.0, -w2.sqrt()))
@@ -245,9 +225,16 @@ pub fn symmetric_quadratic(a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<
             (c64::new((-w2).sqrt(), 0.0), c64::new(-(-w2).sqrt(), 0.0))
         };
         if vectors {
-            for i in 0..n {
-                q[(i, 2 * k)] = c64::new(x[i], 0.0);
-                q[(i, 2 * k + 1)] = c64::new(x[i], 0.0);
+            // Only the root with Im λ ≥ 0 (or the positive real one) is kept.
+            let col = q.col_as_slice_mut(2 * k);
+            for (o, v) in col.iter_mut().zip(xk) {
+                *o = c64::new(*v, 0.0);
+            }
+            if w2 < 0.0 {
+                let col = q.col_as_slice_mut(2 * k + 1);
+                for (o, v) in col.iter_mut().zip(xk) {
+                    *o = c64::new(*v, 0.0);
+                }
             }
         }
         lambda.push(l1);

@@ -53,13 +53,13 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidValue`].
-    pub fn invalid(field: impl Into<String>, value: impl std::fmt::Display, expected: impl Into<String>) -> Self {
-        Error::InvalidValue { field: field.into(), value: value.to_string(), expected: expected.into() }
+    pub fn invalid(field: impl std::fmt::Display, value: impl std::fmt::Display, expected: impl Into<String>) -> Self {
+        Error::InvalidValue { field: field.to_string(), value: value.to_string(), expected: expected.into() }
     }
 }
 
 /// Checks that `x` is finite and `> 0`.
-pub(crate) fn positive(field: &str, x: f64) -> Result<()> {
+pub(crate) fn positive(field: impl std::fmt::Display, x: f64) -> Result<()> {
     if x.is_finite() && x > 0.0 {
         Ok(())
     } else {
@@ -68,7 +68,7 @@ pub(crate) fn positive(field: &str, x: f64) -> Result<()> {
 }
 
 /// Checks that `x` is finite and `>= 0`.
-pub(crate) fn non_negative(field: &str, x: f64) -> Result<()> {
+pub(crate) fn non_negative(field: impl std::fmt::Display, x: f64) -> Result<()> {
     if x.is_finite() && x >= 0.0 {
         Ok(())
     } else {
@@ -77,7 +77,7 @@ pub(crate) fn non_negative(field: &str, x: f64) -> Result<()> {
 }
 
 /// Checks that `x` is finite.
-pub(crate) fn finite(field: &str, x: f64) -> Result<()> {
+pub(crate) fn finite(field: impl std::fmt::Display, x: f64) -> Result<()> {
     if x.is_finite() {
         Ok(())
     } else {
@@ -86,7 +86,7 @@ pub(crate) fn finite(field: &str, x: f64) -> Result<()> {
 }
 
 /// Checks that `x` is `>= 0` (infinity allowed: a rigid element).
-pub(crate) fn stiffness(field: &str, x: f64) -> Result<()> {
+pub(crate) fn stiffness(field: impl std::fmt::Display, x: f64) -> Result<()> {
     if x >= 0.0 {
         Ok(())
     } else {

@@ -19,13 +19,24 @@ pub fn eigenvalues(m: &Mat<f64>) -> Result<Vec<c64>> {
             a[i * n + j] = m[(i, j)];
         }
     }
-    hessenberg(&mut a, n);
-    hqr(&mut a, n)
+    // Compiled once more with AVX2/FMA enabled and picked at run time, so the
+    // inner loops vectorize where the processor allows (pulp's dispatch).
+    struct Run<'a>(&'a mut [f64], usize);
+    impl pulp::WithSimd for Run<'_> {
+        type Output = Result<Vec<c64>>;
+        #[inline(always)]
+        fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
+            hessenberg(self.0, self.1);
+            hqr(self.0, self.1)
+        }
+    }
+    pulp::Arch::new().dispatch(Run(&mut a, n))
 }
 
 /// In-place Householder reduction of the row-major `a` to upper Hessenberg
 /// form (similarity transform; entries below the subdiagonal are left as
 /// garbage and ignored by [`hqr`]).
+#[inline(always)]
 pub fn hessenberg(a: &mut [f64], n: usize) {
     let mut u = vec![0.0; n];
     let mut fbuf = vec![0.0; n];
@@ -71,6 +82,7 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
 }
 
 /// Francis double-shift QR on the upper Hessenberg row-major `a`.
+#[inline(always)]
 pub fn hqr(a: &mut [f64], n: usize) -> Result<Vec<c64>> {
     let at = |i: usize, j: usize| i * n + j;
     let mut wr = vec![0.0; n];

@@ -120,35 +120,39 @@ impl Modes {
         let lay = bm.layout;
         let n = lay.n();
         let has_vec = spec.vectors.ncols() > 0;
-        let tip = blade.basis_at(blade.length());
+        let tip = if has_vec { Some(blade.basis_at(blade.length())) } else { None };
         let mut vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { osc.len() } else { 0 });
         let mut real_vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { real.len() } else { 0 });
-        if has_vec {
+        if let Some(tip) = &tip {
             for (k, &(_, i)) in real.iter().enumerate() {
-                let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
-                let scale = normalizer(&q, &tip, lay.nv, lay.nw);
-                for r in 0..n {
-                    real_vectors[(r, k)] = q[r] / scale;
+                let scale = normalizer(spec.vectors.col_as_slice(i), tip, lay.nv, lay.nw);
+                for (o, x) in real_vectors.col_as_slice_mut(k).iter_mut().zip(spec.vectors.col_as_slice(i)) {
+                    *o = x / scale;
                 }
             }
         }
         let mut energy = Vec::new();
         let mut families = Vec::new();
-        if has_vec {
+        if let Some(tip) = &tip {
             for (k, &i) in osc.iter().enumerate() {
-                let q: Vec<c64> = (0..n).map(|r| spec.vectors[(r, i)]).collect();
-                let scale = normalizer(&q, &tip, lay.nv, lay.nw);
-                for r in 0..n {
-                    vectors[(r, k)] = q[r] / scale;
+                let scale = normalizer(spec.vectors.col_as_slice(i), tip, lay.nv, lay.nw);
+                for (o, x) in vectors.col_as_slice_mut(k).iter_mut().zip(spec.vectors.col_as_slice(i)) {
+                    *o = x / scale;
                 }
-                let blocks = [(0, lay.nv), (lay.nv, lay.nv + lay.nw), (lay.nv + lay.nw, n)];
+            }
+            // Kinetic-energy fractions per family: A is block diagonal (v, w,
+            // φ), so Σ over a block of (Re q ∘ A Re q + Im q ∘ A Im q) is that
+            // block's share of qᴴ A q.
+            let re = Mat::<f64>::from_fn(n, osc.len(), |r, k| vectors[(r, k)].re);
+            let im = Mat::<f64>::from_fn(n, osc.len(), |r, k| vectors[(r, k)].im);
+            let (are, aim) = (&bm.a * &re, &bm.a * &im);
+            let blocks = [(0, lay.nv), (lay.nv, lay.nv + lay.nw), (lay.nv + lay.nw, n)];
+            for k in 0..osc.len() {
+                let (r, i) = (re.col_as_slice(k), im.col_as_slice(k));
+                let (ar, ai) = (are.col_as_slice(k), aim.col_as_slice(k));
                 let mut e = [0.0; 3];
                 for (b, &(lo, hi)) in blocks.iter().enumerate() {
-                    for r in lo..hi {
-                        for c in lo..hi {
-                            e[b] += (q[r].conj() * q[c]).re * bm.a[(r, c)];
-                        }
-                    }
+                    e[b] = (lo..hi).map(|j| r[j] * ar[j] + i[j] * ai[j]).sum();
                 }
                 let tot: f64 = e.iter().sum();
                 energy.push(e.map(|x| x / tot));

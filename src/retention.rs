@@ -230,7 +230,7 @@ impl RootRows {
             }
         }
     }
-    fn add_element(&mut self, name: &str, g: [f64; 5], k: f64, c: f64) {
+    fn add_element(&mut self, name: impl std::fmt::Display, g: [f64; 5], k: f64, c: f64) {
         if k.is_infinite() {
             self.constraints.push(g);
             self.constraint_sources.push(name.to_string());
@@ -545,42 +545,51 @@ fn set_param(kind: &mut PartKind, name: &str, v: f64) {
     }
 }
 
-fn damping(field: &str, c: f64) -> Result<()> {
+fn damping(field: impl std::fmt::Display + Copy, c: f64) -> Result<()> {
     if c.is_infinite() {
         return Err(Error::invalid(field, c, "a finite damping rate >= 0 (infinite damping is not allowed)"));
     }
     non_negative(field, c)
 }
 
+/// `part.param`, formatted only when an error needs it.
+struct Field<'a>(&'a str, &'a str);
+
+impl std::fmt::Display for Field<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}.{}", self.0, self.1)
+    }
+}
+
 fn validate(name: &str, kind: &PartKind) -> Result<()> {
-    let f = |p: &str| format!("{name}.{p}");
+    let f = |p: &'static str| Field(name, p);
     match *kind {
         PartKind::Point { at, direction, k, c } => {
             for (i, x) in at.iter().enumerate() {
-                finite(&f(["x", "y", "z"][i]), *x)?;
+                finite(f(["x", "y", "z"][i]), *x)?;
             }
             for (i, x) in direction.iter().enumerate() {
-                finite(&f(["dx", "dy", "dz"][i]), *x)?;
+                finite(f(["dx", "dy", "dz"][i]), *x)?;
             }
             let n = direction.iter().map(|x| x * x).sum::<f64>().sqrt();
             if n == 0.0 {
                 return Err(Error::invalid(f("direction"), "(0, 0, 0)", "a non-zero direction vector"));
             }
-            stiffness(&f("k"), k)?;
+            stiffness(f("k"), k)?;
             damping(&f("c"), c)?;
         }
         PartKind::Angular { k, c, .. } => {
-            stiffness(&f("k"), k)?;
+            stiffness(f("k"), k)?;
             damping(&f("c"), c)?;
         }
         PartKind::RootStiffness(m) => {
             for i in 0..5 {
                 for j in 0..5 {
-                    finite(&f(&format!("K[{i}][{j}]")), m[i][j])?;
+                    finite(format!("{name}.K[{i}][{j}]"), m[i][j])?;
                     let tol = 1e-9 * (m[i][i].abs() + m[j][j].abs()).max(f64::MIN_POSITIVE);
                     if (m[i][j] - m[j][i]).abs() > tol {
                         return Err(Error::invalid(
-                            f(&format!("K[{i}][{j}]")),
+                            format!("{name}.K[{i}][{j}]"),
                             m[i][j],
                             format!("symmetric: K[{j}][{i}] = {}", m[j][i]),
                         ));
@@ -602,42 +611,42 @@ fn validate(name: &str, kind: &PartKind) -> Result<()> {
         }
         PartKind::Clamp => {}
         PartKind::Hinge { at, .. } => {
-            finite(&f("at"), at)?;
+            finite(f("at"), at)?;
             if at > 0.0 {
                 return Err(Error::invalid(f("at"), at, "a hinge station <= 0 (at or inboard of the attachment)"));
             }
         }
         PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
             for (n, v) in [("k_y", k_y), ("k_z", k_z), ("k_xi", k_xi), ("k_beta", k_beta), ("k_theta", k_theta)] {
-                stiffness(&f(n), v)?;
+                stiffness(f(n), v)?;
             }
         }
         PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
-            stiffness(&f("k_c"), k_c)?;
-            finite(&f("e_theta"), e_theta)?;
+            stiffness(f("k_c"), k_c)?;
+            finite(f("e_theta"), e_theta)?;
             if e_theta == 0.0 {
                 return Err(Error::invalid(f("e_theta"), e_theta, "a non-zero pitch horn arm"));
             }
-            finite(&f("hinge"), hinge)?;
+            finite(f("hinge"), hinge)?;
             if !(delta3_deg.abs() < 90.0) {
                 return Err(Error::invalid(f("delta3_deg"), delta3_deg, "an angle in (-90, 90) degrees"));
             }
         }
         PartKind::LagSnubber { k_sxi: k, lever, h, hinge } | PartKind::FlapSnubber { k_sbeta: k, lever, h, hinge } => {
-            stiffness(&f(if matches!(kind, PartKind::LagSnubber { .. }) { "k_sxi" } else { "k_sbeta" }), k)?;
-            finite(&f("lever"), lever)?;
-            finite(&f("h"), h)?;
-            finite(&f("hinge"), hinge)?;
+            stiffness(f(if matches!(kind, PartKind::LagSnubber { .. }) { "k_sxi" } else { "k_sbeta" }), k)?;
+            finite(f("lever"), lever)?;
+            finite(f("h"), h)?;
+            finite(f("hinge"), hinge)?;
         }
         PartKind::LagDamper { c_xi, eps_xi } => {
             damping(&f("c_xi"), c_xi)?;
-            finite(&f("eps_xi"), eps_xi)?;
+            finite(f("eps_xi"), eps_xi)?;
         }
         PartKind::Flexstrap { length_f, ei_lag_f, ei_flap_f, gj_f } => {
-            crate::error::positive(&f("length_f"), length_f)?;
-            crate::error::positive(&f("ei_lag_f"), ei_lag_f)?;
-            crate::error::positive(&f("ei_flap_f"), ei_flap_f)?;
-            crate::error::positive(&f("gj_f"), gj_f)?;
+            crate::error::positive(f("length_f"), length_f)?;
+            crate::error::positive(f("ei_lag_f"), ei_lag_f)?;
+            crate::error::positive(f("ei_flap_f"), ei_flap_f)?;
+            crate::error::positive(f("gj_f"), gj_f)?;
         }
     }
     Ok(())
@@ -659,7 +668,7 @@ fn part_rows(name: &str, kind: &PartKind, t0: f64, rows: &mut RootRows) {
     match *kind {
         PartKind::Point { at, direction, k, c } => rows.add_element(name, point_row(at, unit(direction)), k, c),
         PartKind::Angular { dof, k, c } => {
-            rows.add_element(&format!("{name}({})", dof.name()), unit_row(dof.index()), k, c)
+            rows.add_element(format_args!("{name}({})", dof.name()), unit_row(dof.index()), k, c)
         }
         PartKind::RootStiffness(m) => {
             for i in 0..5 {
@@ -685,11 +694,11 @@ fn part_rows(name: &str, kind: &PartKind, t0: f64, rows: &mut RootRows) {
             }
         }
         PartKind::RootSprings { k_y, k_z, k_xi, k_beta, k_theta } => {
-            rows.add_element(&format!("{name}.k_y"), unit_row(root::V0), k_y, 0.0);
-            rows.add_element(&format!("{name}.k_z"), unit_row(root::W0), k_z, 0.0);
-            rows.add_element(&format!("{name}.k_xi"), unit_row(root::XI), k_xi, 0.0);
-            rows.add_element(&format!("{name}.k_beta"), unit_row(root::BETA), k_beta, 0.0);
-            rows.add_element(&format!("{name}.k_theta"), unit_row(root::PHI), k_theta, 0.0);
+            rows.add_element(Field(name, "k_y"), unit_row(root::V0), k_y, 0.0);
+            rows.add_element(Field(name, "k_z"), unit_row(root::W0), k_z, 0.0);
+            rows.add_element(Field(name, "k_xi"), unit_row(root::XI), k_xi, 0.0);
+            rows.add_element(Field(name, "k_beta"), unit_row(root::BETA), k_beta, 0.0);
+            rows.add_element(Field(name, "k_theta"), unit_row(root::PHI), k_theta, 0.0);
         }
         PartKind::PitchLink { k_c, e_theta, delta3_deg, hinge } => {
             let x = hinge + e_theta * delta3_deg.to_radians().tan();

@@ -164,7 +164,7 @@ impl Rotor {
                     eigen::quadratic(&a, &b, &c, vectors)?
                 };
                 if vectors {
-                    spec.vectors = sys.z.map_complex() * &spec.vectors;
+                    spec.vectors = expand(&sys.z, &spec);
                 }
                 spec
             }
@@ -176,11 +176,21 @@ impl Rotor {
     }
 }
 
-trait MapComplex {
-    fn map_complex(&self) -> faer::Mat<faer::c64>;
-}
-impl MapComplex for faer::Mat<f64> {
-    fn map_complex(&self) -> faer::Mat<faer::c64> {
-        faer::Mat::from_fn(self.nrows(), self.ncols(), |i, j| faer::c64::new(self[(i, j)], 0.0))
+/// `q = Z p` for the roots a result keeps (`Im λ ≥ 0`); the conjugates'
+/// columns stay zero. Real `Z` times complex `p` as two real products.
+fn expand(z: &faer::Mat<f64>, spec: &eigen::Spectrum) -> faer::Mat<faer::c64> {
+    let (n, m) = (z.nrows(), z.ncols());
+    let k = spec.lambda.len();
+    let keep: Vec<usize> = (0..k).filter(|&c| spec.lambda[c].im >= 0.0).collect();
+    let re = faer::Mat::<f64>::from_fn(m, keep.len(), |i, j| spec.vectors[(i, keep[j])].re);
+    let im = faer::Mat::<f64>::from_fn(m, keep.len(), |i, j| spec.vectors[(i, keep[j])].im);
+    let (zr, zi) = (z * &re, z * &im);
+    let mut q = faer::Mat::<faer::c64>::zeros(n, k);
+    for (j, &c) in keep.iter().enumerate() {
+        let (a, b) = (zr.col_as_slice(j), zi.col_as_slice(j));
+        for (o, (x, y)) in q.col_as_slice_mut(c).iter_mut().zip(a.iter().zip(b)) {
+            *o = faer::c64::new(*x, *y);
+        }
     }
+    q
 }

@@ -273,6 +273,27 @@ impl Blade {
         Ok(d)
     }
 
+    /// The section table: dict of arrays `span` (m from the attachment),
+    /// `mass`, `i_yy`, `i_zz`, `ei_flap`, `ei_lag`, `gj`, `twist_deg`.
+    #[getter]
+    fn sections<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = self.inner.sections();
+        let d = PyDict::new(py);
+        for (k, v) in [
+            ("span", &s.span),
+            ("mass", &s.mass),
+            ("i_yy", &s.i_yy),
+            ("i_zz", &s.i_zz),
+            ("ei_flap", &s.ei_flap),
+            ("ei_lag", &s.ei_lag),
+            ("gj", &s.gj),
+            ("twist_deg", &s.twist_deg),
+        ] {
+            d.set_item(k, vec1(py, v.clone()))?;
+        }
+        Ok(d)
+    }
+
     /// Rotor radius R (m).
     #[getter]
     fn radius(&self) -> f64 {
