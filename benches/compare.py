@@ -143,7 +143,35 @@ def main():
     )
     print(f"\n5. thread scaling: 1 thread / all threads = {t_ours1 / t_ours:.2f}x")
 
+    memory()
     campbell_vs_pybmodes()
+
+
+MEM_SCRIPT = """
+import resource, sys, numpy as np, rotormodes as rm
+n = int(sys.argv[1])
+r = rm.paper.case("I")
+out = r.batch(286.0, {"k_c": np.geomspace(1e4, 1e8, n), "delta3_deg": np.linspace(-40, 40, n)},
+              n_modes=6)
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+"""
+
+
+def memory():
+    import subprocess
+
+    peak = {}
+    for n in (100, 10_000):
+        p = subprocess.run(
+            [sys.executable, "-c", MEM_SCRIPT, str(n)], capture_output=True, text=True, check=True
+        )
+        peak[n] = int(p.stdout.strip()) / 1024  # MiB (ru_maxrss is KiB on Linux)
+    out = 10_000 * 6 * 2 * 8 / 2**20
+    print(
+        f"\n6. memory: peak RSS {peak[100]:.1f} MiB for 100 variants, {peak[10_000]:.1f} MiB for "
+        f"10,000 (+{peak[10_000] - peak[100]:.1f} MiB; the output arrays are {out:.1f} MiB "
+        "and the inputs 0.2 MiB)"
+    )
 
 
 def campbell_vs_pybmodes():

@@ -92,6 +92,9 @@ pub fn solve(
     vectors: bool,
     method: Method,
 ) -> Result<BatchResult> {
+    if n_modes == 0 {
+        return Err(Error::invalid("n_modes", 0, "at least 1 mode per variant"));
+    }
     for (k, v) in designs.values.iter().enumerate() {
         if v.len() != designs.names.len() {
             return Err(Error::LengthMismatch {
@@ -103,34 +106,34 @@ pub fn solve(
     }
     // Build the blade matrices once, before the threads need them.
     rotor.blade_matrices(op.collective(), op.coning())?;
-    let results: Vec<Result<Modes>> = (0..designs.len())
-        .into_par_iter()
-        .map(|i| {
-            let (r, o) = variant(rotor, op, designs, i)?;
-            r.solve(&o, method, vectors)
-        })
-        .collect();
     let mut frequency = vec![f64::NAN; designs.len() * n_modes];
     let mut damping_ratio = vec![f64::NAN; designs.len() * n_modes];
-    let mut all = Vec::with_capacity(if vectors { designs.len() } else { 0 });
-    for (i, r) in results.into_iter().enumerate() {
-        let m = r.map_err(|e| match e {
-            Error::InvalidValue { field, value, expected } => {
-                Error::InvalidValue { field: format!("variant {i}: {field}"), value, expected }
-            }
-            Error::Numerical(s) => Error::Numerical(format!("variant {i}: {s}")),
-            other => other,
-        })?;
-        let (f, z) = (m.frequency(), m.damping_ratio());
-        for j in 0..n_modes.min(f.len()) {
-            frequency[i * n_modes + j] = f[j];
-            damping_ratio[i * n_modes + j] = z[j];
+    let name = |i: usize, e: Error| match e {
+        Error::InvalidValue { field, value, expected } => {
+            Error::InvalidValue { field: format!("variant {i}: {field}"), value, expected }
         }
-        if vectors {
-            all.push(m);
+        Error::Numerical(s) => Error::Numerical(format!("variant {i}: {s}")),
+        other => other,
+    };
+    let solve_one = |i: usize, f: &mut [f64], z: &mut [f64]| -> Result<Modes> {
+        let (r, o) = variant(rotor, op, designs, i).map_err(|e| name(i, e))?;
+        let m = r.solve(&o, method, vectors).map_err(|e| name(i, e))?;
+        for (j, (w, d)) in m.frequency().into_iter().zip(m.damping_ratio()).take(n_modes).enumerate() {
+            f[j] = w;
+            z[j] = d;
         }
-    }
-    Ok(BatchResult { n_modes, frequency, damping_ratio, modes: vectors.then_some(all) })
+        Ok(m)
+    };
+    let rows = frequency.par_chunks_mut(n_modes.max(1)).zip(damping_ratio.par_chunks_mut(n_modes.max(1))).enumerate();
+    let modes = if vectors {
+        Some(rows.map(|(i, (f, z))| solve_one(i, f, z)).collect::<Result<Vec<Modes>>>()?)
+    } else {
+        // Eigenvalues only: results go straight into the output arrays; no
+        // per-variant result outlives its solve.
+        rows.try_for_each(|(i, (f, z))| solve_one(i, f, z).map(drop))?;
+        None
+    };
+    Ok(BatchResult { n_modes, frequency, damping_ratio, modes })
 }
 
 /// Divergence speed (rpm) of every variant, in parallel (NaN: none; 0:
