@@ -84,6 +84,9 @@ pub struct Modes {
     pub n_zero_roots: usize,
     /// Notes from assembly (redundant constraints …).
     pub warnings: Vec<String>,
+    /// Largest normwise backward error of the modes, when checked
+    /// ([`crate::Rotor::modes_checked`]).
+    pub residual: Option<f64>,
     blade: Arc<Blade>,
 }
 
@@ -184,6 +187,7 @@ impl Modes {
             real_vectors,
             n_zero_roots: n_zero,
             warnings,
+            residual: None,
             blade,
         }
     }
@@ -212,6 +216,19 @@ impl Modes {
     pub fn per_rev(&self) -> Option<Vec<f64>> {
         (self.omega > 0.0).then(|| self.frequency().iter().map(|w| w / self.omega).collect())
     }
+    /// A condition estimate: the spread `max |λ| / min |λ|` of the
+    /// non-zero roots. Relative errors of the lowest modes are about
+    /// `ε` times this (ε = 2.2e-16).
+    pub fn condition(&self) -> f64 {
+        let all = self.eigenvalues.iter().map(|l| l.norm()).chain(self.real_roots.iter().map(|r| r.abs()));
+        let (lo, hi) = all.filter(|&x| x > 0.0).fold((f64::INFINITY, 0.0f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
+        if hi > 0.0 {
+            hi / lo
+        } else {
+            1.0
+        }
+    }
+
     /// Damping ratios `ζ = −Re λ / |λ|`.
     pub fn damping_ratio(&self) -> Vec<f64> {
         self.eigenvalues.iter().map(|l| -l.re / l.norm()).collect()

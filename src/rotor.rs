@@ -172,8 +172,60 @@ impl Rotor {
         };
         let omega = op.omega();
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
-        Ok(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings))
+        let modes = Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings.clone());
+        // Debug builds (the test suite) check every solve's residual.
+        if cfg!(debug_assertions) && vectors {
+            let r = residual(&sys, &modes);
+            if !(r < 1e-7) {
+                return Err(Error::Numerical(format!("eigen-residual {r:.3e} exceeds 1e-7")));
+            }
+        }
+        Ok(modes)
     }
+
+    /// Modes with their accuracy checked: the largest normwise backward
+    /// error `‖Zᵀ(λ²A + λB + C)q‖ / ((|λ|²‖A‖ + |λ|‖B‖ + ‖C‖)‖q‖)` over the
+    /// oscillatory modes and real roots, on the null space of the
+    /// constraints. Returns the modes and that residual.
+    pub fn modes_checked(&self, op: &Operating, method: Method) -> Result<(Modes, f64)> {
+        let (_, sys) = self.system(op, method)?;
+        let mut m = self.modes(op, method)?;
+        let r = residual(&sys, &m);
+        m.residual = Some(r);
+        Ok((m, r))
+    }
+}
+
+/// Normwise backward error of the modes on the reduced system.
+pub fn residual(sys: &crate::assembly::System, m: &Modes) -> f64 {
+    let (a, b, c) = sys.reduced();
+    let (na, nb, nc) = (a.norm_l2(), b.norm_l2(), c.norm_l2());
+    let z = &sys.z;
+    let n = z.ncols();
+    let mut worst = 0.0f64;
+    let cols = (0..m.vectors.ncols()).map(|k| (m.eigenvalues[k], &m.vectors, k));
+    let reals = (0..m.real_vectors.ncols()).map(|k| (faer::c64::new(m.real_roots[k], 0.0), &m.real_vectors, k));
+    for (lam, v, k) in cols.chain(reals) {
+        // p = Zᵀ q (Z has orthonormal columns and q = Z p).
+        let q = v.col_as_slice(k);
+        let p: Vec<faer::c64> = (0..n).map(|j| (0..z.nrows()).map(|i| q[i] * z[(i, j)]).sum()).collect();
+        let pn = p.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if pn == 0.0 {
+            continue;
+        }
+        let l2 = lam * lam;
+        let mut rn = 0.0;
+        for i in 0..n {
+            let mut r = faer::c64::new(0.0, 0.0);
+            for j in 0..n {
+                r += (l2 * a[(i, j)] + lam * b[(i, j)] + c[(i, j)]) * p[j];
+            }
+            rn += r.norm_sqr();
+        }
+        let scale = (lam.norm_sqr() * na + lam.norm() * nb + nc) * pn;
+        worst = worst.max(rn.sqrt() / scale);
+    }
+    worst
 }
 
 /// `q = Z p` for the roots a result keeps (`Im λ ≥ 0`); the conjugates'

@@ -175,6 +175,10 @@ class Modes:
     @property
     def energy_fractions(self) -> npt.NDArray[np.float64]: ...
     @property
+    def residual(self) -> float | None: ...
+    @property
+    def condition(self) -> float: ...
+    @property
     def warnings(self) -> list[str]: ...
     def shape(
         self, s: ArrayLike
@@ -192,6 +196,7 @@ class Rotor:
         collective_deg: float | None = 0.0,
         coning_deg: float | None = 0.0,
         method: str = "lagrange",
+        check: bool = False,
     ) -> Modes: ...
     def campbell(
         self,

@@ -698,7 +698,7 @@ impl Rotor {
     /// Modes at `rpm` (≥ 0), collective and coning in degrees. `method` is
     /// "lagrange" (null-space, default), "descriptor" (paper Eq. 3 pencil,
     /// QZ) or "pseudo" (paper Eqs. 4-7; no infinite stiffness).
-    #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange", check=false))]
     fn modes(
         &self,
         py: Python<'_>,
@@ -706,6 +706,7 @@ impl Rotor {
         collective_deg: Option<&Bound<'_, PyAny>>,
         coning_deg: Option<&Bound<'_, PyAny>>,
         method: &str,
+        check: bool,
     ) -> PyResult<Modes> {
         let op = Operating {
             rpm: num("rpm", rpm)?,
@@ -714,6 +715,18 @@ impl Rotor {
         };
         let method = Method::parse(method)?;
         let rotor = &self.inner;
+        if check {
+            // `check=True`: the normwise backward error of every mode, and a
+            // SolverError (with the condition estimate) if it exceeds 1e-8.
+            let (m, r) = py.detach(|| rotor.modes_checked(&op, method))?;
+            if !(r <= 1e-8) {
+                return Err(SolverError::new_err(format!(
+                    "eigen-residual {r:.3e} exceeds 1e-8 (condition estimate {:.3e}); try a smaller basis or method=\"descriptor\"",
+                    m.condition()
+                )));
+            }
+            return Ok(Modes { inner: m });
+        }
         let modes = py.detach(|| rotor.modes(&op, method))?;
         Ok(Modes { inner: modes })
     }
@@ -1116,6 +1129,18 @@ impl Modes {
     fn energy_fractions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let e = &self.inner.energy_fractions;
         Array2::from_shape_fn((e.len(), 3), |(i, j)| e[i][j]).into_pyarray(py)
+    }
+    /// Largest normwise backward error of the modes (None unless solved
+    /// with `check=True`).
+    #[getter]
+    fn residual(&self) -> Option<f64> {
+        self.inner.residual
+    }
+    /// Condition estimate: max |λ| / min |λ| over the non-zero roots; the
+    /// lowest modes' relative errors are about 2.2e-16 times this.
+    #[getter]
+    fn condition(&self) -> f64 {
+        self.inner.condition()
     }
     /// Notes from assembly (e.g. redundant constraints).
     #[getter]

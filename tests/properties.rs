@@ -1,0 +1,146 @@
+//! Property tests (issue 6) over random valid blades and retentions:
+//! physics that must hold whatever the inputs.
+
+use proptest::prelude::*;
+use rotormodes::eigen::quadratic;
+use rotormodes::{Blade, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
+
+fn blade_strategy() -> impl Strategy<Value = Blade> {
+    (2.0..10.0f64, 0.0..0.3f64, 5.0..30.0f64, 1e4..1e7f64, 1.0..30.0f64, 1e3..1e5f64, 2usize..4, 2usize..4, 1usize..3)
+        .prop_map(|(r, ef, m, ei, ratio, gj, nl, nf, nt)| {
+            Blade::uniform(r, ef * r, m, 0.01, 0.2, ei, ei * ratio, gj, vec![], ModeCounts::new(nl, nf, nt)).unwrap()
+        })
+}
+
+fn springs_strategy() -> impl Strategy<Value = Retention> {
+    (1e5..1e8f64, 1e5..1e8f64, 1e3..1e6f64, 1e3..1e6f64, 1e3..1e6f64, 0.05..0.3f64, -40.0..40.0f64, 1e4..1e7f64)
+        .prop_map(|(ky, kz, kxi, kb, kt, et, d3, kc)| {
+            let mut r = Retention::free();
+            r.add(None, PartKind::RootSprings { k_y: ky, k_z: kz, k_xi: kxi, k_beta: kb, k_theta: kt }).unwrap();
+            r.add(None, PartKind::PitchLink { k_c: kc, e_theta: et, delta3_deg: d3, hinge: 0.0 }).unwrap();
+            r
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn eigenvalues_come_in_conjugate_pairs(blade in blade_strategy(), ret in springs_strategy(), rpm in 0.0..400.0f64, cone in 0.0..8.0f64, c in 0.0..1e4f64) {
+        let mut ret = ret;
+        ret.add(None, PartKind::LagDamper { c_xi: c, eps_xi: 0.1 }).unwrap();
+        let rotor = Rotor::new(blade, ret);
+        let (_, sys) = rotor.system(&Operating { rpm, collective_deg: 3.0, coning_deg: cone }, Method::Lagrange).unwrap();
+        let (a, b, cc) = sys.reduced();
+        let lam = quadratic(&a, &b, &cc, false).unwrap().lambda;
+        let scale = lam.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        for l in &lam {
+            // its conjugate is in the spectrum too
+            let best = lam.iter().map(|m| (m - l.conj()).norm()).fold(f64::INFINITY, f64::min);
+            prop_assert!(best <= 1e-9 * scale, "{l} has no conjugate (closest {best:e})");
+        }
+    }
+
+    #[test]
+    fn undamped_non_gyroscopic_systems_have_zero_damping(blade in blade_strategy(), ret in springs_strategy(), rpm in 0.0..400.0f64, pitch in -20.0..20.0f64) {
+        let m = Rotor::new(blade, ret).modes(&Operating { rpm, collective_deg: pitch, coning_deg: 0.0 }, Method::Lagrange).unwrap();
+        prop_assert!(m.damping_ratio().iter().all(|z| z.abs() < 1e-12));
+    }
+
+    #[test]
+    fn stiffening_never_lowers_the_lowest_frequency(blade in blade_strategy(), ret in springs_strategy(), rpm in 0.0..300.0f64, extra in 1.0..100.0f64) {
+        // Rayleigh's monotonicity: K' ≥ K gives ω'₁ ≥ ω₁ (conservative,
+        // non-gyroscopic; below divergence so all roots are oscillatory).
+        let rotor = Rotor::new(blade, ret);
+        let op = Operating::rpm(rpm);
+        let base = rotor.modes(&op, Method::Lagrange).unwrap();
+        prop_assume!(base.real_roots.is_empty());
+        let k = rotor.retention().param("k_c").unwrap();
+        let stiffer = rotor.with_retention(rotor.retention().with_params(&[("k_c", k * extra)]).unwrap());
+        let m = stiffer.modes(&op, Method::Lagrange).unwrap();
+        prop_assert!(m.frequency()[0] >= base.frequency()[0] * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn damping_never_destabilizes_a_positive_definite_system(blade in blade_strategy(), ret in springs_strategy(), rpm in 0.0..300.0f64, cone in 0.0..8.0f64, c in 1.0..1e5f64) {
+        // Energy argument: with K positive definite, dissipation (and any
+        // gyroscopic coupling) leaves every root in the closed left half-plane.
+        let mut ret = ret;
+        ret.add(None, PartKind::LagDamper { c_xi: c, eps_xi: 0.1 }).unwrap();
+        let rotor = Rotor::new(blade, ret);
+        let op = Operating { rpm, collective_deg: 0.0, coning_deg: cone };
+        let d = rotormodes::analysis::divergence(&rotor, 0.0, cone.to_radians()).unwrap();
+        prop_assume!(d.rpm.is_none_or(|x| x > rpm * 1.05));
+        let m = rotor.modes(&op, Method::Lagrange).unwrap();
+        let scale = m.frequency().iter().copied().fold(1.0, f64::max);
+        prop_assert!(m.eigenvalues.iter().all(|l| l.re <= 1e-9 * scale));
+        prop_assert!(m.real_roots.iter().all(|&r| r <= 1e-9 * scale));
+    }
+
+    #[test]
+    fn results_are_deterministic_and_thread_independent(blade in blade_strategy(), ret in springs_strategy()) {
+        let rotor = Rotor::new(blade, ret);
+        let designs = rotormodes::batch::Designs { names: vec!["rpm".into()], values: (0..6).map(|i| vec![50.0 * i as f64]).collect() };
+        let run = |t| rotormodes::batch::with_threads(Some(t), || rotormodes::batch::solve(&rotor, &Operating::default(), &designs, 4, false, Method::Lagrange).unwrap()).unwrap();
+        let (a, b, c) = (run(1), run(2), run(1));
+        prop_assert_eq!(&a.frequency, &b.frequency);
+        prop_assert_eq!(&a.frequency, &c.frequency);
+    }
+}
+
+#[test]
+fn damping_can_destabilize_a_gyroscopically_stabilized_system() {
+    // Kelvin-Tait-Chetaev: M q̈ + (G + D) q̇ + K q = 0 with K negative
+    // definite is stable for strong enough gyroscopic G and D = 0, and any
+    // small damping destabilizes it (Meirovitch, Methods of Analytical
+    // Dynamics, §7). 2 DOF: K = −I, G = [[0, g], [−g, 0]], g = 3.
+    use faer::Mat;
+    let m = Mat::<f64>::identity(2, 2);
+    let k = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { -1.0 } else { 0.0 });
+    let g = Mat::<f64>::from_fn(2, 2, |i, j| match (i, j) {
+        (0, 1) => 3.0,
+        (1, 0) => -3.0,
+        _ => 0.0,
+    });
+    let undamped = quadratic(&m, &g, &k, false).unwrap().lambda;
+    assert!(undamped.iter().all(|l| l.re.abs() < 1e-12), "{undamped:?}");
+    let d = Mat::<f64>::from_fn(2, 2, |i, j| g[(i, j)] + if i == j { 0.05 } else { 0.0 });
+    let damped = quadratic(&m, &d, &k, false).unwrap().lambda;
+    assert!(damped.iter().any(|l| l.re > 1e-4), "{damped:?}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The input parser on mutated example files (issue 6's fuzz target, on
+    /// the Rust side where atheris sees no coverage): it returns a rotor or an
+    /// error, never panics, and a rotor it returns solves or errs cleanly.
+    #[test]
+    fn mutated_input_files_never_panic(
+        which in 0usize..4,
+        edits in proptest::collection::vec((0.0..1.0f64, 0u8..4, proptest::char::range(' ', '~')), 1..6),
+    ) {
+        let files = [
+            include_str!("../python/rotormodes/examples/case_I.toml"),
+            include_str!("../python/rotormodes/examples/case_II.toml"),
+            include_str!("../python/rotormodes/examples/case_III.toml"),
+            include_str!("../python/rotormodes/examples/case_I-special.toml"),
+        ];
+        let mut text: Vec<char> = files[which].chars().collect();
+        for (at, op, ch) in edits {
+            let i = ((at * text.len() as f64) as usize).min(text.len().saturating_sub(1));
+            match op {
+                0 => text[i] = ch,
+                1 => text.insert(i, ch),
+                2 => { text.remove(i); }
+                _ => { let digits: Vec<char> = "-1e309".chars().collect(); for (k, d) in digits.into_iter().enumerate() { text.insert(i + k, d); } }
+            }
+        }
+        let text: String = text.into_iter().collect();
+        if let Ok(rotor) = Rotor::from_toml(&text) {
+            let op = rotor.default_operating();
+            let _ = rotor.modes(&op, Method::Lagrange);
+            let _ = rotormodes::analysis::divergence(&rotor, 0.0, 0.0);
+        }
+    }
+}
