@@ -543,3 +543,37 @@ impl Rotor {
         toml::to_string(&spec).map_err(|e| Error::Input(format!("TOML: {e}")))
     }
 }
+
+#[derive(Debug, Clone, Serialize)]
+struct PartsOut {
+    retention: Vec<PartSpec>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartsIn {
+    #[serde(default)]
+    retention: Vec<toml::Value>,
+}
+
+impl Retention {
+    /// The retention alone as TOML (`[[retention]]` tables, as in an input
+    /// file); [`Retention::from_toml`] reads it back to the same parts.
+    pub fn to_toml(&self) -> Result<String> {
+        let out = PartsOut { retention: self.parts().iter().map(|p| PartSpec::from_part(&p.name, &p.kind)).collect() };
+        toml::to_string(&out).map_err(|e| Error::Input(format!("TOML: {e}")))
+    }
+
+    /// Reads `[[retention]]` tables (see [`Retention::to_toml`]).
+    pub fn from_toml(text: &str) -> Result<Retention> {
+        let spec: PartsIn = toml::from_str(text).map_err(|e| Error::Input(format!("TOML: {e}")))?;
+        let mut r = Retention::free();
+        for (i, v) in spec.retention.into_iter().enumerate() {
+            let p = part_from_value(v)
+                .map_err(|(path, msg)| Error::Input(format!("TOML: `retention[{i}].{path}`: {msg}")))?;
+            let (name, kind) = p.into_part()?;
+            r.add(name.as_deref(), kind)?;
+        }
+        Ok(r)
+    }
+}

@@ -245,6 +245,18 @@ impl Blade {
         Ok(Blade { inner })
     }
 
+    /// Pickling: the blade travels as its exact TOML section table.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let text = CoreRotor::new(self.inner.clone(), CoreRetention::clamped()).to_toml()?;
+        Ok((py.import("rotormodes._core")?.getattr("Blade")?.getattr("_from_toml")?, (text,)))
+    }
+
+    /// Rebuilds a blade from a rotor input file's `[blade]` (pickling).
+    #[staticmethod]
+    fn _from_toml(text: &str) -> PyResult<Blade> {
+        Ok(Blade { inner: CoreRotor::from_toml(text)?.blade().clone() })
+    }
+
     /// Nonrotating cantilever frequencies (rad/s) per family, as a dict
     /// with keys `"lag"`, `"flap"`, `"torsion"`.
     fn cantilever_frequencies<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -575,6 +587,22 @@ impl Retention {
             d.set_item(&n, self.inner.param(&n)?)?;
         }
         Ok(d)
+    }
+
+    /// The retention as `[[retention]]` TOML tables.
+    fn to_toml(&self) -> PyResult<String> {
+        Ok(self.inner.to_toml()?)
+    }
+
+    /// Reads `[[retention]]` TOML tables.
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Retention> {
+        Ok(Retention { inner: CoreRetention::from_toml(text)? })
+    }
+
+    /// Pickling: the parts travel as TOML.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((py.import("rotormodes._core")?.getattr("Retention")?.getattr("from_toml")?, (self.inner.to_toml()?,)))
     }
 
     /// Names of the parts, in order.
@@ -987,6 +1015,13 @@ impl Rotor {
     /// default operating point); `Rotor.from_toml(r.to_toml())` rebuilds it.
     fn to_toml(&self) -> PyResult<String> {
         Ok(self.inner.to_toml()?)
+    }
+
+    /// Pickling: the rotor travels as its exact TOML; the blade's modal
+    /// matrices are rebuilt at the first solve on the other side (so scatter
+    /// a rotor once per worker, not per task).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((py.import("rotormodes._core")?.getattr("Rotor")?.getattr("from_toml")?, (self.inner.to_toml()?,)))
     }
 
     /// The default operating point (from an input file): dict with `rpm`,
