@@ -95,3 +95,15 @@ def test_module_docstring_example_runs():
     import doctest
 
     assert doctest.testmod(rmd).failed == 0
+
+
+def test_lazy_results_compute_to_the_eager_ones():
+    import dask.array as da
+
+    rotor = rm.paper.case("I")
+    grid = {"k_y": [1.7e5, 6.79e5], "k_c": [1e6, 2e6, 3e6]}
+    eager = rmd.sweep(rotor, grid, rpm=[250.0, 286.0], n_modes=4, with_kind=False, chunk_size=4)
+    lazy = rmd.sweep(rotor, grid, rpm=[250.0, 286.0], n_modes=4, chunk_size=4, lazy=True)
+    assert isinstance(lazy.frequency.data, da.Array)
+    np.testing.assert_array_equal(lazy.frequency.values, eager.frequency.values)
+    np.testing.assert_array_equal(lazy.damping_ratio.values, eager.damping_ratio.values)

@@ -92,6 +92,7 @@ def sweep(
     method="lagrange",
     retries=2,
     progress=True,
+    lazy=False,
 ):
     """Runs a design study and returns an ``xarray.Dataset``.
 
@@ -104,13 +105,17 @@ def sweep(
     ``n_modes`` oscillatory modes of each solve, NaN-padded). ``client``: a
     ``distributed.Client`` (None: run here). ``chunk_size``: solves per task.
     Failed chunks are retried ``retries`` times, then reported by raising.
+    ``lazy=True`` returns the Dataset backed by dask arrays (one block per
+    chunk) for results larger than memory: nothing runs until computed or
+    written (``to_zarr``), on the active client if any; mode names need the
+    eager path (``with_kind`` is ignored).
     """
-    import xarray as xr
-
     names, rows, axes = _table(grid, designs)
     rpms = np.atleast_1d(np.asarray(rpm, dtype=float))
     per = max(1, int(chunk_size) // max(1, len(rpms)))
     chunks = [rows[i : i + per] for i in range(0, len(rows), per)]
+    if lazy:
+        return _lazy(rotor, names, rows, axes, chunks, rpms, n_modes, method)
     bar = _Bar(len(chunks), progress)
     if client is None:
         parts = []
@@ -147,9 +152,39 @@ def sweep(
                 f"{len(failed)} of {len(chunks)} chunks failed after "
                 f"{retries} retries: " + "; ".join(f"chunk {i}: {e}" for i, e in failed[:5])
             )
-    freq = np.concatenate([p[0] for p in parts])
-    zeta = np.concatenate([p[1] for p in parts])
-    kind = np.concatenate([p[2] for p in parts]) if with_kind else None
+    return _dataset(
+        names,
+        rows,
+        axes,
+        rpms,
+        n_modes,
+        len(chunks),
+        np.concatenate([p[0] for p in parts]),
+        np.concatenate([p[1] for p in parts]),
+        np.concatenate([p[2] for p in parts]) if with_kind else None,
+    )
+
+
+def _lazy(rotor, names, rows, axes, chunks, rpms, n_modes, method):
+    import dask
+    import dask.array as da
+
+    shared = dask.delayed(rotor, traverse=False)
+    run = dask.delayed(_run_chunk, pure=True, nout=3)
+    blocks = [run(shared, names, c, rpms, n_modes, False, method) for c in chunks]
+    shape = lambda c: (len(c), len(rpms), n_modes)  # noqa: E731
+    freq = da.concatenate(
+        [da.from_delayed(b[0], shape(c), float) for b, c in zip(blocks, chunks, strict=True)]
+    )
+    zeta = da.concatenate(
+        [da.from_delayed(b[1], shape(c), float) for b, c in zip(blocks, chunks, strict=True)]
+    )
+    return _dataset(names, rows, axes, rpms, n_modes, len(chunks), freq, zeta, None)
+
+
+def _dataset(names, rows, axes, rpms, n_modes, n_chunks, freq, zeta, kind):
+    import xarray as xr
+
     if axes is not None:
         dims = (*names, "rpm", "mode")
         shape = (*[len(a) for a in axes], len(rpms), n_modes)
@@ -164,6 +199,6 @@ def sweep(
         "frequency": (dims, freq.reshape(shape), {"units": "rad/s"}),
         "damping_ratio": (dims, zeta.reshape(shape), {"units": "1"}),
     }
-    if with_kind:
+    if kind is not None:
         data["kind"] = (dims, kind.reshape(shape).astype(str))
-    return xr.Dataset(data, coords=coords, attrs={"chunks": len(chunks)})
+    return xr.Dataset(data, coords=coords, attrs={"chunks": n_chunks})
