@@ -95,7 +95,7 @@ fn mode_counts(obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
     Ok(ModeCounts::new(n[0], n[1], n[2]))
 }
 
-fn point_masses(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>> {
+fn point_masses_list(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>> {
     let Some(obj) = obj else { return Ok(vec![]) };
     if obj.is_none() {
         return Ok(vec![]);
@@ -160,15 +160,12 @@ impl Blade {
             twist_deg: twist,
             span,
         };
-        let modes = match modes {
-            Some(m) if !m.is_none() => mode_counts(m)?,
-            _ => ModeCounts::default(),
-        };
+        let modes = opt_modes(modes)?;
         let inner = CoreBlade::new(
             num("radius", radius)?,
             num("attachment", attachment)?,
             sections,
-            point_masses_arg(point_masses)?,
+            point_masses_list(point_masses)?,
             modes,
         )?;
         Ok(Blade { inner })
@@ -190,10 +187,7 @@ impl Blade {
         modes: Option<&Bound<'_, PyAny>>,
         point_masses: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let modes = match modes {
-            Some(m) if !m.is_none() => mode_counts(m)?,
-            _ => ModeCounts::default(),
-        };
+        let modes = opt_modes(modes)?;
         let inner = CoreBlade::uniform(
             num("radius", radius)?,
             num("attachment", attachment)?,
@@ -203,7 +197,7 @@ impl Blade {
             num("ei_flap", ei_flap)?,
             num("ei_lag", ei_lag)?,
             num("gj", gj)?,
-            point_masses_arg(point_masses)?,
+            point_masses_list(point_masses)?,
             modes,
         )?;
         Ok(Blade { inner })
@@ -226,10 +220,7 @@ impl Blade {
         modes: Option<&Bound<'_, PyAny>>,
         point_masses: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let modes = match modes {
-            Some(m) if !m.is_none() => mode_counts(m)?,
-            _ => ModeCounts::default(),
-        };
+        let modes = opt_modes(modes)?;
         let inner = CoreBlade::from_frequencies(
             num("radius", radius)?,
             num("attachment", attachment)?,
@@ -239,7 +230,7 @@ impl Blade {
             num("lag_rad_s", lag_rad_s)?,
             num("flap_rad_s", flap_rad_s)?,
             num("torsion_rad_s", torsion_rad_s)?,
-            point_masses_arg(point_masses)?,
+            point_masses_list(point_masses)?,
             modes,
         )?;
         Ok(Blade { inner })
@@ -351,8 +342,12 @@ impl Blade {
     }
 }
 
-fn point_masses_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>> {
-    point_masses(obj)
+/// `modes=`: a (lag, flap, torsion) tuple, or the paper's (4, 4, 2) when absent.
+fn opt_modes(obj: Option<&Bound<'_, PyAny>>) -> PyResult<ModeCounts> {
+    match obj {
+        Some(m) if !m.is_none() => mode_counts(m),
+        _ => Ok(ModeCounts::default()),
+    }
 }
 
 /// A root retention system: named parts on the rigid, massless root body.
@@ -362,10 +357,6 @@ fn point_masses_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>>
 #[derive(Clone)]
 pub struct Retention {
     pub(crate) inner: CoreRetention,
-}
-
-fn opt_name(name: Option<&str>) -> Option<&str> {
-    name
 }
 
 #[pymethods]
@@ -398,7 +389,7 @@ impl Retention {
             k: opt_num("k", k)?,
             c: opt_num("c", c)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -412,7 +403,7 @@ impl Retention {
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
         let kind = PartKind::Angular { dof: AngularDof::parse(dof)?, k: opt_num("k", k)?, c: opt_num("c", c)? };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -435,7 +426,7 @@ impl Retention {
             k_beta: opt_num("k_beta", k_beta)?,
             k_theta: opt_num("k_theta", k_theta)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -459,7 +450,7 @@ impl Retention {
                 m[i][j] = rows[i][j];
             }
         }
-        slf.borrow_mut().inner.add(opt_name(name), PartKind::RootStiffness(m))?;
+        slf.borrow_mut().inner.add(name, PartKind::RootStiffness(m))?;
         Ok(slf)
     }
 
@@ -480,7 +471,7 @@ impl Retention {
             ei_flap_f: num("ei_flap", ei_flap)?,
             gj_f: num("gj", gj)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -493,7 +484,7 @@ impl Retention {
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
         let kind = PartKind::Hinge { at: opt_num("at", at)?, kind: HingeKind::parse(kind)? };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -513,7 +504,7 @@ impl Retention {
             delta3_deg: opt_num("delta3_deg", delta3_deg)?,
             hinge: opt_num("hinge", hinge)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -533,7 +524,7 @@ impl Retention {
             h: num("h", h)?,
             hinge: opt_num("hinge", hinge)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -553,7 +544,7 @@ impl Retention {
             h: num("h", h)?,
             hinge: opt_num("hinge", hinge)?,
         };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -566,7 +557,7 @@ impl Retention {
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
         let kind = PartKind::LagDamper { c_xi: num("c_xi", c_xi)?, eps_xi: num("eps_xi", eps_xi)? };
-        slf.borrow_mut().inner.add(opt_name(name), kind)?;
+        slf.borrow_mut().inner.add(name, kind)?;
         Ok(slf)
     }
 
@@ -1214,10 +1205,7 @@ impl Modes {
 #[pyfunction]
 #[pyo3(signature = (name, modes=None, **overrides))]
 fn paper_case(name: &str, modes: Option<&Bound<'_, PyAny>>, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
-    let modes = match modes {
-        Some(m) if !m.is_none() => mode_counts(m)?,
-        _ => ModeCounts::default(),
-    };
+    let modes = opt_modes(modes)?;
     let changes = dict_params(overrides)?;
     let refs: Vec<(&str, f64)> = changes.iter().map(|(k, v)| (k.as_str(), *v)).collect();
     Ok(Rotor { inner: crate::paper::case(name, modes, &refs)? })
