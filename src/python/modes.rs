@@ -16,7 +16,7 @@ pub struct Modes {
 
 #[pymethods]
 impl Modes {
-    /// Natural frequencies |λ| (rad/s).
+    /// Natural frequencies `|λ|` (rad/s).
     #[getter]
     fn frequency<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec1(py, self.inner.frequency())
@@ -36,7 +36,7 @@ impl Modes {
     fn per_rev<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.inner.per_rev().map(|v| vec1(py, v))
     }
-    /// Damping ratios −Re λ / |λ|.
+    /// Damping ratios `−Re λ / |λ|`.
     #[getter]
     fn damping_ratio<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec1(py, self.inner.damping_ratio())
@@ -90,7 +90,7 @@ impl Modes {
     fn residual(&self) -> Option<f64> {
         self.inner.residual
     }
-    /// Condition estimate: max |λ| / min |λ| over the non-zero roots; the
+    /// Condition estimate: `max |λ| / min |λ|` over the non-zero roots; the
     /// lowest modes' relative errors are about 2.2e-16 times this.
     #[getter]
     fn condition(&self) -> f64 {
@@ -131,7 +131,7 @@ impl Modes {
     fn converged<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
         self.inner.converged().into_pyarray(py)
     }
-    /// Whether each oscillatory mode is stable (Re λ ≤ 1e-8·|λ|).
+    /// Whether each oscillatory mode is stable (`Re λ ≤ 1e-8·|λ|`).
     #[getter]
     fn stable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
         self.inner.stable().into_pyarray(py)
