@@ -37,9 +37,29 @@ default_role = "literal"
 autodoc_default_options = {"members": True, "member-order": "bysource"}
 autodoc_typehints = "signature"
 autoclass_content = "both"
-napoleon_google_docstring = False
+# "Args:" sections (the Rust `///` comments and the Python docstrings).
+napoleon_google_docstring = True
 napoleon_numpy_docstring = True
 
 html_theme = "alabaster"
 html_title = f"rotormodes {release}"
 html_static_path: list[str] = []
+
+
+_ORIGINAL: dict[str, list[str]] = {}
+
+
+def _keep(app, what, name, obj, options, lines):
+    _ORIGINAL[name] = list(lines)
+
+
+def _restore_properties(app, what, name, obj, options, lines):
+    # napoleon reads a property's (or getter's) first line "text: more" as "type: text";
+    # a property's docstring is prose here, so it is kept as written.
+    if what in ("property", "attribute") and name in _ORIGINAL:
+        lines[:] = _ORIGINAL[name]
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _keep, priority=100)
+    app.connect("autodoc-process-docstring", _restore_properties, priority=900)

@@ -19,6 +19,7 @@ import http.server
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -47,13 +48,12 @@ window.addEventListener("load", () => {
   const ids = [...document.querySelectorAll("[id]")].map(e => e.id)
     .concat([...document.querySelectorAll("a[name]")].map(e => e.name));
   const out = document.createElement("pre");
-  out.id = "%s";
+  out.id = "@CHECK@";
   out.textContent = JSON.stringify({title: document.title, imgs, links, sources, ids});
   document.body.appendChild(out);
 });
 </script>"""
-    % CHECK
-)  # noqa: UP031  (braces of the script)
+).replace("@CHECK@", CHECK)
 
 
 def chromium() -> str:
@@ -302,3 +302,45 @@ def test_docs_site_has_no_dead_local_link(docs_site):
             if not target.exists():
                 dead.append(f"{page.relative_to(docs_site.root)}: {url}")
     assert not dead, dead
+
+
+def test_theory_formulas_come_through_as_written(docs_site):
+    # docs/theory.md writes its formulas in Unicode, in code spans and code
+    # blocks (no TeX): the page must carry them verbatim, not mangled by a
+    # math or substitution parser (``|λ|`` is a substitution in reST).
+    page = (docs_site.root / "theory.html").read_text(encoding="utf-8")
+    text = " ".join(html.unescape(re.sub(r"<[^>]+>", "", page)).split())
+    src = (ROOT / "docs" / "theory.md").read_text(encoding="utf-8")
+    for formula in ("cos β_nL cosh β_nL = −1", "λ² A + λ B + (C + i D) = 0", "ζ = sin(½ atan η)"):
+        assert formula in src, formula
+        assert formula in text, formula
+
+
+def test_the_check_sees_a_broken_image_and_a_dead_link(tmp_path, profile):
+    # The negative control: a page with one good and one missing image,
+    # then one with a link to a missing file, must fail the check.
+    from matplotlib import pyplot as plt
+
+    fig = plt.figure(figsize=(1, 1))
+    fig.savefig(tmp_path / "good.png")
+    plt.close(fig)
+    (tmp_path / "img.html").write_text(
+        "<html><head><title>t</title></head><body>"
+        "<img src='good.png'><img src='missing.png'></body></html>"
+    )
+    (tmp_path / "link.html").write_text(
+        "<html><body><img src='good.png'><a href='gone.html'>x</a></body></html>"
+    )
+    site = Site(tmp_path)
+    try:
+        seen = browser_view(site, "img.html", profile)
+        assert [(i["src"], i["width"] > 0) for i in seen["imgs"]] == [
+            ("good.png", True),
+            ("missing.png", False),
+        ]
+        with pytest.raises(AssertionError, match="missing.png"):
+            assert_nothing_broken(site, "img.html", profile)
+        with pytest.raises(AssertionError, match="gone.html"):
+            assert_nothing_broken(site, "link.html", profile)
+    finally:
+        site.close()

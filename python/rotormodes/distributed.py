@@ -102,6 +102,8 @@ def sweep(
     ``n_modes`` oscillatory modes of each solve, NaN-padded). ``client``: a
     ``distributed.Client`` (None: run here). ``chunk_size``: solves per task.
     Failed chunks are retried ``retries`` times, then reported by raising.
+    ``method`` is the solver's, as in :meth:`Rotor.modes`; ``progress``
+    shows a progress bar of the chunks on stderr.
     ``lazy=True`` returns the Dataset backed by dask arrays (one block per
     chunk) for results larger than memory: nothing runs until computed or
     written (``to_zarr``), on the active client if any; mode names need the

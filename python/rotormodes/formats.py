@@ -295,7 +295,8 @@ class BModesDeck:
         }
 
     def refuse(self, ignore: Iterable[str] = ()) -> None:
-        """Raises for every field our model does not carry (unless ignored)."""
+        """Raises for every field our model does not carry, unless named in
+        ``ignore`` (field names)."""
         ignore = set(ignore)
         unknown = ignore - set(SEC_COLUMNS) - set(_TIP)
         if unknown:
@@ -503,7 +504,8 @@ def rotor_from_bmodes(path, modes=None, basis=None, ignore=()) -> _core.Rotor:
     root connection (``hub_conn`` 1: clamped; 4: pinned, i.e. flap and lag
     hinges at the attachment with the pitch held) and the operating point:
     ``rot_rpm × rpm_mult`` (rpm), ``precone`` as the coning angle and
-    ``bl_thp`` as the collective pitch (deg).
+    ``bl_thp`` as the collective pitch (deg). ``path``, ``modes``,
+    ``basis`` and ``ignore`` as for :meth:`Blade.from_bmodes`.
     """
     deck = BModesDeck(path)
     blade = _blade_from_deck(deck, modes, basis, ignore)
@@ -707,7 +709,9 @@ def blade_from_elastodyn(
     own assumed modes) is not in our model: nonzero values raise unless
     named in ``ignore``; the modal stiffness tuners must be 1. The
     ``PitchAxis`` column (aerodynamic layout) and ElastoDyn's mode-shape
-    polynomials (its results, not properties) are not used.
+    polynomials (its results, not properties) are not used. ``modes``:
+    (lag, flap, torsion) mode counts; ``basis``: "cantilever" or
+    "enriched", passed to the Blade constructor when given.
     """
     path = pathlib.Path(path)
     ignore = set(ignore)

@@ -34,8 +34,8 @@ EXAMPLE_HUB = dict(m_x=2000.0, m_y=1500.0, k_x=1.0e6, k_y=0.6e6, c_x=2.0e4, c_y=
 
 
 def load_hub(path) -> dict:
-    """Reads a ``[hub]`` table (docs/input-format.md, "Hub") from a TOML
-    file into a dict; a malformed file raises :class:`rotormodes.InputError`
+    """Reads a ``[hub]`` table (docs/input-format.md, "Hub") from the TOML
+    file at ``path`` into a dict; a malformed file raises :class:`rotormodes.InputError`
     naming the file, the key and its line."""
     path = pathlib.Path(path)
     text = path.read_text()
@@ -55,6 +55,11 @@ class GroundResonanceModes:
     "hub y", "collective lag", "reactionless lag"; ``labels`` are unique
     (blade mode number, harmonic); ``stable`` is ``Re λ ≤ tolerance``.
     ``blade`` is the rotating-frame blade model the modes were built from.
+    ``rpm`` and ``omega`` (rad/s) are the rotor speed; ``eigenvalues``
+    ``λ`` (1/s) the fixed-frame roots; ``blade_mode`` and ``harmonic`` each
+    mode's blade mode (from 1; 0 for a hub mode) and multiblade harmonic
+    (0 collective, 1 cyclic, the reactionless ones above); ``tolerance``
+    (1/s) the stability threshold.
     """
 
     rpm: float
@@ -97,7 +102,12 @@ class LagDamping:
     equivalent rate on the lag angle ``angular_rate`` (N·m·s/rad), and the
     least damping ratio over the speed range at that value (``worst_*``)
     and with the parameter at 0 (``undamped_worst``). ``float(x)`` is
-    ``x.value``."""
+    ``x.value``.
+
+    ``parameter`` is the damper parameter's name; ``worst_damping_ratio``,
+    ``worst_rpm`` (rpm) and ``worst_label`` the least damped mode at
+    ``value``; ``margin`` the damping ratio asked for; ``evaluations`` the
+    number of damper values solved."""
 
     parameter: str
     value: float
@@ -128,6 +138,11 @@ class Coleman:
     are ``|ω ± Ω|``; ``hub_frequencies`` the uncoupled ``√(k/M)`` in x and y
     with the blades' mass. ``bands`` holds each unstable band with its
     edges (rpm, refined), worst speed, growth rate and unstable modes.
+    ``rpm`` are the speeds (rpm); ``kind`` each curve's character ("hub x",
+    "regressing lag", ...); ``blade_mode``, ``harmonic`` and ``blade_kind``
+    each curve's blade mode (from 1; 0 for hub), multiblade harmonic and the blade
+    mode's name; ``reference`` the index of the reference speed;
+    ``blades`` the number of blades.
     """
 
     rpm: np.ndarray
@@ -198,8 +213,8 @@ class Coleman:
         the uncoupled hub frequencies dotted (``hub_lines``). ``damping``
         adds a panel below with the real parts ``Re λ`` (1/s; ``ax`` is then
         a pair of axes if given). ``max_frequency`` (rad/s) crops the
-        frequency axis (default: the hub-coupled group). Returns the
-        frequency axes."""
+        frequency axis (default: the hub-coupled group); ``title``: the
+        axes title. Returns the frequency axes."""
         from .results import _axes
 
         ax, axd = _axes(ax, damping)
@@ -264,8 +279,9 @@ class GroundResonance:
     (N·s/m, default 0), or the path of a TOML file with a ``[hub]`` table;
     the model adds the blades' mass. Each blade is represented by its
     ``blade_modes`` lowest rotating lag modes, solved at every speed by the
-    blade-on-retention model. Collective and coning (degrees) default to the
-    rotor's operating point.
+    blade-on-retention model. ``collective_deg`` and ``coning_deg``
+    (deg) default to the rotor's operating point; ``method`` is the blade
+    solver's, as in :meth:`Rotor.modes`.
     """
 
     def __init__(
@@ -316,7 +332,7 @@ class GroundResonance:
         return self._core.hub_frequencies
 
     def modes(self, rpm) -> GroundResonanceModes:
-        """Fixed-frame modes at ``rpm``."""
+        """Fixed-frame modes at ``rpm`` (rpm), a :class:`GroundResonanceModes`."""
         d = self._core.modes(rpm)
         table = d.pop("table")
         return GroundResonanceModes(**d, _table=table)

@@ -17,7 +17,7 @@ EXAMPLES = {
 
 
 def load(path) -> _core.Rotor:
-    """Reads a rotor from a TOML input file. A malformed file raises
+    """Reads a rotor from the TOML input file ``path``. A malformed file raises
     :class:`rotormodes.InputError` naming the file, the key path and line."""
     path = pathlib.Path(path)
     text = path.read_text()
@@ -30,7 +30,7 @@ def load(path) -> _core.Rotor:
 
 
 def save(rotor: _core.Rotor, path) -> None:
-    """Writes a rotor to a TOML input file (``Rotor.to_toml``)."""
+    """Writes ``rotor`` to the TOML input file ``path`` (``Rotor.to_toml``)."""
     pathlib.Path(path).write_text(rotor.to_toml())
 
 

@@ -28,8 +28,8 @@ def case(name: str, modes=(4, 4, 2), **overrides) -> _core.Rotor:
     """A paper case as a :class:`~rotormodes.Rotor`.
 
     ``name`` is one of ``"I"``, ``"II"``, ``"III"``, ``"I-special"``; ``modes``
-    the cantilever modes per family (lag, flap, torsion); any Table 1
-    parameter may be overridden by name (``k_y``, ``k_c``, ``delta3_deg``,
-    ``h``, ``k_sxi``, ``c_xi``, ...; SI units, ``inf`` for rigid).
+    the cantilever modes per family (lag, flap, torsion); ``**overrides``:
+    any Table 1 parameter by name (``k_y``, ``k_c``, ``delta3_deg``, ``h``,
+    ``k_sxi``, ``c_xi``, ...; SI units, deg for ``_deg``, ``inf`` for rigid).
     """
     return _core.paper_case(name, modes, **overrides)

@@ -74,6 +74,12 @@ class Campbell:
     every speed ("real" on a real root); ``labels`` adds the kinetic-energy
     shares where no family holds 60 %; ``energy_fractions`` (rpm x curve x 3:
     lag, flap, torsion) are those shares at every speed.
+
+    ``reference`` is the index of the reference speed in ``rpm``;
+    ``operating_rpm`` the operating speed the plot marks (rpm, None when
+    none); ``warnings`` the tracking's notes (a curve whose name changes);
+    ``refinements`` the extra solves made where the step was refined at a
+    veering.
     """
 
     rpm: np.ndarray
@@ -163,8 +169,10 @@ class Campbell:
         """A Campbell diagram in the style of the paper's Fig. 10.
 
         ``units``: "rad/s", "Hz" or "per_rev" (per-rev lines become
-        horizontal). Per-rev lines are labelled inside the axes, the legend
-        (curve labels) stands outside them, and the operating speed
+        horizontal); ``per_rev``: the multiples of the rotor speed drawn as
+        lines; ``title``: the axes title (default none). Per-rev lines are
+        labelled inside the axes, the legend (curve labels) stands outside
+        them, and the operating speed
         (``operating_rpm``, default the rotor's operating speed) is marked.
         ``damping=True`` adds a second panel below with the damping ratios;
         ``damping="real_part"`` shows the real parts ``Re λ`` (1/s) there
@@ -263,7 +271,17 @@ class Sweep:
     """Tracked modes over one parameter (arrays value x mode) or a grid of
     two (``values2`` x ``values`` x mode, the first parameter fastest).
     The curves are the lowest modes at the first value, named there
-    (``kind``); ``kind_at`` gives every point's names."""
+    (``kind``); ``kind_at`` gives every point's names.
+
+    ``parameter`` / ``values`` and ``parameter2`` / ``values2`` (None for
+    one parameter) are the swept names and values (in the parameter's SI
+    unit, deg for ``_deg``, rpm for ``rpm``); ``frequency`` (rad/s),
+    ``damping_ratio`` and ``real_part`` (``Re λ``, 1/s) the tracked curves;
+    ``rpm_base`` the rotor speed (rpm) where ``rpm`` is not swept;
+    ``energy_fractions`` (point x curve x 3: lag, flap, torsion) and
+    ``labels`` as in :class:`Campbell`; ``reference`` the index of the value
+    the curves are chosen at; ``warnings`` the tracking's notes;
+    ``refinements`` the extra solves made at veerings."""
 
     parameter: str
     values: np.ndarray
@@ -327,8 +345,9 @@ class Sweep:
         return header, body
 
     def plot(self, ax=None, quantity="frequency"):
-        """Each tracked mode's frequency (or ``quantity="damping_ratio"``)
-        against the (first) parameter."""
+        """Each tracked mode's frequency (rad/s; or ``quantity="damping_ratio"``)
+        against the (first) parameter, on ``ax`` (a new figure when None).
+        Returns the axes."""
         plt = _pyplot()
         if ax is None:
             _, ax = plt.subplots(figsize=(7, 5))
@@ -360,6 +379,10 @@ def _campbell(
     speed when it has one, else the highest speed), kept over the whole
     range even where they are real roots (frequency 0: a rigid mode at rest,
     an overdamped mode, a divergence). Warns for curves whose name changes.
+
+    ``rpm`` in rpm; ``collective_deg``, ``coning_deg`` collective pitch and
+    coning (deg, default 0); ``method`` as in :meth:`Rotor.modes`;
+    ``threads=None`` uses all cores. Returns a :class:`Campbell`.
     """
     data = self._campbell(
         rpm,
@@ -391,7 +414,13 @@ def _sweep(
     """Sweep over a named parameter (any retention parameter, ``rpm``,
     ``collective_deg``, ``coning_deg``), optionally on a grid with a second
     one; modes tracked like the Campbell diagram (the curves are the lowest
-    modes at the first value). Returns a :class:`Sweep`."""
+    modes at the first value). Returns a :class:`Sweep`.
+
+    ``values`` (and ``values2`` of ``parameter2``) in the parameter's SI unit
+    (deg for ``_deg``, rpm for ``rpm``); ``rpm``: the rotor speed where
+    ``rpm`` is not swept (default the rotor's operating speed, else 0);
+    ``n_modes`` curves; ``collective_deg``, ``coning_deg`` (deg, default 0);
+    ``method`` as in :meth:`Rotor.modes`."""
     data = self._sweep(
         parameter,
         values,
@@ -412,7 +441,9 @@ def _plot_shapes(self, modes=None, stations=60, fig=None):
     """Complex mode shapes in the style of the paper's Fig. 6: ``v`` and
     ``w`` (m) and ``φ`` (deg) along the span from the attachment, real parts
     dashed and imaginary parts solid, one panel per component. ``modes``:
-    indices or names ("lag 1"); default the first three. Returns the figure.
+    indices or names ("lag 1"); default the first three; ``stations``: the
+    number of points along the span; ``fig``: a matplotlib figure to draw
+    in (a new one when None). Returns the figure.
     """
     plt = _pyplot()
     names = self.kind

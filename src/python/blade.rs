@@ -26,6 +26,26 @@ fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, 
 }
 
 /// A rotor blade outboard of its attachment point (SI units).
+///
+/// `Blade(...)` is a tabulated blade: section properties at stations
+/// `span`, linearly interpolated (docs/theory.md §2); `Blade.uniform` and
+/// `Blade.from_frequencies` build uniform blades.
+///
+/// Args:
+///     radius: rotor (tip) radius R (m).
+///     attachment: radius of the attachment point e_a, where the elastic blade starts (m).
+///     span: stations, increasing from 0 to R − e_a (m from the attachment).
+///     mass: mass per length at each station (kg/m).
+///     i_yy: mass moment of inertia per length about the chordwise axis (kg·m).
+///     i_zz: mass moment of inertia per length about the vertical axis (kg·m).
+///     ei_flap: flapwise (out-of-plane) bending stiffness (N·m²).
+///     ei_lag: lagwise (in-plane) bending stiffness (N·m²).
+///     gj: torsional stiffness (N·m²).
+///     twist_deg: built-in structural twist at each station (deg), default 0.
+///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
+///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
+///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
 #[pyclass(frozen, module = "rotormodes._core")]
 pub struct Blade {
     pub(crate) inner: CoreBlade,
@@ -33,9 +53,7 @@ pub struct Blade {
 
 #[pymethods]
 impl Blade {
-    /// Tabulated blade: properties at stations `span` (m from the attachment).
-    /// `basis` is "cantilever" (the paper's, default) or "enriched"
-    /// (docs/theory.md §2) with its `reference_rpm` (default 400 rpm).
+    /// Tabulated blade (documented on the class: PyO3 shows the class's doc).
     #[new]
     #[pyo3(signature = (*, radius, attachment, span, mass, i_yy, i_zz, ei_flap, ei_lag, gj, twist_deg=None, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
@@ -83,6 +101,20 @@ impl Blade {
     }
 
     /// Uniform blade (closed-form cantilever modes).
+    ///
+    /// Args:
+    ///     radius: rotor (tip) radius R (m).
+    ///     attachment: radius of the attachment point e_a (m).
+    ///     mass: mass per length (kg/m).
+    ///     i_yy: mass moment of inertia per length about the chordwise axis (kg·m).
+    ///     i_zz: mass moment of inertia per length about the vertical axis (kg·m).
+    ///     ei_flap: flapwise bending stiffness (N·m²).
+    ///     ei_lag: lagwise bending stiffness (N·m²).
+    ///     gj: torsional stiffness (N·m²).
+    ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
+    ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+    ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
+    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
     #[staticmethod]
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
@@ -124,6 +156,20 @@ impl Blade {
 
     /// Uniform blade from its first nonrotating cantilever frequencies
     /// (rad/s, of the blade without point masses), as paper Table 2.
+    ///
+    /// Args:
+    ///     radius: rotor (tip) radius R (m).
+    ///     attachment: radius of the attachment point e_a (m).
+    ///     mass: mass per length (kg/m).
+    ///     i_yy: mass moment of inertia per length about the chordwise axis (kg·m).
+    ///     i_zz: mass moment of inertia per length about the vertical axis (kg·m).
+    ///     lag_rad_s: first lag cantilever frequency (rad/s); sets `ei_lag`.
+    ///     flap_rad_s: first flap cantilever frequency (rad/s); sets `ei_flap`.
+    ///     torsion_rad_s: first torsion frequency (rad/s); sets `gj`.
+    ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
+    ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+    ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
+    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
     #[staticmethod]
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
@@ -201,6 +247,13 @@ impl Blade {
     /// `reference_damping_ratio`, `frequency_error` (relative),
     /// `damping_error` (absolute) and their worst values
     /// `worst_frequency_error`, `worst_damping_error`.
+    ///
+    /// Args:
+    ///     rpm: rotor speed (rpm).
+    ///     n_modes: number of modes compared (default 6).
+    ///     retention: a `Retention`, clamped when None.
+    ///     collective_deg: collective pitch (deg), default 0.
+    ///     coning_deg: coning (deg), default 0.
     #[pyo3(signature = (rpm, n_modes=None, retention=None, collective_deg=None, coning_deg=None))]
     fn accuracy<'py>(
         &self,
@@ -248,9 +301,9 @@ impl Blade {
         Ok(d)
     }
 
-    /// Modal matrices at a collective and coning (degrees), split by
-    /// powers of Ω: dict with `A`, `G`, `K_e`, `K_omega` (N×N) and
-    /// `tension_root` (T(0)/Ω², kg·m).
+    /// Modal matrices at collective pitch `collective_deg` and coning
+    /// `coning_deg` (deg), split by powers of Ω: dict with `A`, `G`, `K_e`,
+    /// `K_omega` (N×N) and `tension_root` (T(0)/Ω², kg·m).
     #[pyo3(signature = (collective_deg=0.0, coning_deg=0.0))]
     fn matrices<'py>(&self, py: Python<'py>, collective_deg: f64, coning_deg: f64) -> PyResult<Bound<'py, PyDict>> {
         let m = self.inner.matrices(collective_deg.to_radians(), coning_deg.to_radians())?;

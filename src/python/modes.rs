@@ -46,7 +46,7 @@ impl Modes {
     fn kind(&self) -> Vec<String> {
         self.inner.kinds.iter().map(|k| k.to_string()).collect()
     }
-    /// Oscillatory eigenvalues σ + iω_d (one per conjugate pair).
+    /// Oscillatory eigenvalues σ + iω_d (1/s, one per conjugate pair).
     #[getter]
     fn eigenvalues<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<Complex64>> {
         self.inner.eigenvalues.clone().into_pyarray(py)

@@ -23,6 +23,9 @@ fn push<'py>(
 /// A root retention system: named parts on the rigid, massless root body.
 /// Positions are metres relative to the attachment point; any stiffness may
 /// be `inf` (a constraint). Builder methods return the retention itself.
+/// Each builder's `name` names its part (default its type, e.g.
+/// "pitch_link", numbered when repeated: "point_2"); parameters are then
+/// addressable as `name.param` (docs/theory.md §3).
 #[pyclass(module = "rotormodes._core", skip_from_py_object)]
 #[derive(Clone)]
 pub struct Retention {
@@ -45,6 +48,14 @@ impl Retention {
 
     /// Point spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`;
     /// `loss_factor` η makes the spring an elastomer of complex stiffness k(1 + iη).
+    ///
+    /// Args:
+    ///     at: position `(x, y, z)` on the root body (m from the attachment).
+    ///     direction: line of action `(d_x, d_y, d_z)` (normalized).
+    ///     k: spring rate (N/m; `inf` for a constraint).
+    ///     c: viscous rate (N·s/m).
+    ///     loss_factor: η ≥ 0 of the spring (dimensionless).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, at, direction, k=None, c=None, loss_factor=None, name=None))]
     #[allow(clippy::too_many_arguments)]
     fn point<'py>(
@@ -68,6 +79,13 @@ impl Retention {
 
     /// Angular spring (N·m/rad) and/or damper (N·m·s/rad) on `"xi"`, `"beta"` or `"phi"`;
     /// `loss_factor` η makes the spring an elastomer of complex stiffness k(1 + iη).
+    ///
+    /// Args:
+    ///     dof: the root angle, `"xi"` (lag), `"beta"` (flap) or `"phi"` (pitch).
+    ///     k: spring rate (N·m/rad; `inf` for a constraint).
+    ///     c: viscous rate (N·m·s/rad).
+    ///     loss_factor: η ≥ 0 of the spring (dimensionless).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (dof, *, k=None, c=None, loss_factor=None, name=None))]
     fn angular<'py>(
         slf: Bound<'py, Self>,
@@ -86,7 +104,16 @@ impl Retention {
         push(slf, name, kind)
     }
 
-    /// Linear springs at the attachment (N/m) and angular springs (N·m/rad).
+    /// Linear springs at the attachment (N/m) and angular springs (N·m/rad);
+    /// None leaves a direction free, `inf` holds it.
+    ///
+    /// Args:
+    ///     k_y: in-plane spring on v0 (N/m).
+    ///     k_z: out-of-plane spring on w0 (N/m).
+    ///     k_xi: lag spring on ξ (N·m/rad).
+    ///     k_beta: flap spring on β (N·m/rad).
+    ///     k_theta: pitch spring on φ0 (N·m/rad).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, k_y=None, k_z=None, k_xi=None, k_beta=None, k_theta=None, name=None))]
     #[allow(clippy::too_many_arguments)]
     fn root_springs<'py>(
@@ -109,6 +136,10 @@ impl Retention {
     }
 
     /// A symmetric positive semi-definite 5×5 stiffness on (v0, ξ, w0, β, φ0).
+    ///
+    /// Args:
+    ///     k: the 5×5 matrix `K_root` (N/m, N/rad, N·m/rad by row and column).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (k, *, name=None))]
     fn root_stiffness<'py>(
         slf: Bound<'py, Self>,
@@ -133,6 +164,13 @@ impl Retention {
 
     /// A flexstrap from the hub to the attachment (length m, rigidities N·m²),
     /// stiffened by the blade's centrifugal tension.
+    ///
+    /// Args:
+    ///     length: strap length ℓ_f from the hub (x = 0) to the attachment (m).
+    ///     ei_lag: lagwise bending stiffness (N·m²).
+    ///     ei_flap: flapwise bending stiffness (N·m²).
+    ///     gj: torsional stiffness (N·m²).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, length, ei_lag, ei_flap, gj, name=None))]
     fn flexstrap<'py>(
         slf: Bound<'py, Self>,
@@ -151,7 +189,8 @@ impl Retention {
         push(slf, name, kind)
     }
 
-    /// A hinge at `at` ≤ 0 (m from the attachment): `kind` "flap", "lag" or "both".
+    /// A hinge at `at` ≤ 0 (m from the attachment, default 0): `kind` "flap",
+    /// "lag" or "both" (default). `name`: the part's name.
     #[pyo3(signature = (*, at=None, kind="both", name=None))]
     fn hinge<'py>(
         slf: Bound<'py, Self>,
@@ -164,6 +203,13 @@ impl Retention {
     }
 
     /// Pitch link (control spring `k_c`, N/m) at (hinge + e_theta·tan δ3, e_theta, 0) along z.
+    ///
+    /// Args:
+    ///     k_c: control system (pitch link) stiffness (N/m; `inf` for rigid).
+    ///     e_theta: pitch horn arm, chordwise offset of the link (m).
+    ///     delta3_deg: pitch-flap coupling angle δ3 (deg), default 0.
+    ///     hinge: station x_h ≤ 0 the link is placed from (m from the attachment), default 0.
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, k_c, e_theta, delta3_deg=None, hinge=None, name=None))]
     fn pitch_link<'py>(
         slf: Bound<'py, Self>,
@@ -183,6 +229,14 @@ impl Retention {
     }
 
     /// Lag snubber (N/m) at (hinge − lever, 0, −h) along y, viscous rate `c` (N·s/m) along it.
+    ///
+    /// Args:
+    ///     k_sxi: snubber rate along y (N/m; `inf` for rigid).
+    ///     lever: distance inboard of the hinge station (m).
+    ///     h: distance below the blade axis (m).
+    ///     hinge: station x_h ≤ 0 (m from the attachment), default 0.
+    ///     c: viscous rate along the snubber's line (N·s/m).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, k_sxi, lever, h, hinge=None, c=None, name=None))]
     #[allow(clippy::too_many_arguments)]
     fn lag_snubber<'py>(
@@ -205,6 +259,14 @@ impl Retention {
     }
 
     /// Flap snubber (N/m) at (hinge − lever, 0, −h) along z, viscous rate `c` (N·s/m) along it.
+    ///
+    /// Args:
+    ///     k_sbeta: snubber rate along z (N/m; `inf` for rigid).
+    ///     lever: distance inboard of the hinge station (m).
+    ///     h: distance below the blade axis (m).
+    ///     hinge: station x_h ≤ 0 (m from the attachment), default 0.
+    ///     c: viscous rate along the snubber's line (N·s/m).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, k_sbeta, lever, h, hinge=None, c=None, name=None))]
     #[allow(clippy::too_many_arguments)]
     fn flap_snubber<'py>(
@@ -228,6 +290,13 @@ impl Retention {
 
     /// Lag damper (N·s/m) at (0, eps_xi, 0) along x: rate c_xi·eps_xi² on ξ; an
     /// elastomeric damper adds a parallel spring `k` (N/m) of loss factor η.
+    ///
+    /// Args:
+    ///     c_xi: damper rate C_ξ (N·s/m).
+    ///     eps_xi: damper arm ε_ξ, chordwise offset of its line (m).
+    ///     k: parallel spring rate (N/m).
+    ///     loss_factor: η ≥ 0 of the parallel spring (dimensionless).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, c_xi, eps_xi, k=None, loss_factor=None, name=None))]
     fn lag_damper<'py>(
         slf: Bound<'py, Self>,
@@ -248,6 +317,7 @@ impl Retention {
 
     /// A copy with design parameters changed by name (Table 1 names such as
     /// `k_c`, `delta3_deg`, `h`, or `part.param`); unknown names raise.
+    /// `**params`: name = value, in the parameter's SI unit (deg for `_deg`).
     #[pyo3(signature = (**params))]
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Retention> {
         let changes = dict_params(params)?;
@@ -270,7 +340,7 @@ impl Retention {
         Ok(self.inner.to_toml()?)
     }
 
-    /// Reads `[[retention]]` TOML tables.
+    /// Reads `[[retention]]` TOML tables from `text` (docs/input-format.md).
     #[staticmethod]
     fn from_toml(text: &str) -> PyResult<Retention> {
         Ok(Retention { inner: CoreRetention::from_toml(text)? })

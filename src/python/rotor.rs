@@ -49,6 +49,15 @@ pub(crate) fn designs_arg(
 }
 
 /// A blade on its root retention system (clamped when `retention` is None).
+///
+/// Args:
+///     blade: the `Blade`.
+///     retention: the root `Retention`; None clamps the root.
+///
+/// Rotor speeds are in rpm, angles in degrees (`collective_deg`,
+/// `coning_deg`, default 0); `method` is "lagrange" (default),
+/// "descriptor" or "pseudo" (docs/theory.md §4); `threads=None` uses all
+/// cores.
 #[pyclass(frozen, module = "rotormodes._core")]
 pub struct Rotor {
     pub(crate) inner: CoreRotor,
@@ -76,6 +85,9 @@ impl Rotor {
     /// Modes at `rpm` (≥ 0), collective and coning in degrees. `method` is
     /// "lagrange" (null-space, default), "descriptor" (paper Eq. 3 pencil,
     /// QZ) or "pseudo" (paper Eqs. 4-7; no infinite stiffness).
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0). `check=True` also
+    /// computes the backward error (`Modes.residual`) and raises
+    /// `SolverError` above the tolerance.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange", check=false))]
     fn modes(
         &self,
@@ -107,7 +119,8 @@ impl Rotor {
         Ok(Rotor { inner: self.inner.with_retention(r.borrow().inner.clone()) })
     }
 
-    /// A copy with retention design parameters changed by name.
+    /// A copy with retention design parameters changed by name:
+    /// `**params` as in `Retention.with_params` (SI units, deg for `_deg`).
     #[pyo3(signature = (**params))]
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
         let changes = dict_params(params)?;
@@ -202,6 +215,8 @@ impl Rotor {
     /// number or an array of that length. Returns a dict with `frequency`
     /// and `damping_ratio` (variants × `n_modes`, NaN-padded), plus `modes`
     /// (a list of `Modes`) when `vectors=True`. `threads=None` uses all cores.
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
+    /// `method` as in `modes`.
     #[pyo3(signature = (rpm, params=None, n_modes=8, vectors=false, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
     #[allow(clippy::too_many_arguments)]
     fn batch<'py>(
@@ -236,6 +251,8 @@ impl Rotor {
 
     /// Divergence speed (rpm) of many variants in parallel (NaN where none,
     /// 0 where statically unstable at any speed); `params` as for `batch`.
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `threads=None`
+    /// uses all cores.
     #[pyo3(signature = (params, collective_deg=None, coning_deg=None, threads=None))]
     fn batch_divergence<'py>(
         &self,
@@ -254,7 +271,9 @@ impl Rotor {
     }
 
     /// Effective δ3 as a fraction of its kinematic value in the first flap
-    /// mode (paper Eq. 12a); None without a pitch link or with δ3 = 0.
+    /// mode (paper Eq. 12a); None without a pitch link or with δ3 = 0. At
+    /// `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `method` as
+    /// in `modes`.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn effective_delta3_ratio(
         &self,
@@ -267,7 +286,8 @@ impl Rotor {
     }
 
     /// Effective α2 as a fraction of its kinematic value in the first lag
-    /// mode (paper Eq. 12b); None without a lag snubber.
+    /// mode (paper Eq. 12b); None without a lag snubber. At `rpm`;
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `method` as in `modes`.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn effective_alpha2_ratio(
         &self,
@@ -305,7 +325,8 @@ impl Rotor {
 
     /// First lag mode's frequency and damping ratio over the rigid-blade
     /// single-DOF values (paper Eq. 13, Fig. 9): `(ω/ω_sdof, ζ/ζ_sdof)`,
-    /// the SDOF with or without the lag snubber's stiffness.
+    /// the SDOF with or without the lag snubber's stiffness
+    /// (`include_snubber`), at `rpm`; `method` as in `modes`.
     #[pyo3(signature = (rpm, include_snubber=true, method="lagrange"))]
     fn lag_sdof_ratio(&self, rpm: &Bound<'_, PyAny>, include_snubber: bool, method: &str) -> PyResult<(f64, f64)> {
         let op = operating(num("rpm", rpm)?, None, None)?;
@@ -315,6 +336,7 @@ impl Rotor {
     /// Centrifugal divergence speed (rpm), found directly as the smallest
     /// positive Ω² where the stiffness turns singular; 0.0 if statically
     /// unstable at any speed, None if it never diverges.
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0).
     #[pyo3(signature = (collective_deg=None, coning_deg=None))]
     fn divergence_rpm(
         &self,
@@ -329,6 +351,7 @@ impl Rotor {
 
     /// Divergence details: dict with `rpm`, `neutral` (directions with no
     /// stiffness at any speed) and `rigid_rpm` (paper Eq. 15 for this root).
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0).
     #[pyo3(signature = (collective_deg=None, coning_deg=None))]
     fn divergence<'py>(
         &self,
@@ -371,7 +394,8 @@ impl Rotor {
         Ok((py.import("rotormodes._core")?.getattr("Rotor")?.getattr("from_toml")?, (self.inner.to_toml()?,)))
     }
 
-    /// The same rotor with an operating point (rpm ≥ 0, degrees), which
+    /// The same rotor with an operating point: `rpm` ≥ 0 (rpm),
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); it is what
     /// `rotormodes.save` writes as the input file's `[operating]` and the
     /// CLI uses where no `--rpm` is given.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None))]
@@ -407,7 +431,8 @@ impl Rotor {
 
     /// Convergence study (paper Fig. 4): the lowest `n_modes` frequencies
     /// (rad/s) with each basis in `modes` (a list of (lag, flap, torsion)),
-    /// as an array (basis × mode).
+    /// as an array (basis × mode), at `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
+    /// `method` as in `modes`.
     #[pyo3(signature = (modes, rpm, n_modes=6, collective_deg=None, coning_deg=None, method="lagrange"))]
     #[allow(clippy::too_many_arguments)]
     fn convergence<'py>(

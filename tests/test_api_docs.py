@@ -1,0 +1,133 @@
+"""The API reference (docs/api.rst, built from the docstrings) leaves nothing
+public out: every public class, function, method and property of
+``rotormodes`` (``__all__``, and the modules docs/api.rst documents) has a
+docstring, and every argument of a callable is named in its docstring (for
+a class, in the class's docstring or its constructor's)."""
+
+import dataclasses
+import inspect
+import re
+
+import pytest
+
+import rotormodes as rm
+from rotormodes import distributed, formats, ground_resonance, io, paper
+
+MODULES = [rm, formats, ground_resonance, paper, distributed]
+EXTRA = [  # public, documented in docs/api.rst, not in a module's __all__
+    ground_resonance.GroundResonanceModes,
+    ground_resonance.Coleman,
+    ground_resonance.LagDamping,
+    ground_resonance.load_hub,
+    formats.BModesDeck,
+    formats.blade_from_bmodes,
+    formats.rotor_from_bmodes,
+    formats.blade_to_bmodes,
+    formats.blade_from_elastodyn,
+    io.load,
+    io.save,
+    paper.case,
+]
+
+
+def public_objects():
+    seen = {}
+    for mod in MODULES:
+        for name in getattr(mod, "__all__", []):
+            obj = getattr(mod, name)
+            if inspect.isclass(obj) or inspect.isroutine(obj):
+                seen[id(obj)] = (f"{mod.__name__}.{name}", obj)
+    for obj in EXTRA:
+        seen[id(obj)] = (f"{obj.__module__}.{obj.__qualname__}", obj)
+    return sorted(seen.values(), key=lambda x: x[0])
+
+
+def arguments(func):
+    """The argument names of a callable (Python or PyO3 text signature)."""
+    try:
+        sig = inspect.signature(func)
+    except (TypeError, ValueError):
+        return None
+    return [
+        p.name
+        for p in sig.parameters.values()
+        if p.name not in ("self", "cls") and not p.name.startswith("_")
+    ]
+
+
+def members(cls):
+    """Public attributes defined on the class (or one of its package bases)."""
+    out = {}
+    for klass in reversed(cls.__mro__):
+        if klass.__module__.split(".")[0] != "rotormodes":
+            continue
+        for name, attr in vars(klass).items():
+            if not name.startswith("_"):
+                out[name] = attr
+    return out
+
+
+def named(doc, names):
+    return [n for n in names if not re.search(rf"(?<![\w.]){re.escape(n)}(?!\w)", doc)]
+
+
+def gaps():
+    problems = []
+    for qual, obj in public_objects():
+        doc = inspect.getdoc(obj) or ""
+        if not doc.strip():
+            problems.append(f"{qual}: no docstring")
+        if inspect.isclass(obj):
+            if issubclass(obj, BaseException):
+                continue
+            init = [
+                getattr(obj, "__new__", None),
+                getattr(obj, "__init__", None),
+            ]
+            ctor_doc = doc + "".join(
+                (f.__doc__ or "") for f in init if getattr(f, "__module__", "") != "builtins"
+            )
+            args = arguments(obj) or []
+            if dataclasses.is_dataclass(obj):
+                args = [f.name for f in dataclasses.fields(obj) if not f.name.startswith("_")]
+            for a in named(ctor_doc, args):
+                problems.append(f"{qual}(): argument {a!r} not in the docstring")
+            for name, attr in members(obj).items():
+                fn = attr.__func__ if isinstance(attr, (staticmethod, classmethod)) else attr
+                if isinstance(attr, property):
+                    fn = attr.fget
+                elif not callable(fn) and not inspect.isgetsetdescriptor(fn):
+                    continue  # a dataclass field's default: the class docstring names it
+                d = inspect.getdoc(fn) or ""
+                if not d.strip():
+                    problems.append(f"{qual}.{name}: no docstring")
+                    continue
+                if callable(fn) and not isinstance(attr, property):
+                    for a in named(d, arguments(fn) or []):
+                        problems.append(f"{qual}.{name}: argument {a!r} not in the docstring")
+        elif callable(obj):
+            for a in named(doc, arguments(obj) or []):
+                problems.append(f"{qual}: argument {a!r} not in the docstring")
+    return problems
+
+
+def test_the_walk_sees_the_extension_classes_and_their_signatures():
+    # The check would pass vacuously if PyO3's text signatures were not read.
+    names = {q for q, _ in public_objects()}
+    assert {"rotormodes.Blade", "rotormodes.Rotor", "rotormodes.Modes"} <= names
+    assert "rpm" in arguments(rm.Rotor.modes)
+    assert "radius" in arguments(rm.Blade.uniform)
+    assert "blade" in arguments(rm.Rotor)
+
+
+def test_every_public_item_and_argument_is_documented():
+    problems = gaps()
+    assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize(
+    "doc, names, missing",
+    [("Modes at `rpm` (rev/min).", ["rpm"], []), ("rpm_max in rpm.", ["rpm_max", "n"], ["n"])],
+)
+def test_the_name_check_itself(doc, names, missing):
+    assert named(doc, names) == missing
