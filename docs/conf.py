@@ -42,6 +42,8 @@ napoleon_google_docstring = True
 napoleon_numpy_docstring = True
 
 html_theme = "alabaster"
+# Wide enough for the theory page's formula blocks.
+html_theme_options = {"page_width": "1200px", "sidebar_width": "240px"}
 html_title = f"rotormodes {release}"
 html_static_path: list[str] = []
 
