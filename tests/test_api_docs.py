@@ -1,8 +1,9 @@
 """The API reference (docs/api.rst, built from the docstrings) leaves nothing
 public out: every public class, function, method and property of
 ``rotormodes`` (``__all__``, and the modules docs/api.rst documents) has a
-docstring, and every argument of a callable is named in its docstring (for
-a class, in the class's docstring or its constructor's)."""
+docstring, every argument of a callable is named in its docstring (for a
+class, in the class's docstring or its constructor's), and a physical
+argument's docstring states its SI unit."""
 
 import dataclasses
 import inspect
@@ -111,6 +112,52 @@ def gaps():
     return problems
 
 
+# The SI unit each physical argument name stands for (README: SI units,
+# degrees only where the name says `_deg`): a docstring naming the argument
+# must state it. Names that carry their unit (`*_deg`, `*rpm`, `*_rad_s`)
+# state it by their name.
+UNITS = {
+    **dict.fromkeys(["radius", "attachment", "span", "length", "lever", "h"], "m"),
+    **dict.fromkeys(["e_theta", "eps_xi"], "m"),
+    "mass": "kg/m",
+    **dict.fromkeys(["i_yy", "i_zz"], "kg·m"),
+    **dict.fromkeys(["ei_flap", "ei_lag", "gj"], "N·m²"),
+    **dict.fromkeys(["k_y", "k_z", "k_c", "k_sxi", "k_sbeta"], "N/m"),
+    **dict.fromkeys(["k_xi", "k_beta", "k_theta"], "N·m/rad"),
+    "c_xi": "N·s/m",
+    "max_frequency": "rad/s",
+}
+
+
+def states_unit(doc, unit):
+    return re.search(rf"[(\s,;]{re.escape(unit)}(?![\w/·²])", doc) is not None
+
+
+def unit_gaps():
+    problems = []
+    for qual, obj in public_objects():
+        items = [(qual, obj)]
+        if inspect.isclass(obj):
+            for name, attr in members(obj).items():
+                fn = attr.__func__ if isinstance(attr, (staticmethod, classmethod)) else attr
+                if callable(fn) and not isinstance(attr, property):
+                    items.append((f"{qual}.{name}", fn))
+        for q, fn in items:
+            doc = inspect.getdoc(fn) or ""
+            if inspect.isclass(fn) and dataclasses.is_dataclass(fn):
+                continue  # fields, not arguments: their units are in the prose
+            for a in arguments(fn) or []:
+                unit = UNITS.get(a)
+                if unit and not states_unit(doc, unit):
+                    problems.append(f"{q}: argument {a!r} without its unit {unit!r}")
+    return problems
+
+
+def test_every_physical_argument_states_its_unit():
+    problems = unit_gaps()
+    assert not problems, "\n".join(problems)
+
+
 def test_the_walk_sees_the_extension_classes_and_their_signatures():
     # The check would pass vacuously if PyO3's text signatures were not read.
     names = {q for q, _ in public_objects()}
@@ -131,3 +178,18 @@ def test_every_public_item_and_argument_is_documented():
 )
 def test_the_name_check_itself(doc, names, missing):
     assert named(doc, names) == missing
+
+
+@pytest.mark.parametrize(
+    "doc, unit, stated",
+    [
+        ("radius: rotor radius R (m).", "m", True),
+        ("radius: rotor radius R.", "m", False),
+        ("mass: mass per length (kg/m).", "kg/m", True),
+        ("mass: point mass (kg).", "kg/m", False),
+        ("k_y: spring (N/m; inf for rigid).", "N/m", True),
+        ("k_xi: spring (N·m/rad).", "N/m", False),
+    ],
+)
+def test_the_unit_check_itself(doc, unit, stated):
+    assert states_unit(doc, unit) is stated
