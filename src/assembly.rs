@@ -136,14 +136,17 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
     let lay: Layout = bm.layout;
     let n = lay.n();
     let idx = lay.root();
-    let a = bm.a.clone();
+    let mut a = bm.a.clone();
     let mut b = Mat::<f64>::from_fn(n, n, |i, j| omega * bm.g[(i, j)]);
     let mut c = Mat::<f64>::from_fn(n, n, |i, j| bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]);
     let mut d = Mat::<f64>::zeros(n, n);
+    let hw = &rows.inertia;
     for i in 0..5 {
         for j in 0..5 {
-            b[(idx[i], idx[j])] += rows.damping[i][j];
-            c[(idx[i], idx[j])] += rows.stiffness[i][j];
+            // Root hardware (docs/theory.md §3, "Root hardware mass").
+            a[(idx[i], idx[j])] += hw.mass[i][j];
+            b[(idx[i], idx[j])] += rows.damping[i][j] + omega * hw.gyroscopic[i][j];
+            c[(idx[i], idx[j])] += rows.stiffness[i][j] + omega * omega * hw.centrifugal[i][j];
             d[(idx[i], idx[j])] += rows.structural[i][j];
         }
     }

@@ -144,12 +144,18 @@ impl Rotor {
         Ok(m)
     }
 
+    /// Where the root body sits at an operating point (attachment radius,
+    /// coning), for the root hardware's terms.
+    pub fn root_frame(&self, op: &Operating) -> crate::retention::RootFrame {
+        crate::retention::RootFrame { attachment: self.blade.attachment(), coning: op.coning() }
+    }
+
     /// Assembled system at an operating point.
     pub fn system(&self, op: &Operating, method: Method) -> Result<(Arc<BladeMatrices>, System)> {
         op.check()?;
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
-        let rows = self.retention.rows(omega * omega * bm.tension_root);
+        let rows = self.retention.rows_at(bm.tension_root, omega, &self.root_frame(op));
         let sys = assemble(&bm, &rows, omega, method)?;
         Ok((bm, sys))
     }

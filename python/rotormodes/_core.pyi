@@ -221,6 +221,14 @@ class Retention:
         loss_factor: float | None = None,
         name: str | None = None,
     ) -> Retention: ...
+    def mass(
+        self,
+        *,
+        at: Sequence[float],
+        mass: float,
+        inertia: Sequence[float] | None = None,
+        name: str | None = None,
+    ) -> Retention: ...
     def with_params(self, **params: float) -> Retention: ...
     @property
     def params(self) -> dict[str, float]: ...

@@ -46,8 +46,11 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let lay = bm.layout;
     let n = lay.n();
     let idx = lay.root();
-    let tau = bm.tension_root;
     let ret = rotor.retention();
+    // Root hardware: its centrifugal force adds to the tension, its
+    // centrifugal blocks to K₂ (docs/theory.md §3, "Root hardware mass").
+    let hw = ret.inertia(&crate::retention::RootFrame { attachment: rotor.blade().attachment(), coning });
+    let tau = bm.tension_root + hw.tension;
     let mut plain = crate::retention::Retention::free();
     let mut strap = crate::retention::Retention::free();
     for p in ret.parts() {
@@ -59,7 +62,7 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let mut lin = [[0.0; 5]; 5];
     for i in 0..5 {
         for j in 0..5 {
-            lin[i][j] = r1.stiffness[i][j] - r0.stiffness[i][j];
+            lin[i][j] = r1.stiffness[i][j] - r0.stiffness[i][j] + hw.centrifugal[i][j];
         }
     }
     let sys = crate::assembly::assemble(&bm, &ret.rows(0.0), 0.0, Method::Lagrange)?;

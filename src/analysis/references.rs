@@ -127,7 +127,7 @@ pub fn effective_alpha2(rotor: &Rotor, op: &Operating, method: Method) -> Result
 pub fn root_stiffness(rotor: &Rotor, op: &Operating) -> Result<[[f64; 5]; 5]> {
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let om = op.omega();
-    Ok(rotor.retention().rows(om * om * bm.tension_root).stiffness)
+    Ok(rotor.retention().rows_at(bm.tension_root, om, &rotor.root_frame(op)).stiffness)
 }
 
 /// The abscissa of paper Figs. 7-8 from the finite root stiffness at `op`:
@@ -149,7 +149,7 @@ pub fn lag_sdof_ratio(rotor: &Rotor, op: &Operating, include_snubber: bool, meth
     let i = first_of(&m, Family::Lag).ok_or_else(|| Error::Numerical("no lag mode".into()))?;
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let om = op.omega();
-    let t0 = om * om * bm.tension_root;
+    let t0 = om * om * (bm.tension_root + rotor.retention().inertia(&rotor.root_frame(op)).tension);
     let ret = if include_snubber {
         rotor.retention().clone()
     } else {

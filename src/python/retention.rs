@@ -6,7 +6,8 @@ use pyo3::types::PyDict;
 use super::convert::{dict_params, num, opt_num, triple, type_err};
 use super::InputError;
 use crate::retention::{
-    Angular, FlapSnubber, Flexstrap, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings, RootStiffness,
+    Angular, FlapSnubber, Flexstrap, HardwareMass, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings,
+    RootStiffness,
 };
 use crate::retention::{AngularDof, HingeKind, PartKind, Retention as CoreRetention};
 
@@ -242,6 +243,29 @@ impl Retention {
             eps_xi: num("eps_xi", eps_xi)?,
             k: opt_num("k", k)?,
             loss_factor: opt_num("loss_factor", loss_factor)?,
+        };
+        push(slf, name, kind)
+    }
+
+    /// Root hardware (cuff, pitch horn, damper bracket): a rigid mass (kg) on the
+    /// root body with its centre at `at` (m, from the attachment, as `point(at=...)`)
+    /// and principal rotary inertia `(i_xx, i_yy, i_zz)` (kg·m²) about its centre;
+    /// its centrifugal force adds to the tension a flexstrap or hinge cuff carries.
+    #[pyo3(signature = (*, at, mass, inertia=None, name=None))]
+    fn mass<'py>(
+        slf: Bound<'py, Self>,
+        at: &Bound<'py, PyAny>,
+        mass: &Bound<'py, PyAny>,
+        inertia: Option<&Bound<'py, PyAny>>,
+        name: Option<&str>,
+    ) -> PyResult<Bound<'py, Self>> {
+        let kind = HardwareMass {
+            at: triple("at", at)?,
+            mass: num("mass", mass)?,
+            inertia: match inertia {
+                Some(i) => triple("inertia", i)?,
+                None => [0.0; 3],
+            },
         };
         push(slf, name, kind)
     }

@@ -22,6 +22,7 @@ mod flexstrap;
 mod hinge;
 mod lag_damper;
 mod lag_snubber;
+mod mass;
 mod pitch_link;
 mod point;
 mod root_springs;
@@ -34,6 +35,7 @@ pub use flexstrap::{tension_beam, Flexstrap};
 pub use hinge::Hinge;
 pub use lag_damper::LagDamper;
 pub use lag_snubber::LagSnubber;
+pub use mass::HardwareMass;
 pub use pitch_link::PitchLink;
 pub use point::Point;
 pub use root_springs::RootSprings;
@@ -153,6 +155,9 @@ pub trait Element {
     fn speed_dependent(&self) -> bool {
         false
     }
+    /// Adds the rigid-body inertia the element puts on the root body (root
+    /// hardware, docs/theory.md §3 "Root hardware mass"); none by default.
+    fn inertia(&self, _frame: &RootFrame, _out: &mut RootInertia) {}
 }
 
 /// `params` and `set` of an element whose parameters are its `f64` fields.
@@ -249,6 +254,7 @@ elements! {
     FlapSnubber(FlapSnubber) = "flap_snubber",
     LagDamper(LagDamper) = "lag_damper",
     Flexstrap(Flexstrap) = "flexstrap",
+    Mass(HardwareMass) = "mass",
 }
 
 /// A named part of a retention system.
@@ -274,6 +280,49 @@ pub struct RootRows {
     pub constraints: Vec<[f64; 5]>,
     /// Name of the part each constraint row came from.
     pub constraint_sources: Vec<String>,
+    /// Mass, Coriolis and centrifugal blocks of the root hardware (zero
+    /// without `mass` parts; set by [`Retention::rows_at`]).
+    pub inertia: RootInertia,
+}
+
+/// Where the root body sits: what root hardware's rotating-frame terms
+/// depend on besides its own parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RootFrame {
+    /// Attachment radius `e_a` (m) from the rotor axis.
+    pub attachment: f64,
+    /// Coning `β_c` (rad) of the root-body axes.
+    pub coning: f64,
+}
+
+/// Rigid-body inertia of the root hardware on the five root DOFs
+/// (docs/theory.md §3, "Root hardware mass"): assembled as
+/// `A += mass`, `B += Ω gyroscopic`, `C += Ω² centrifugal`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RootInertia {
+    /// Mass block (kg, kg·m, kg·m²; symmetric).
+    pub mass: [[f64; 5]; 5],
+    /// Coriolis (gyroscopic) block per unit `Ω` (skew-symmetric).
+    pub gyroscopic: [[f64; 5]; 5],
+    /// Centrifugal stiffness per `Ω²` (symmetric).
+    pub centrifugal: [[f64; 5]; 5],
+    /// Centrifugal force along the blade axis per `Ω²` (kg·m), added to the
+    /// root tension that a flexstrap or a hinge's cuff carries.
+    pub tension: f64,
+}
+
+impl RootInertia {
+    /// Adds another element's blocks.
+    pub fn add(&mut self, o: &RootInertia) {
+        for i in 0..5 {
+            for j in 0..5 {
+                self.mass[i][j] += o.mass[i][j];
+                self.gyroscopic[i][j] += o.gyroscopic[i][j];
+                self.centrifugal[i][j] += o.centrifugal[i][j];
+            }
+        }
+        self.tension += o.tension;
+    }
 }
 
 impl RootRows {
@@ -284,6 +333,7 @@ impl RootRows {
             structural: [[0.0; 5]; 5],
             constraints: vec![],
             constraint_sources: vec![],
+            inertia: RootInertia::default(),
         }
     }
     fn add_outer(m: &mut [[f64; 5]; 5], g: &[f64; 5], k: f64) {
@@ -444,6 +494,28 @@ impl Retention {
     /// than through `Ω²` (a flexstrap).
     pub fn has_flexstrap(&self) -> bool {
         self.parts.iter().any(|p| p.kind.element().speed_dependent())
+    }
+
+    /// The root hardware's blocks (every `mass` part) for a blade attached
+    /// at `frame` (docs/theory.md §3, "Root hardware mass").
+    pub fn inertia(&self, frame: &RootFrame) -> RootInertia {
+        let mut out = RootInertia::default();
+        for p in &self.parts {
+            p.kind.element().inertia(frame, &mut out);
+        }
+        out
+    }
+
+    /// The rows at rotor speed `omega` (rad/s) of a blade of root tension
+    /// `blade_tension` per `Ω²` (kg·m) attached at `frame`: the root
+    /// hardware's centrifugal force adds to the tension the parts carry
+    /// (`T₀ = Ω²(blade_tension + Σ m f_x)`), and its blocks are in
+    /// [`RootRows::inertia`].
+    pub fn rows_at(&self, blade_tension: f64, omega: f64, frame: &RootFrame) -> RootRows {
+        let inertia = self.inertia(frame);
+        let mut rows = self.rows(omega * omega * (blade_tension + inertia.tension));
+        rows.inertia = inertia;
+        rows
     }
 
     /// The rows of every part, at a root tension `t0 = T(0)` (N).
