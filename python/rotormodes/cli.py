@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _core, paper
 from ._output import write_csv as _write_csv
-from .io import load, load_example
+from .io import DESIGN_EXAMPLES, load, load_example
 
 
 class CliError(Exception):
@@ -227,10 +227,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser(
         "example",
-        help="print a paper case as an input file",
-        description="Print a built-in paper case's input file (TOML).",
+        help="print a paper case (or a design example) as an input file",
+        description="Print a built-in paper case's or design example's input file (TOML).",
     )
-    e.add_argument("name", choices=paper.CASES)
+    e.add_argument("name", choices=[*paper.CASES, *DESIGN_EXAMPLES])
     return p
 
 

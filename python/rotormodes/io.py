@@ -14,6 +14,9 @@ EXAMPLES = {
     "III": "case_III.toml",
     "I-special": "case_I-special.toml",
 }
+#: Design examples beyond the paper, shipped as input files, by name
+#: (docs/bearingless-example.md).
+DESIGN_EXAMPLES = {"bearingless": "bearingless.toml"}
 
 
 def load(path) -> _core.Rotor:
@@ -34,17 +37,24 @@ def save(rotor: _core.Rotor, path) -> None:
     pathlib.Path(path).write_text(rotor.to_toml())
 
 
+def _example_file(name: str) -> str:
+    files = {**EXAMPLES, **DESIGN_EXAMPLES}
+    if name not in files:
+        raise _core.InputError(f"unknown example `{name}`; expected one of: {', '.join(files)}")
+    return files[name]
+
+
 def example_text(name: str) -> str:
-    """The TOML text of a shipped paper case (``"I"``, ``"II"``, ``"III"``, ``"I-special"``)."""
-    if name not in EXAMPLES:
-        raise _core.InputError(f"unknown example `{name}`; expected one of: {', '.join(EXAMPLES)}")
-    return resources.files("rotormodes").joinpath("examples", EXAMPLES[name]).read_text()
+    """The TOML text of a shipped example: a paper case (``"I"``, ``"II"``,
+    ``"III"``, ``"I-special"``) or a design example (``"bearingless"``)."""
+    return resources.files("rotormodes").joinpath("examples", _example_file(name)).read_text()
 
 
 def example_path(name: str) -> pathlib.Path:
     """Path of a shipped example file."""
-    example_text(name)
-    return pathlib.Path(str(resources.files("rotormodes").joinpath("examples", EXAMPLES[name])))
+    return pathlib.Path(
+        str(resources.files("rotormodes").joinpath("examples", _example_file(name)))
+    )
 
 
 def load_example(name: str) -> _core.Rotor:

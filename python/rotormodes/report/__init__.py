@@ -4,7 +4,8 @@ paper's Figs. 4-11 on its three cases, as PNG figures, CSV curves and an
 this package only chooses the studies, writes files and draws.
 
 One module per group of figures (:mod:`.cases`, :mod:`.convergence`,
-:mod:`.coupling`, :mod:`.campbell`, :mod:`.divergence`, and beyond the paper
+:mod:`.coupling`, :mod:`.campbell`, :mod:`.divergence`, :mod:`.unreproduced`, and
+beyond the paper
 :mod:`.ground_resonance`) adds its sections
 to one :class:`~.document.Document`, rendered to Markdown and HTML.
 """
@@ -15,14 +16,14 @@ import pathlib
 import warnings
 
 from .._output import Progress
-from . import campbell, cases, convergence, coupling, divergence, ground_resonance
+from . import campbell, cases, convergence, coupling, divergence, ground_resonance, unreproduced
 from .common import Output
 from .document import Document, to_html, to_markdown
 
 __all__ = ["FIGURES", "write_paper_report"]
 
 #: The groups of studies, in report order.
-_MODULES = (cases, convergence, coupling, campbell, divergence, ground_resonance)
+_MODULES = (cases, convergence, coupling, campbell, divergence, unreproduced, ground_resonance)
 
 #: Files ``rotormodes paper`` promises (figures need matplotlib).
 FIGURES = [

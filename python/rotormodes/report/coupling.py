@@ -154,10 +154,12 @@ def fig6_shapes(out: Output, doc: Document, prog) -> None:
             "complex (real and imaginary parts drawn).",
             "Our first flap frequency is within 1 % of the paper's 30.46 rad/s; our first torsion "
             "is about 10 % above its 126.8. Its "
-            "first lag mode at 23.77 rad/s is not explained by any placement we tried: with the "
+            "first lag mode at 23.77 rad/s is not explained by Case I-special as read: with the "
             "lag hinge at the rotor centre the rigid lag mode has no stiffness (neutral when "
             f"unconed; coned it is a weak static instability, real roots {real} 1/s) and the first "
-            "elastic lag mode is near 115 rad/s. We report ours beside the paper's.",
+            "elastic lag mode is near 115 rad/s. We report ours beside the paper's; the "
+            "placements that give a sub-1/rev lag mode are computed in 'The paper's "
+            "unreproduced numbers, computed'.",
         ],
         out.figure("fig6_shapes.png", draw),
         csvs,
