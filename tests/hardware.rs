@@ -210,3 +210,48 @@ fn negative_mass_or_inertia_is_a_typed_error_naming_the_field() {
     let e = r.add(Some("cuff"), HardwareMass { at: [f64::NAN, 0.0, 0.0], mass: 1.0, inertia: [0.0; 3] }).unwrap_err();
     assert!(e.to_string().contains("cuff.x"), "{e}");
 }
+
+#[test]
+fn offset_hardware_coned_the_two_constraint_formulations_agree() {
+    // The hardware's blocks enter A, B, C before the constraints are
+    // applied: the null-space path and the descriptor pencil (paper Eq. 3,
+    // QZ) must give the same roots with an offset, rotary mass on a coned,
+    // pitched, hinged blade (gyroscopic terms present).
+    let mut r = hinged(-0.5, Some(HardwareMass { at: [-0.2, 0.05, -0.04], mass: 12.0, inertia: [0.3, 0.4, 0.6] }));
+    r.add(None, HardwareMass { at: [-0.45, -0.03, 0.02], mass: 3.0, inertia: [0.0, 0.1, 0.1] }).unwrap();
+    let rotor =
+        Rotor::new(Blade::uniform(R, EA, M, 0.01, 0.1, 2e5, 4e6, 5e4, vec![], ModeCounts::new(4, 4, 2)).unwrap(), r);
+    let op = Operating { rpm: RPM, collective_deg: 6.0, coning_deg: 4.0 };
+    let a = rotor.modes(&op, Method::Lagrange).unwrap();
+    let b = rotor.modes(&op, Method::Descriptor).unwrap();
+    let (fa, fb) = (a.frequency(), b.frequency());
+    for k in 0..8 {
+        assert!(rel(fa[k], fb[k]) < 1e-8, "mode {k}: {} vs {}", fa[k], fb[k]);
+    }
+}
+
+#[test]
+fn divergence_with_hardware_matches_the_rigid_lag_closed_form() {
+    // A rigid blade on a lag spring k_ξ at the attachment (translations and
+    // flap, pitch held) with a heavy mass m at x < 0 on the root body. The
+    // rigid lag stiffness about the attachment is
+    // k_ξ + Ω²(M e_a L²/2 + m x e_a): the blade's tension term less its
+    // in-plane softening, ∫T ds − ∫m s² ds = M e_a L²/2 (uniform M), and for
+    // the mass its own m x (e_a + x) less m x². It vanishes at
+    // Ω_d² = k_ξ / (−M e_a L²/2 − m x e_a); `divergence` finds it directly
+    // (K₀ + Ω²K₂ singular), and the solve has a positive real root above it
+    // (near it the root is below the static-root threshold of docs/theory.md §5).
+    let (k_xi, mh, xh) = (2.0e4, 300.0, -0.8);
+    let mut r = Retention::free();
+    r.add(None, rotormodes::retention::RootSprings { k_y: INF, k_z: INF, k_xi, k_beta: INF, k_theta: INF }).unwrap();
+    r.add(None, HardwareMass { at: [xh, 0.0, 0.0], mass: mh, inertia: [0.0; 3] }).unwrap();
+    let rotor = Rotor::new(rigid_blade(1e-6, 1e-6), r);
+    let l = R - EA;
+    let want = (k_xi / (-M * EA * l * l / 2.0 - mh * xh * EA)).sqrt() * 30.0 / PI;
+    let d = rotormodes::analysis::divergence(&rotor, 0.0, 0.0).unwrap().rpm.expect("diverges");
+    assert!(rel(d, want) < 1e-6, "{d} vs closed form {want}");
+    let below = rotor.modes(&Operating::rpm(d * 0.9), Method::Lagrange).unwrap();
+    let above = rotor.modes(&Operating::rpm(d * 1.2), Method::Lagrange).unwrap();
+    assert!(below.is_stable(), "{:?}", below.real_roots);
+    assert!(!above.is_stable() && above.real_roots.iter().any(|&x| x > 0.0), "{:?}", above.real_roots);
+}
