@@ -49,8 +49,8 @@ fn blade_moments(e: f64) -> (f64, f64) {
 fn hinged_rigid_blade_with_cuff_mass_flap_and_lag_closed_form() {
     // A rigid blade on a flap-and-lag hinge at radius e, pitch held, with a
     // cuff mass m_h at radius r_h > e and rotary inertia J about its centre.
-    // W. Johnson, Helicopter Theory (1980), §9.2 (rigid flapping with hinge
-    // offset) and §9.3 (lag): ν_β² = 1 + e S/I_β, ν_ζ² = e S/I_ζ, with S, I the
+    // W. Johnson, Helicopter Theory (1980), ch. 9 (rigid flapping with hinge
+    // offset, rigid lag): ν_β² = 1 + e S/I_β, ν_ζ² = e S/I_ζ, with S, I the
     // first and second mass moments about the hinge of everything outboard of
     // it. A rigid body of principal inertia J tilted out of the plane by β
     // about a horizontal axis adds J_zz − J_xx to the centrifugal flap moment
@@ -80,7 +80,7 @@ fn hinged_rigid_blade_with_cuff_mass_flap_and_lag_closed_form() {
 
 #[test]
 fn a_point_mass_at_the_hinge_changes_nothing() {
-    // At r_h = e a point mass has S = I = 0 about the hinge (Johnson §9.2):
+    // At r_h = e a point mass has S = I = 0 about the hinge (Johnson, ch. 9):
     // every frequency is the bare blade's.
     let ell = 0.6;
     let bare = Rotor::new(rigid_blade(1e-3, 2e-3), hinged(-ell, None));
@@ -105,7 +105,8 @@ fn rotary_inertia_on_a_pitch_spring_feathering_frequency() {
     // Ω²(J_zz − J_yy)θ, so ω² = (k_θ + Ω² ΔJ)/I_θ with ΔJ, I_θ summed over the
     // hardware and the blade sections (∫(I_zz − I_yy), ∫I_p). For a flat
     // plate in the plane of rotation J_zz = J_xx + J_yy (perpendicular axes)
-    // and ω² = k_θ/I_θ + Ω²: Johnson, Helicopter Theory, §9.4, ν_θ² = 1 + ω₀²/Ω².
+    // and ω² = k_θ/I_θ + Ω²: Johnson, Helicopter Theory (1980), ch. 9, rigid
+    // pitch motion, ν_θ² = 1 + ω₀²/Ω².
     let (biy, biz) = (1e-5, 3e-5);
     let blade = rigid_blade(biy, biz);
     let k = 4.0e3;

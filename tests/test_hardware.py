@@ -23,10 +23,10 @@ def _rigid_blade():
 
 
 def test_hinged_rigid_blade_with_cuff_mass_matches_johnson():
-    # W. Johnson, Helicopter Theory (1980), §9.2-9.3: a rigid blade on a hinge
-    # at radius e flaps at ν² = 1 + eS/I and lags at ν² = eS/I, S and I the
-    # first and second mass moments about the hinge of all that is outboard
-    # of it (blade and cuff mass), pitch held.
+    # W. Johnson, Helicopter Theory (1980), ch. 9 (rigid flap and lag): a
+    # rigid blade on a hinge at radius e flaps at ν² = 1 + eS/I and lags at
+    # ν² = eS/I, S and I the first and second mass moments about the hinge
+    # of all that is outboard of it (blade and cuff mass), pitch held.
     ell, xh, mh = 0.6, -0.3, 15.0
     e, rh = 1.0 - ell, 1.0 + xh
     r = rm.Retention().hinge(at=-ell).angular("phi", k=math.inf).mass(at=(xh, 0.0, 0.0), mass=mh)
