@@ -320,6 +320,12 @@ impl Retention {
     /// root body with its centre at `at` (m, from the attachment, as `point(at=...)`)
     /// and principal rotary inertia `(i_xx, i_yy, i_zz)` (kg·m²) about its centre;
     /// its centrifugal force adds to the tension a flexstrap or hinge cuff carries.
+    ///
+    /// Args:
+    ///     at: centre `(x, y, z)` on the root body (m from the attachment).
+    ///     mass: the rigid mass (kg, ≥ 0).
+    ///     inertia: principal rotary inertia `(i_xx, i_yy, i_zz)` about its centre (kg·m²; default zero).
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, at, mass, inertia=None, name=None))]
     fn mass<'py>(
         slf: Bound<'py, Self>,
