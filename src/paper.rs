@@ -105,7 +105,13 @@ pub fn retention(name: &str) -> Result<Retention> {
         "III" => {
             r.add(
                 None,
-                PartKind::Flexstrap(Flexstrap { length_f: E_I, ei_lag_f: EI_LAG_F, ei_flap_f: EI_FLAP_F, gj_f: GJ_F }),
+                PartKind::Flexstrap(Flexstrap {
+                    length_f: E_I,
+                    ei_lag_f: EI_LAG_F,
+                    ei_flap_f: EI_FLAP_F,
+                    gj_f: GJ_F,
+                    ea: f64::INFINITY,
+                }),
             )?;
             common(&mut r, E_I, K_SBETA, 0.0)?;
         }

@@ -9,7 +9,7 @@ use crate::blade::{Blade, BladeMatrices};
 use crate::eigen;
 use crate::error::{finite, Error, Result};
 use crate::modes::Modes;
-use crate::retention::Retention;
+use crate::retention::{Load, Retention};
 
 /// Rotor speed, collective and coning of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -149,7 +149,9 @@ impl Rotor {
         op.check()?;
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
-        let rows = self.retention.rows(omega * omega * bm.tension_root);
+        self.retention.check_attachment(self.blade.attachment())?;
+        let load = Load { t0: omega * omega * bm.tension_root, omega, collective: op.collective() };
+        let rows = self.retention.rows_at(&load);
         let sys = assemble(&bm, &rows, omega, method)?;
         Ok((bm, sys))
     }

@@ -83,8 +83,17 @@ fn flexstrap_strategy() -> impl Strategy<Value = Retention> {
     (0.1..0.6f64, 1e3..1e6f64, 1e3..1e6f64, 1e2..1e5f64, 0.05..0.3f64, -40.0..40.0f64, 1e4..1e7f64).prop_map(
         |(lf, el, ef, gj, et, d3, kc)| {
             let mut r = Retention::free();
-            r.add(None, PartKind::Flexstrap(Flexstrap { length_f: lf, ei_lag_f: el, ei_flap_f: ef, gj_f: gj }))
-                .unwrap();
+            r.add(
+                None,
+                PartKind::Flexstrap(Flexstrap {
+                    length_f: lf,
+                    ei_lag_f: el,
+                    ei_flap_f: ef,
+                    gj_f: gj,
+                    ea: f64::INFINITY,
+                }),
+            )
+            .unwrap();
             r.add(None, pitch_link(kc, et, d3, 0.0)).unwrap();
             r
         },

@@ -178,7 +178,29 @@ class Retention:
     ) -> Retention: ...
     def root_stiffness(self, k: _ArrayLike, *, name: str | None = None) -> Retention: ...
     def flexstrap(
-        self, *, length: float, ei_lag: float, ei_flap: float, gj: float, name: str | None = None
+        self,
+        *,
+        length: float,
+        ei_lag: float,
+        ei_flap: float,
+        gj: float,
+        ea: float | None = None,
+        name: str | None = None,
+    ) -> Retention: ...
+    def flexbeam(
+        self,
+        *,
+        span: _ArrayLike,
+        ei_lag: float | _ArrayLike,
+        ei_flap: float | _ArrayLike,
+        gj: float | _ArrayLike,
+        mass: float | _ArrayLike | None = None,
+        i_yy: float | _ArrayLike | None = None,
+        i_zz: float | _ArrayLike | None = None,
+        twist_deg: float | _ArrayLike | None = None,
+        modes: tuple[int, int, int] | None = None,
+        ea: float | None = None,
+        name: str | None = None,
     ) -> Retention: ...
     def hinge(
         self, *, at: float | None = None, kind: str = "both", name: str | None = None

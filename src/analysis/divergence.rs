@@ -6,11 +6,9 @@ use faer::Mat;
 
 use crate::assembly::Method;
 use crate::error::{Error, Result};
-use crate::retention::PartKind;
 use crate::rotor::Rotor;
 
 use super::rpm_of;
-use crate::retention::Flexstrap;
 
 /// Static (centrifugal) divergence of a rotor.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,7 +49,7 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let mut plain = crate::retention::Retention::free();
     let mut strap = crate::retention::Retention::free();
     for p in ret.parts() {
-        let target = if matches!(p.kind, PartKind::Flexstrap(Flexstrap { .. })) { &mut strap } else { &mut plain };
+        let target = if p.kind.element().speed_dependent() { &mut strap } else { &mut plain };
         target.add(Some(&p.name), p.kind.clone())?;
     }
     let r0 = plain.rows(0.0);
@@ -71,7 +69,8 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let mut iterations = 0;
     loop {
         let mut k5 = r0.stiffness;
-        let s = strap.rows(x_old * tau).stiffness;
+        let load = crate::retention::Load { t0: x_old * tau, omega: x_old.sqrt(), collective };
+        let s = strap.rows_at(&load).stiffness;
         for i in 0..5 {
             for j in 0..5 {
                 k5[i][j] += s[i][j];

@@ -127,7 +127,8 @@ pub fn effective_alpha2(rotor: &Rotor, op: &Operating, method: Method) -> Result
 pub fn root_stiffness(rotor: &Rotor, op: &Operating) -> Result<[[f64; 5]; 5]> {
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let om = op.omega();
-    Ok(rotor.retention().rows(om * om * bm.tension_root).stiffness)
+    let load = crate::retention::Load { t0: om * om * bm.tension_root, omega: om, collective: op.collective() };
+    Ok(rotor.retention().rows_at(&load).stiffness)
 }
 
 /// The abscissa of paper Figs. 7-8 from the finite root stiffness at `op`:
@@ -160,7 +161,7 @@ pub fn lag_sdof_ratio(rotor: &Rotor, op: &Operating, include_snubber: bool, meth
         }
         r
     };
-    let rows = ret.rows(t0);
+    let rows = ret.rows_at(&crate::retention::Load { t0, omega: om, collective: op.collective() });
     let xi = bm.layout.root()[root::XI];
     let inertia = bm.a[(xi, xi)];
     let k = om * om * bm.k_omega[(xi, xi)] + rows.stiffness[root::XI][root::XI];

@@ -3,12 +3,28 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{dict_params, num, opt_num, triple, type_err};
+use super::convert::{array, dict_params, mode_counts, num, opt_num, triple, type_err};
 use super::InputError;
 use crate::retention::{
-    Angular, FlapSnubber, Flexstrap, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings, RootStiffness,
+    Angular, FlapSnubber, Flexbeam, Flexstrap, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings,
+    RootStiffness,
 };
-use crate::retention::{AngularDof, HingeKind, PartKind, Retention as CoreRetention};
+use crate::retention::{AngularDof, HingeKind, PartKind, Profile, Retention as CoreRetention};
+
+/// A flexbeam property: a number, or one value per station.
+fn profile(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Profile> {
+    match obj {
+        None => Ok(Profile::Uniform(0.0)),
+        Some(o) if o.is_none() => Ok(Profile::Uniform(0.0)),
+        Some(o) => {
+            if o.extract::<f64>().is_ok() && !o.is_instance_of::<pyo3::types::PyBool>() {
+                Ok(Profile::Uniform(num(field, o)?))
+            } else {
+                Ok(Profile::Stations(array(field, o)?))
+            }
+        }
+    }
+}
 
 /// Adds a part to the retention and returns it (the builders chain).
 fn push<'py>(
@@ -132,14 +148,17 @@ impl Retention {
     }
 
     /// A flexstrap from the hub to the attachment (length m, rigidities N·m²),
-    /// stiffened by the blade's centrifugal tension.
-    #[pyo3(signature = (*, length, ei_lag, ei_flap, gj, name=None))]
+    /// stiffened by its share of the blade's centrifugal tension (by axial
+    /// rigidity `ea`, N; `inf` by default).
+    #[pyo3(signature = (*, length, ei_lag, ei_flap, gj, ea=None, name=None))]
+    #[allow(clippy::too_many_arguments)]
     fn flexstrap<'py>(
         slf: Bound<'py, Self>,
         length: &Bound<'py, PyAny>,
         ei_lag: &Bound<'py, PyAny>,
         ei_flap: &Bound<'py, PyAny>,
         gj: &Bound<'py, PyAny>,
+        ea: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
         let kind = Flexstrap {
@@ -147,6 +166,57 @@ impl Retention {
             ei_lag_f: num("ei_lag", ei_lag)?,
             ei_flap_f: num("ei_flap", ei_flap)?,
             gj_f: num("gj", gj)?,
+            ea: match ea {
+                Some(x) if !x.is_none() => num("ea", x)?,
+                _ => f64::INFINITY,
+            },
+        };
+        push(slf, name, kind)
+    }
+
+    /// A flexbeam from the hub clamp (`span[0] = 0`) to the attachment
+    /// (`span[-1] = e_a`, m): rigidities `ei_lag`, `ei_flap`, `gj` (N·m²),
+    /// each a number or one value per station; `twist_deg` the built-in pitch
+    /// of its principal axes; `ea` (N, `inf` by default) shares the tension
+    /// with other tension paths. `mass`, `i_yy`, `i_zz` (per length) must be 0
+    /// (a flexbeam with mass is not implemented); `modes` is kept for it.
+    #[pyo3(signature = (*, span, ei_lag, ei_flap, gj, mass=None, i_yy=None, i_zz=None, twist_deg=None, modes=None, ea=None, name=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn flexbeam<'py>(
+        slf: Bound<'py, Self>,
+        span: &Bound<'py, PyAny>,
+        ei_lag: &Bound<'py, PyAny>,
+        ei_flap: &Bound<'py, PyAny>,
+        gj: &Bound<'py, PyAny>,
+        mass: Option<&Bound<'py, PyAny>>,
+        i_yy: Option<&Bound<'py, PyAny>>,
+        i_zz: Option<&Bound<'py, PyAny>>,
+        twist_deg: Option<&Bound<'py, PyAny>>,
+        modes: Option<&Bound<'py, PyAny>>,
+        ea: Option<&Bound<'py, PyAny>>,
+        name: Option<&str>,
+    ) -> PyResult<Bound<'py, Self>> {
+        let modes = match modes {
+            Some(m) if !m.is_none() => {
+                let c = mode_counts(m)?;
+                [c.lag, c.flap, c.torsion]
+            }
+            _ => [4, 4, 2],
+        };
+        let kind = Flexbeam {
+            span: array("span", span)?,
+            ei_lag: profile("ei_lag", Some(ei_lag))?,
+            ei_flap: profile("ei_flap", Some(ei_flap))?,
+            gj: profile("gj", Some(gj))?,
+            mass: profile("mass", mass)?,
+            i_yy: profile("i_yy", i_yy)?,
+            i_zz: profile("i_zz", i_zz)?,
+            twist_deg: profile("twist_deg", twist_deg)?,
+            modes,
+            ea: match ea {
+                Some(x) if !x.is_none() => num("ea", x)?,
+                _ => f64::INFINITY,
+            },
         };
         push(slf, name, kind)
     }

@@ -3,13 +3,15 @@
 use serde::{Deserialize, Serialize};
 
 use super::{root, Element, Field, RootRows};
-use crate::error::{positive, Result};
+use crate::error::{positive, Error, Result};
 
 /// A massless beam-torsion member clamped at the hub (`x = 0`), of length
 /// `ℓ_f`, carrying the blade's centrifugal tension `T₀`: its end stiffness
 /// is the exact solution of `EI u'''' − T₀ u'' = 0` ([`tension_beam`]),
 /// torsion `GJ_f/ℓ_f`; untwisted, so no lag-flap blocks (paper Eq. 14;
-/// docs/theory.md §3). It stiffens with rotor speed.
+/// docs/theory.md §3). It stiffens with rotor speed. Beside other tension
+/// paths it carries its share of `T₀` by `EA/ℓ_f`; the general case is the
+/// [`super::Flexbeam`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Flexstrap {
@@ -25,13 +27,34 @@ pub struct Flexstrap {
     /// Torsional rigidity (N·m²).
     #[serde(rename = "gj")]
     pub gj_f: f64,
+    /// Axial rigidity `EA` (N; `inf` by default): parallel tension paths
+    /// share the tension by `EA/ℓ_f` (docs/theory.md §3, "Load paths").
+    #[serde(default = "inf", skip_serializing_if = "is_inf")]
+    pub ea: f64,
+}
+
+fn inf() -> f64 {
+    f64::INFINITY
+}
+
+fn is_inf(x: &f64) -> bool {
+    x.is_infinite()
 }
 
 impl Element for Flexstrap {
-    super::fields!(length_f, ei_lag_f, ei_flap_f, gj_f);
+    super::fields!(length_f, ei_lag_f, ei_flap_f, gj_f, ea);
+    /// `ea` needs the part's name (`flexstrap.ea`): it is not in Table 1.
+    fn shares(&self, param: &str) -> bool {
+        param != "ea"
+    }
     fn validate(&self, part: &str) -> Result<()> {
         for (n, v) in self.params() {
-            positive(Field(part, n), v)?;
+            if n != "ea" {
+                positive(Field(part, n), v)?;
+            }
+        }
+        if !(self.ea > 0.0) {
+            return Err(Error::invalid(Field(part, "ea"), self.ea, "an axial rigidity > 0 (inf by default)"));
         }
         Ok(())
     }
@@ -49,6 +72,9 @@ impl Element for Flexstrap {
     }
     fn speed_dependent(&self) -> bool {
         true
+    }
+    fn axial_stiffness(&self) -> Option<f64> {
+        Some(self.ea / self.length_f)
     }
 }
 

@@ -18,6 +18,7 @@ use crate::error::{finite, non_negative, stiffness, Error, Result};
 mod angular;
 mod clamp;
 mod flap_snubber;
+mod flexbeam;
 mod flexstrap;
 mod hinge;
 mod lag_damper;
@@ -30,6 +31,7 @@ mod root_stiffness;
 pub use angular::Angular;
 pub use clamp::Clamp;
 pub use flap_snubber::FlapSnubber;
+pub use flexbeam::{Flexbeam, Profile};
 pub use flexstrap::{tension_beam, Flexstrap};
 pub use hinge::Hinge;
 pub use lag_damper::LagDamper;
@@ -153,6 +155,29 @@ pub trait Element {
     fn speed_dependent(&self) -> bool {
         false
     }
+    /// Adds the rows at a full [`Load`] (its `t0` already this element's
+    /// share of the tension); by default [`Element::rows`] at `load.t0`.
+    fn rows_at(&self, part: &str, load: &Load, rows: &mut RootRows) {
+        self.rows(part, load.t0, rows)
+    }
+    /// The axial stiffness `EA/ℓ` (N/m, may be infinite) of an element
+    /// that carries the blade's centrifugal tension to the hub (a tension
+    /// path: flexstrap, flexbeam), or `None`.
+    fn axial_stiffness(&self) -> Option<f64> {
+        None
+    }
+}
+
+/// The state a retention's rows are formed at.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Load {
+    /// Centrifugal tension at the attachment `T₀` (N). [`Retention::rows_at`]
+    /// passes each tension path its share ([`Retention::tension_shares`]).
+    pub t0: f64,
+    /// Rotor speed `Ω` (rad/s).
+    pub omega: f64,
+    /// Collective pitch `θ₀` (rad), which twists a flexbeam.
+    pub collective: f64,
 }
 
 /// `params` and `set` of an element whose parameters are its `f64` fields.
@@ -249,6 +274,7 @@ elements! {
     FlapSnubber(FlapSnubber) = "flap_snubber",
     LagDamper(LagDamper) = "lag_damper",
     Flexstrap(Flexstrap) = "flexstrap",
+    Flexbeam(Flexbeam) = "flexbeam",
 }
 
 /// A named part of a retention system.
@@ -446,14 +472,64 @@ impl Retention {
         self.parts.iter().any(|p| p.kind.element().speed_dependent())
     }
 
-    /// The rows of every part, at a root tension `t0 = T(0)` (N).
-    /// Hinge cuff terms `½T₀(ℓ_ξ ξ² + ℓ_β β²)` are included in the stiffness.
+    /// The rows of every part, at a root tension `t0 = T(0)` (N), zero
+    /// collective. Hinge cuff terms `½T₀(ℓ_ξ ξ² + ℓ_β β²)` are included in
+    /// the stiffness.
     pub fn rows(&self, t0: f64) -> RootRows {
+        self.rows_at(&Load { t0, ..Load::default() })
+    }
+
+    /// The rows of every part at `load`; each tension path gets its share
+    /// of `load.t0` ([`Retention::tension_shares`]), every other part all of it.
+    pub fn rows_at(&self, load: &Load) -> RootRows {
         let mut rows = RootRows::new();
-        for p in &self.parts {
-            p.kind.element().rows(&p.name, t0, &mut rows);
+        for (p, t0) in self.parts.iter().zip(self.tension_shares(load.t0)) {
+            p.kind.element().rows_at(&p.name, &Load { t0, ..*load }, &mut rows);
         }
         rows
+    }
+
+    /// The tension each part receives from a root tension `t0` (N): parallel
+    /// tension paths (flexstraps, flexbeams; [`Element::axial_stiffness`]
+    /// `k_i = EA_i/ℓ_i`) share it as `t0 k_i / Σk_j`; if some are rigid
+    /// (`ea = inf`) those share it equally and the others carry none (the
+    /// limit of the rule); every other part gets `t0` (docs/theory.md §3,
+    /// "Load paths").
+    pub fn tension_shares(&self, t0: f64) -> Vec<f64> {
+        let k: Vec<Option<f64>> = self.parts.iter().map(|p| p.kind.element().axial_stiffness()).collect();
+        let rigid = k.iter().flatten().filter(|x| x.is_infinite()).count();
+        let total: f64 = k.iter().flatten().sum();
+        k.iter()
+            .map(|k| match *k {
+                None => t0,
+                Some(x) if rigid > 0 => {
+                    if x.is_infinite() {
+                        t0 / rigid as f64
+                    } else {
+                        0.0
+                    }
+                }
+                Some(x) => t0 * x / total,
+            })
+            .collect()
+    }
+
+    /// Checks the parts that must end at the blade's attachment `e_a` (m):
+    /// a flexbeam's last station.
+    pub fn check_attachment(&self, attachment: f64) -> Result<()> {
+        for p in &self.parts {
+            if let PartKind::Flexbeam(f) = &p.kind {
+                let e = f.length();
+                if (e - attachment).abs() > 1e-9 * attachment.abs().max(e.abs()) {
+                    return Err(Error::invalid(
+                        format!("{}.span[{}]", p.name, f.span.len() - 1),
+                        e,
+                        format!("the blade's attachment e_a = {attachment} (the flexbeam ends there)"),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 }
 

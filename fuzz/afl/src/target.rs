@@ -87,7 +87,13 @@ fn element(d: &mut Draw) -> PartKind {
             c: d.f64(),
         }),
         7 => PartKind::LagDamper(LagDamper { c_xi: d.f64(), eps_xi: d.f64(), k: d.f64(), loss_factor: d.f64() }),
-        8 => PartKind::Flexstrap(Flexstrap { length_f: d.f64(), ei_lag_f: d.f64(), ei_flap_f: d.f64(), gj_f: d.f64() }),
+        8 => PartKind::Flexstrap(Flexstrap {
+            length_f: d.f64(),
+            ei_lag_f: d.f64(),
+            ei_flap_f: d.f64(),
+            gj_f: d.f64(),
+            ea: f64::INFINITY,
+        }),
         9 => {
             let mut k = [[0.0; 5]; 5];
             for row in &mut k {

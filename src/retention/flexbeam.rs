@@ -1,0 +1,455 @@
+//! The flexbeam: a tension beam of varying section from the hub clamp to
+//! the attachment (docs/theory.md §3, "Flexbeam").
+
+use serde::{Deserialize, Serialize};
+
+use super::{root, Element, Field, Load, RootRows};
+use crate::error::{finite, Error, Result};
+
+/// A section property: one value along the whole span, or one value per
+/// span station (linearly interpolated between stations).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Profile {
+    /// The same value at every station.
+    Uniform(f64),
+    /// One value per station of [`Flexbeam::span`].
+    Stations(Vec<f64>),
+}
+
+impl Default for Profile {
+    fn default() -> Self {
+        Profile::Uniform(0.0)
+    }
+}
+
+impl From<f64> for Profile {
+    fn from(x: f64) -> Self {
+        Profile::Uniform(x)
+    }
+}
+
+impl From<Vec<f64>> for Profile {
+    fn from(x: Vec<f64>) -> Self {
+        Profile::Stations(x)
+    }
+}
+
+impl Profile {
+    /// The value at station `i`.
+    pub fn at(&self, i: usize) -> f64 {
+        match self {
+            Profile::Uniform(x) => *x,
+            Profile::Stations(v) => v[i],
+        }
+    }
+    fn values(&self) -> Vec<f64> {
+        match self {
+            Profile::Uniform(x) => vec![*x],
+            Profile::Stations(v) => v.clone(),
+        }
+    }
+    fn is_zero(&self) -> bool {
+        self.values().iter().all(|&x| x == 0.0)
+    }
+    /// Checks the length against `n` stations and each value with `check`.
+    fn check(&self, part: &str, name: &str, n: usize, check: fn(&str, f64) -> Result<()>) -> Result<()> {
+        if let Profile::Stations(v) = self {
+            if v.len() != n {
+                return Err(Error::invalid(
+                    Field(part, name),
+                    format!("{} values", v.len()),
+                    format!("a number or one value per span station ({n})"),
+                ));
+            }
+            for (i, &x) in v.iter().enumerate() {
+                check(&format!("{part}.{name}[{i}]"), x)?;
+            }
+            Ok(())
+        } else {
+            check(&format!("{part}.{name}"), self.at(0))
+        }
+    }
+}
+
+fn is_zero(p: &Profile) -> bool {
+    p.is_zero()
+}
+
+fn is_inf(x: &f64) -> bool {
+    x.is_infinite()
+}
+
+fn inf() -> f64 {
+    f64::INFINITY
+}
+
+fn default_modes() -> [usize; 3] {
+    [4, 4, 2]
+}
+
+fn is_default_modes(m: &[usize; 3]) -> bool {
+    *m == default_modes()
+}
+
+fn positive(field: &str, x: f64) -> Result<()> {
+    crate::error::positive(field, x)
+}
+
+fn non_negative(field: &str, x: f64) -> Result<()> {
+    crate::error::non_negative(field, x)
+}
+
+fn finite_value(field: &str, x: f64) -> Result<()> {
+    finite(field, x)
+}
+
+/// A beam clamped at the hub (`s = 0`) and ending at the blade attachment
+/// (`s = e_a`), with section properties along `span`, the principal axes of
+/// its sections pitched by `twist_deg(s) + θ₀ τ(s)` (the collective twists
+/// it elastically from the hub to the clevis, `τ(s) = ∫₀ˢdσ/GJ / ∫₀^{e_a}dσ/GJ`),
+/// carrying its share of the blade's centrifugal tension (by `ea`,
+/// [`super::Retention::tension_shares`]). Massless, it reduces to the exact
+/// condensed end stiffness on `(v₀, ξ, w₀, β)` (paper Eq. 14 with its
+/// lag-flap blocks) at the tension of each speed, and `1/∫ds/GJ` on `φ₀`
+/// (docs/theory.md §3, "Flexbeam"). The uniform, untwisted, massless
+/// flexbeam at zero collective is the [`super::Flexstrap`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Flexbeam {
+    /// Stations from the hub clamp (`0`) to the attachment `e_a` (m,
+    /// strictly increasing; the last must be the blade's attachment).
+    pub span: Vec<f64>,
+    /// Lag bending rigidity, about the section's vertical principal axis (N·m²).
+    pub ei_lag: Profile,
+    /// Flap bending rigidity (N·m²).
+    pub ei_flap: Profile,
+    /// Torsional rigidity (N·m²).
+    pub gj: Profile,
+    /// Mass per length (kg/m); only 0 is supported.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub mass: Profile,
+    /// Rotary inertia per length about the chordwise axis (kg·m); only 0 is supported.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub i_yy: Profile,
+    /// Rotary inertia per length about the vertical axis (kg·m); only 0 is supported.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub i_zz: Profile,
+    /// Built-in pitch of the principal axes (degrees, nose up).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub twist_deg: Profile,
+    /// Fixed-interface modes `(lag, flap, torsion)` of a flexbeam with mass.
+    #[serde(default = "default_modes", skip_serializing_if = "is_default_modes")]
+    pub modes: [usize; 3],
+    /// Axial rigidity `EA` (N; `inf` by default), which shares the tension
+    /// among parallel tension paths.
+    #[serde(default = "inf", skip_serializing_if = "is_inf")]
+    pub ea: f64,
+}
+
+impl Flexbeam {
+    /// A massless, untwisted flexbeam over `span` (every property a number
+    /// or one value per station).
+    pub fn new(
+        span: Vec<f64>,
+        ei_lag: impl Into<Profile>,
+        ei_flap: impl Into<Profile>,
+        gj: impl Into<Profile>,
+    ) -> Self {
+        Flexbeam {
+            span,
+            ei_lag: ei_lag.into(),
+            ei_flap: ei_flap.into(),
+            gj: gj.into(),
+            mass: Profile::default(),
+            i_yy: Profile::default(),
+            i_zz: Profile::default(),
+            twist_deg: Profile::default(),
+            modes: default_modes(),
+            ea: f64::INFINITY,
+        }
+    }
+
+    /// Its length `e_a` (m, the last station).
+    pub fn length(&self) -> f64 {
+        self.span.last().copied().unwrap_or(0.0)
+    }
+
+    fn profiles(&mut self) -> [(&'static str, &mut Profile); 7] {
+        [
+            ("ei_lag", &mut self.ei_lag),
+            ("ei_flap", &mut self.ei_flap),
+            ("gj", &mut self.gj),
+            ("mass", &mut self.mass),
+            ("i_yy", &mut self.i_yy),
+            ("i_zz", &mut self.i_zz),
+            ("twist_deg", &mut self.twist_deg),
+        ]
+    }
+
+    /// `∫₀ˢ dσ/GJ` at every station (GJ linear on each interval).
+    fn torsion_compliance(&self) -> Vec<f64> {
+        let mut out = vec![0.0];
+        for i in 0..self.span.len() - 1 {
+            let h = self.span[i + 1] - self.span[i];
+            out.push(out[i] + inv_linear(self.gj.at(i), self.gj.at(i + 1), h, h));
+        }
+        out
+    }
+
+    /// The condensed stiffness on `(v₀, ξ, w₀, β, φ₀)` at tension `t0` (N)
+    /// and collective `theta0` (rad): the inverse of the end compliance of
+    /// the hub-clamped beam (docs/theory.md §3, "Flexbeam").
+    pub fn stiffness(&self, t0: f64, theta0: f64) -> [[f64; 5]; 5] {
+        self.stiffness_with(t0, theta0, 1.0)
+    }
+
+    /// [`Flexbeam::stiffness`] with the integration step scaled by `refine`
+    /// (`< 1` finer): the convergence study of the tests.
+    pub fn stiffness_with(&self, t0: f64, theta0: f64, refine: f64) -> [[f64; 5]; 5] {
+        let g = self.torsion_compliance();
+        let gl = *g.last().unwrap_or(&0.0);
+        // RK4 with one Richardson step: (16 F_{h/2} − F_h)/15.
+        let f1 = self.compliance(t0, theta0, &g, refine);
+        let f2 = self.compliance(t0, theta0, &g, 0.5 * refine);
+        let mut f = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                f[i][j] = (16.0 * f2[i][j] - f1[i][j]) / 15.0;
+            }
+        }
+        let k4 = inverse4(&f);
+        let mut k = [[0.0; 5]; 5];
+        for i in 0..4 {
+            for j in 0..4 {
+                k[i][j] = 0.5 * (k4[i][j] + k4[j][i]);
+            }
+        }
+        k[root::PHI][root::PHI] = 1.0 / gl;
+        k
+    }
+
+    /// End compliance `F(e_a)` over `x = (v, v', w, w')`: RK4 on
+    /// `F' = AF + FAᵀ + B(s) − F Q F`, `F(0) = 0`.
+    fn compliance(&self, t0: f64, theta0: f64, g: &[f64], refine: f64) -> [[f64; 4]; 4] {
+        let t = t0.max(0.0);
+        let len = self.length();
+        let gl = *g.last().unwrap_or(&1.0);
+        let mut f = [[0.0; 4]; 4];
+        for i in 0..self.span.len() - 1 {
+            let (sa, sb) = (self.span[i], self.span[i + 1]);
+            let h = sb - sa;
+            let (la, lb) = (self.ei_lag.at(i), self.ei_lag.at(i + 1));
+            let (fa, fb) = (self.ei_flap.at(i), self.ei_flap.at(i + 1));
+            let (ga, gb) = (self.gj.at(i), self.gj.at(i + 1));
+            let (ta, tb) = (self.twist_deg.at(i).to_radians(), self.twist_deg.at(i + 1).to_radians());
+            let ei_min = la.min(lb).min(fa).min(fb);
+            // Steps: at most 1/256 of the span and 0.02/κ, κ = √(T/EI).
+            let kappa = (t / ei_min).sqrt();
+            let dmax = refine * (len / 256.0).min(if kappa > 0.0 { 0.02 / kappa } else { f64::INFINITY });
+            let n = ((h / dmax).ceil() as usize).max(4);
+            let ds = h / n as f64;
+            let b_at = |x: f64| -> [f64; 3] {
+                let r = x / h;
+                let el = la + (lb - la) * r;
+                let ef = fa + (fb - fa) * r;
+                let tau = (g[i] + inv_linear(ga, gb, h, x)) / gl;
+                let th = ta + (tb - ta) * r + theta0 * tau;
+                let (s, c) = th.sin_cos();
+                // E⁻¹ = R diag(1/EI_lag, 1/EI_flap) Rᵀ, R = [[c, −s], [s, c]].
+                [c * c / el + s * s / ef, c * s * (1.0 / el - 1.0 / ef), s * s / el + c * c / ef]
+            };
+            for k in 0..n {
+                let x0 = k as f64 * ds;
+                let (b0, bm, b1) = (b_at(x0), b_at(x0 + 0.5 * ds), b_at(x0 + ds));
+                let k1 = riccati(&f, &b0, t);
+                let k2 = riccati(&axpy(&f, 0.5 * ds, &k1), &bm, t);
+                let k3 = riccati(&axpy(&f, 0.5 * ds, &k2), &bm, t);
+                let k4 = riccati(&axpy(&f, ds, &k3), &b1, t);
+                for a in 0..4 {
+                    for b in 0..4 {
+                        f[a][b] += ds / 6.0 * (k1[a][b] + 2.0 * k2[a][b] + 2.0 * k3[a][b] + k4[a][b]);
+                    }
+                }
+            }
+        }
+        f
+    }
+}
+
+/// `∫₀ˣ dσ / (g_a + (g_b − g_a) σ/h)`.
+fn inv_linear(ga: f64, gb: f64, h: f64, x: f64) -> f64 {
+    let slope = (gb - ga) / h;
+    let r = slope * x / ga;
+    if r.abs() < 1e-8 {
+        x / ga * (1.0 - 0.5 * r + r * r / 3.0)
+    } else {
+        r.ln_1p() / slope
+    }
+}
+
+/// `F + a K`.
+fn axpy(f: &[[f64; 4]; 4], a: f64, k: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut o = *f;
+    for i in 0..4 {
+        for j in 0..4 {
+            o[i][j] += a * k[i][j];
+        }
+    }
+    o
+}
+
+/// `F' = AF + FAᵀ + B − F Q F` with `A` the slope-to-displacement shift
+/// (`v' → v`, `w' → w`), `B` the bending compliance `E⁻¹` on the slopes
+/// (`b = [vv, vw, ww]`) and `Q = T` on the slopes.
+fn riccati(f: &[[f64; 4]; 4], b: &[f64; 3], t: f64) -> [[f64; 4]; 4] {
+    let mut d = [[0.0; 4]; 4];
+    // (A F)_{ij}: row 0 ← row 1, row 2 ← row 3.
+    for i in 0..4 {
+        for j in 0..4 {
+            let af = match i {
+                0 => f[1][j],
+                2 => f[3][j],
+                _ => 0.0,
+            };
+            let fa = match j {
+                0 => f[i][1],
+                2 => f[i][3],
+                _ => 0.0,
+            };
+            // (F Q F)_{ij} = T (F_{i1} F_{1j} + F_{i3} F_{3j}).
+            d[i][j] = af + fa - t * (f[i][1] * f[1][j] + f[i][3] * f[3][j]);
+        }
+    }
+    d[1][1] += b[0];
+    d[1][3] += b[1];
+    d[3][1] += b[1];
+    d[3][3] += b[2];
+    d
+}
+
+/// Inverse of a symmetric positive definite 4×4 matrix (Gauss-Jordan with
+/// partial pivoting).
+fn inverse4(m: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut a = *m;
+    let mut inv = [[0.0; 4]; 4];
+    for i in 0..4 {
+        inv[i][i] = 1.0;
+    }
+    for c in 0..4 {
+        let p = (c..4).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs())).unwrap_or(c);
+        a.swap(c, p);
+        inv.swap(c, p);
+        let d = a[c][c];
+        for j in 0..4 {
+            a[c][j] /= d;
+            inv[c][j] /= d;
+        }
+        for r in 0..4 {
+            if r != c {
+                let x = a[r][c];
+                for j in 0..4 {
+                    a[r][j] -= x * a[c][j];
+                    inv[r][j] -= x * inv[c][j];
+                }
+            }
+        }
+    }
+    inv
+}
+
+impl Element for Flexbeam {
+    fn params(&self) -> Vec<(&'static str, f64)> {
+        let mut out = vec![];
+        let mut me = self.clone();
+        for (n, p) in me.profiles() {
+            if let Profile::Uniform(x) = p {
+                out.push((n, *x));
+            }
+        }
+        out.push(("ea", self.ea));
+        out
+    }
+    fn set(&mut self, name: &str, value: f64) {
+        if name == "ea" {
+            self.ea = value;
+        }
+        for (n, p) in self.profiles() {
+            if n == name {
+                *p = Profile::Uniform(value);
+            }
+        }
+    }
+    /// Part-qualified names only (`flexbeam.ei_lag`): the blade has the same names.
+    fn shares(&self, _param: &str) -> bool {
+        false
+    }
+    fn validate(&self, part: &str) -> Result<()> {
+        let n = self.span.len();
+        if n < 2 {
+            return Err(Error::invalid(
+                Field(part, "span"),
+                format!("{n} stations"),
+                "at least 2 stations (0 and e_a)",
+            ));
+        }
+        for (i, &s) in self.span.iter().enumerate() {
+            finite(format!("{part}.span[{i}]"), s)?;
+        }
+        if self.span[0] != 0.0 {
+            return Err(Error::invalid(format!("{part}.span[0]"), self.span[0], "0 (the hub clamp)"));
+        }
+        for i in 1..n {
+            if self.span[i] <= self.span[i - 1] {
+                return Err(Error::invalid(format!("{part}.span[{i}]"), self.span[i], "strictly increasing stations"));
+            }
+        }
+        self.ei_lag.check(part, "ei_lag", n, positive)?;
+        self.ei_flap.check(part, "ei_flap", n, positive)?;
+        self.gj.check(part, "gj", n, positive)?;
+        self.twist_deg.check(part, "twist_deg", n, finite_value)?;
+        for (name, p) in [("mass", &self.mass), ("i_yy", &self.i_yy), ("i_zz", &self.i_zz)] {
+            p.check(part, name, n, non_negative)?;
+            if !p.is_zero() {
+                return Err(Error::Unsupported(format!(
+                    "flexbeam with mass (`{part}.{name}` > 0) is not implemented; give a massless flexbeam and its mass as root hardware"
+                )));
+            }
+        }
+        if !(self.ea > 0.0) {
+            return Err(Error::invalid(Field(part, "ea"), self.ea, "an axial rigidity > 0 (inf by default)"));
+        }
+        Ok(())
+    }
+    fn rows(&self, part: &str, t0: f64, rows: &mut RootRows) {
+        self.rows_at(part, &Load { t0, ..Load::default() }, rows);
+    }
+    fn rows_at(&self, _part: &str, load: &Load, rows: &mut RootRows) {
+        let k = self.stiffness(load.t0, load.collective);
+        for i in 0..5 {
+            for j in 0..5 {
+                rows.stiffness[i][j] += k[i][j];
+            }
+        }
+    }
+    fn speed_dependent(&self) -> bool {
+        true
+    }
+    fn axial_stiffness(&self) -> Option<f64> {
+        Some(self.ea / self.length())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inv_linear_matches_the_logarithm() {
+        // ∫₀ʰ dσ/(a + bσ) = ln(1 + bh/a)/b (any table of integrals).
+        let (ga, gb, h) = (3.0, 5.0, 0.7);
+        let b = (gb - ga) / h;
+        assert!((inv_linear(ga, gb, h, h) - (1.0 + b * h / ga).ln() / b).abs() < 1e-15);
+        assert!((inv_linear(2.0, 2.0, h, 0.3) - 0.15).abs() < 1e-16);
+    }
+}
