@@ -70,6 +70,7 @@ impl Rotor {
                 .inner
                 .clone(),
         };
+        ret.check_attachment(blade.get().inner.attachment())?;
         Ok(Rotor { inner: CoreRotor::new(blade.get().inner.clone(), ret) })
     }
 
@@ -104,7 +105,9 @@ impl Rotor {
     fn with_retention(&self, retention: &Bound<'_, PyAny>) -> PyResult<Rotor> {
         let r =
             retention.cast::<Retention>().map_err(|_| type_err("retention", "a rotormodes.Retention", retention))?;
-        Ok(Rotor { inner: self.inner.with_retention(r.borrow().inner.clone()) })
+        let r = r.borrow().inner.clone();
+        r.check_attachment(self.inner.blade().attachment())?;
+        Ok(Rotor { inner: self.inner.with_retention(r) })
     }
 
     /// A copy with retention design parameters changed by name.

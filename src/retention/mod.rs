@@ -467,7 +467,7 @@ impl Retention {
     }
 
     /// True when some part's stiffness depends on the rotor speed other
-    /// than through `Ω²` (a flexstrap).
+    /// than through `Ω²` (a flexstrap, a flexbeam).
     pub fn has_flexstrap(&self) -> bool {
         self.parts.iter().any(|p| p.kind.element().speed_dependent())
     }
@@ -524,7 +524,7 @@ impl Retention {
                     return Err(Error::invalid(
                         format!("{}.span[{}]", p.name, f.span.len() - 1),
                         e,
-                        format!("the blade's attachment e_a = {attachment} (the flexbeam ends there)"),
+                        format!("the blade's attachment e_a = {attachment}, where a flexbeam ends"),
                     ));
                 }
             }
