@@ -71,6 +71,7 @@ fn flexbeam_stiffness_converges_with_the_step() {
     let t0 = 2.5e5;
     let k: Vec<_> = [2.0, 1.0, 0.5, 0.25].iter().map(|&r| b.stiffness_with(t0, 0.15, r)).collect();
     let d: Vec<f64> = (0..3).map(|i| err5(&k[i], &k[3])).collect();
+    eprintln!("step × 2, 1, 1/2 against 1/4: {d:?}");
     assert!(d[1] < 1e-11, "{d:?}");
     assert!(d[0] / d[1] > 2f64.powf(4.5), "{d:?}");
 }

@@ -244,9 +244,9 @@ impl Flexbeam {
             let (ga, gb) = (self.gj.at(i), self.gj.at(i + 1));
             let (ta, tb) = (self.twist_deg.at(i).to_radians(), self.twist_deg.at(i + 1).to_radians());
             let ei_min = la.min(lb).min(fa).min(fb);
-            // Steps: at most 1/256 of the span and 0.02/κ, κ = √(T/EI).
+            // Steps: at most 1/128 of the span and 0.04/κ, κ = √(T/EI).
             let kappa = (t / ei_min).sqrt();
-            let dmax = refine * (len / 256.0).min(if kappa > 0.0 { 0.02 / kappa } else { f64::INFINITY });
+            let dmax = refine * (len / 128.0).min(if kappa > 0.0 { 0.04 / kappa } else { f64::INFINITY });
             let n = ((h / dmax).ceil() as usize).max(4);
             let ds = h / n as f64;
             let b_at = |x: f64| -> [f64; 3] {
