@@ -359,14 +359,21 @@ fn inverse4(m: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
 }
 
 impl Element for Flexbeam {
+    /// `ea` and every property given as one number (a table has no single value).
     fn params(&self) -> Vec<(&'static str, f64)> {
-        let mut out = vec![];
-        let mut me = self.clone();
-        for (n, p) in me.profiles() {
-            if let Profile::Uniform(x) = p {
-                out.push((n, *x));
-            }
-        }
+        let named = [
+            ("ei_lag", &self.ei_lag),
+            ("ei_flap", &self.ei_flap),
+            ("gj", &self.gj),
+            ("mass", &self.mass),
+            ("i_yy", &self.i_yy),
+            ("i_zz", &self.i_zz),
+            ("twist_deg", &self.twist_deg),
+        ];
+        let mut out: Vec<(&'static str, f64)> = named
+            .into_iter()
+            .filter_map(|(n, p)| if let Profile::Uniform(x) = p { Some((n, *x)) } else { None })
+            .collect();
         out.push(("ea", self.ea));
         out
     }
