@@ -155,7 +155,8 @@ impl Rotor {
         op.check()?;
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
-        let rows = self.retention.rows_at(bm.tension_root, omega, &self.root_frame(op));
+        self.retention.check_attachment(self.blade.attachment())?;
+        let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
         let sys = assemble(&bm, &rows, omega, method)?;
         Ok((bm, sys))
     }

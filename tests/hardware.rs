@@ -163,7 +163,7 @@ fn flexstrap_carries_the_hardware_mass_centrifugal_force() {
     // in-plane softening −½Ω²∫m v² for lag.
     let (ei_lag, ei_flap, gj) = (4.0e5, 1.2e5, 5.0e4);
     let (xh, mh) = (-0.4, 25.0);
-    let fs = Flexstrap { length_f: EA, ei_lag_f: ei_lag, ei_flap_f: ei_flap, gj_f: gj };
+    let fs = Flexstrap { length_f: EA, ei_lag_f: ei_lag, ei_flap_f: ei_flap, gj_f: gj, ea: f64::INFINITY };
     let mut r = Retention::free();
     r.add(None, fs).unwrap();
     r.add(None, HardwareMass { at: [xh, 0.0, 0.0], mass: mh, inertia: [0.0; 3] }).unwrap();

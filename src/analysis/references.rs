@@ -127,7 +127,7 @@ pub fn effective_alpha2(rotor: &Rotor, op: &Operating, method: Method) -> Result
 pub fn root_stiffness(rotor: &Rotor, op: &Operating) -> Result<[[f64; 5]; 5]> {
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let om = op.omega();
-    Ok(rotor.retention().rows_at(bm.tension_root, om, &rotor.root_frame(op)).stiffness)
+    Ok(rotor.retention().rows_on(bm.tension_root, om, op.collective(), &rotor.root_frame(op)).stiffness)
 }
 
 /// The abscissa of paper Figs. 7-8 from the finite root stiffness at `op`:
@@ -160,7 +160,7 @@ pub fn lag_sdof_ratio(rotor: &Rotor, op: &Operating, include_snubber: bool, meth
         }
         r
     };
-    let rows = ret.rows(t0);
+    let rows = ret.rows_at(&crate::retention::Load { t0, omega: om, collective: op.collective() });
     let xi = bm.layout.root()[root::XI];
     let inertia = bm.a[(xi, xi)];
     let k = om * om * bm.k_omega[(xi, xi)] + rows.stiffness[root::XI][root::XI];
