@@ -95,6 +95,9 @@ pub struct Modes {
     /// ([`crate::Rotor::modes_checked`]).
     pub residual: Option<f64>,
     blade: Arc<Blade>,
+    /// The retention and blade matrices of the solve, for
+    /// [`Modes::energy_by_part`] (set when vectors were computed).
+    pub(crate) energy_context: Option<Arc<crate::analysis::energy::EnergyContext>>,
 }
 
 impl Modes {
@@ -184,6 +187,7 @@ impl Modes {
             warnings,
             residual: None,
             blade,
+            energy_context: None,
         }
     }
 

@@ -30,17 +30,21 @@ from ._core import (
     SolverError,
     __version__,
 )
+from .energy import EnergyByPart
 from .ground_resonance import GroundResonance
 from .io import load, save
+from .placement import Placement
 from .results import Campbell, Sweep
 
 __all__ = [
     "Blade",
     "Campbell",
+    "EnergyByPart",
     "GroundResonance",
     "InputError",
     "InputTypeError",
     "Modes",
+    "Placement",
     "Retention",
     "Rotor",
     "SolverError",

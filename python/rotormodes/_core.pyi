@@ -8,6 +8,7 @@ from typing import Any, final
 import numpy as np
 import numpy.typing as npt
 
+from .energy import EnergyByPart
 from .results import Campbell, Sweep
 
 __version__: str
@@ -19,6 +20,7 @@ __all__ = [
     "_GroundResonance",
     "paper_case",
     "_faer_eig",
+    "_placement",
     "paper_tables",
     "InputError",
     "InputTypeError",
@@ -289,6 +291,8 @@ class Modes:
         self, modes: Iterable[int | str] | None = None, stations: int = 60, fig: Any = None
     ) -> Any: ...
     def _repr_html_(self) -> str: ...
+    def _energy_by_part(self) -> dict[str, Any]: ...
+    def energy_by_part(self) -> EnergyByPart: ...
     def __len__(self) -> int: ...
 
 @final
@@ -429,6 +433,18 @@ class Rotor:
 def paper_case(name: str, modes: _Modes3 | None = None, **overrides: float) -> Rotor: ...
 def paper_tables() -> dict[str, dict[str, dict[str, float | tuple[float, ...]]]]: ...
 def _faer_eig(a: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]: ...
+def _placement(
+    rpm: _ArrayLike,
+    frequency: _ArrayLike,
+    kind: list[str],
+    per_rev: _ArrayLike,
+    rpm_band: _ArrayLike | None = None,
+    margin: float | None = None,
+    rotor: Rotor | None = None,
+    collective_deg: float | None = None,
+    coning_deg: float | None = None,
+    method: str = "lagrange",
+) -> dict[str, Any]: ...
 
 @final
 class _GroundResonance:

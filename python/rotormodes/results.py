@@ -88,6 +88,23 @@ class Campbell:
     operating_rpm: float | None = None
     warnings: list[str] = field(default_factory=list, repr=False)
     refinements: int = 0
+    # (rotor, collective_deg, coning_deg, method) when made by Rotor.campbell:
+    # lets `placement` refine crossings by solving.
+    _source: tuple | None = field(default=None, repr=False, compare=False)
+
+    def placement(self, per_rev=range(1, 7), rpm_band=None, margin=0.1, refine=True):
+        """Frequency placement (docs/theory.md §5): the crossings of each
+        curve with the per-rev lines ``n Ω`` (``per_rev``) inside
+        ``rpm_band`` (``(lo, hi)`` rpm; default the whole diagram), and the
+        stretches where a curve is within ``margin`` of a line,
+        ``|ω/(nΩ) − 1| < margin``. Crossings are interpolated between the
+        diagram's speeds, then (``refine``, for a diagram made by
+        ``Rotor.campbell``) refined by solves to 1e-10. Returns a
+        :class:`rotormodes.placement.Placement`; ``plot(placement=...)``
+        marks it."""
+        from .placement import placement
+
+        return placement(self, per_rev=per_rev, rpm_band=rpm_band, margin=margin, refine=refine)
 
     @property
     def omega(self) -> np.ndarray:
@@ -159,6 +176,7 @@ class Campbell:
         units="rad/s",
         operating_rpm=None,
         damping=False,
+        placement=None,
     ):
         """A Campbell diagram in the style of the paper's Fig. 10.
 
@@ -169,8 +187,11 @@ class Campbell:
         ``damping=True`` adds a second panel below with the damping ratios;
         ``damping="real_part"`` shows the real parts ``Re λ`` (1/s) there
         instead, continuous through real-root stretches. With ``damping``,
-        ``ax`` may be a pair of axes. Returns the frequency axes (the
-        damping panel is ``ax.figure.axes[1]``).
+        ``ax`` may be a pair of axes. ``placement``: a result of
+        :meth:`placement` (or ``True`` for ``self.placement()``) marks its
+        crossings (circles), its stretches within the margin (a wide pale
+        band along the curve) and its rpm band (shaded). Returns the
+        frequency axes (the damping panel is ``ax.figure.axes[1]``).
         """
         _check_units(units)
         if damping not in (False, True, "ratio", "real_part"):
@@ -227,6 +248,10 @@ class Campbell:
                 va="top",
                 fontsize=7,
             )
+        if placement is True:
+            placement = self.placement()
+        if placement is not None:
+            self._mark_placement(ax, placement, units, lines)
         ax.set_ylim(0, top)
         ax.set_xlim(lo, hi)
         ylabel = {
@@ -256,6 +281,52 @@ class Campbell:
         else:
             ax.set_xlabel("rotor speed (rpm)")
         return ax
+
+    def _mark_placement(self, ax, placement, units, lines) -> None:
+        """Markers of a placement result on the frequency axes."""
+
+        def scaled(rpm, w):
+            om = np.asarray(rpm, dtype=float) * np.pi / 30.0
+            w = np.asarray(w, dtype=float)
+            if units == "Hz":
+                return w / (2 * np.pi)
+            if units == "per_rev":
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    return np.where(om > 0, w / om, np.nan)
+            return w
+
+        blo, bhi = placement.rpm_band
+        ax.axvspan(blo, bhi, color="tab:orange", alpha=0.06, zorder=0, gid="placement-band")
+        order = np.argsort(self.rpm)
+        rpm = self.rpm[order]
+        for m in placement.near:
+            xs = np.concatenate(([m.rpm_lo], rpm[(rpm > m.rpm_lo) & (rpm < m.rpm_hi)], [m.rpm_hi]))
+            ws = np.interp(xs, rpm, self.frequency[order, m.curve])
+            ax.plot(
+                xs,
+                scaled(xs, ws),
+                lw=7,
+                alpha=0.25,
+                solid_capstyle="butt",
+                color=lines[m.curve].get_color(),
+                zorder=1,
+                gid="placement-near",
+            )
+        if placement.crossings:
+            xs = np.array([c.rpm for c in placement.crossings])
+            ws = np.array([c.frequency for c in placement.crossings])
+            ax.plot(
+                xs,
+                scaled(xs, ws),
+                ls="none",
+                marker="o",
+                ms=7,
+                mfc="none",
+                mec="tab:red",
+                mew=1.5,
+                zorder=4,
+                gid="placement-crossings",
+            )
 
 
 @dataclass(frozen=True)
@@ -371,7 +442,11 @@ def _campbell(
         operating_rpm=operating_rpm,
     )
     op = operating_rpm if operating_rpm is not None else self.operating["rpm"]
-    c = Campbell(**data, operating_rpm=float(op) if op and op > 0 else None)
+    c = Campbell(
+        **data,
+        operating_rpm=float(op) if op and op > 0 else None,
+        _source=(self, collective_deg, coning_deg, method),
+    )
     _warn(c.warnings)
     return c
 

@@ -6,6 +6,7 @@ mod convert;
 mod ground_resonance;
 mod modes;
 mod paper_data;
+mod placement;
 mod results;
 mod retention;
 mod rotor;
@@ -88,6 +89,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
     m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
     paper_data::register(m)?;
+    placement::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.
     for attr in ["field", "value", "line"] {

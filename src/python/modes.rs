@@ -158,6 +158,23 @@ impl Modes {
     fn blade_length(&self) -> f64 {
         self.inner.blade().length()
     }
+    /// Energy by part as plain data (wrapped by `rotormodes.EnergyByPart`
+    /// in `Modes.energy_by_part`; docs/theory.md §5).
+    fn _energy_by_part<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let e = self.inner.energy_by_part()?;
+        let grid = |v: &Vec<Vec<f64>>| {
+            let c = e.columns.len();
+            Array2::from_shape_fn((v.len(), c), |(i, j)| v[i][j]).into_pyarray(py)
+        };
+        let out = pyo3::types::PyDict::new(py);
+        out.set_item("parts", e.columns.clone())?;
+        out.set_item("strain", grid(&e.strain))?;
+        out.set_item("viscous", grid(&e.viscous))?;
+        out.set_item("structural", grid(&e.structural))?;
+        out.set_item("predicted_damping_ratio", vec1(py, e.predicted_damping_ratio.clone()))?;
+        out.set_item("has_dampers", e.has_dampers)?;
+        Ok(out)
+    }
     fn __len__(&self) -> usize {
         self.inner.len()
     }
