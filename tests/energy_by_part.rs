@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! Energy by part (docs/theory.md §5): strain-energy shares against the
 //! closed forms of rigid blades on springs, dissipation shares, and the
 //! energy method's damping ratio against the complex solve.

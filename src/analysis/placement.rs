@@ -147,19 +147,22 @@ pub fn placement(
     let mut near = vec![];
     for c in 0..n_curves {
         let f: Vec<f64> = order.iter().map(|&k| frequency[k][c]).collect();
-        // The curve by linear interpolation (None where lost or real).
-        let at = |r: f64| -> Option<f64> {
-            let j = grid.partition_point(|&g| g < r);
-            if j < grid.len() && grid[j] == r {
-                return ok(f[j]).then_some(f[j]);
+        // The curve by linear interpolation through `nodes` (None where lost
+        // or real).
+        let interp = |nodes: &[(f64, f64)], r: f64| -> Option<f64> {
+            let j = nodes.partition_point(|x| x.0 < r);
+            if j < nodes.len() && nodes[j].0 == r {
+                return ok(nodes[j].1).then_some(nodes[j].1);
             }
-            if j == 0 || j == grid.len() {
+            if j == 0 || j == nodes.len() {
                 return None;
             }
-            let (a, b) = (j - 1, j);
-            (ok(f[a]) && ok(f[b])).then(|| f[a] + (f[b] - f[a]) * (r - grid[a]) / (grid[b] - grid[a]))
+            let ((ra, fa), (rb, fb)) = (nodes[j - 1], nodes[j]);
+            (ok(fa) && ok(fb)).then(|| fa + (fb - fa) * (r - ra) / (rb - ra))
         };
-        // Crossings of the curve with the line `factor · Ω` inside the band.
+        let grid_nodes: Vec<(f64, f64)> = grid.iter().copied().zip(f.iter().copied()).collect();
+        // Crossings of the curve with the line `factor · Ω` on the grid
+        // intervals that overlap the band.
         let cross = |factor: f64, warnings: &mut Vec<String>| -> Vec<(f64, f64, bool)> {
             let mut out = vec![];
             for j in 0..grid.len().saturating_sub(1) {
@@ -191,14 +194,12 @@ pub fn placement(
                         )),
                     }
                 }
-                if (lo..=hi).contains(&r) {
-                    out.push((r, factor * omega(r), refined));
-                }
+                out.push((r, factor * omega(r), refined));
             }
             out
         };
         for &n in per_rev {
-            let on = cross(n, &mut warnings);
+            let on: Vec<_> = cross(n, &mut warnings).into_iter().filter(|x| (lo..=hi).contains(&x.0)).collect();
             for &(r, w, refined) in &on {
                 crossings.push(Crossing {
                     curve: c,
@@ -213,12 +214,23 @@ pub fn placement(
                 continue;
             }
             let mut cuts: Vec<f64> = vec![lo, hi];
+            // The stretch ends, as nodes of the interpolated curve: a refined
+            // end is then where the interpolant meets the margin line too.
+            let mut nodes = grid_nodes.clone();
             for factor in [n * (1.0 - margin), n * (1.0 + margin)] {
-                cuts.extend(cross(factor, &mut warnings).into_iter().map(|x| x.0));
+                for (r, w, _) in cross(factor, &mut warnings) {
+                    if (lo..=hi).contains(&r) {
+                        cuts.push(r);
+                    }
+                    nodes.push((r, w));
+                }
             }
+            nodes.sort_by(|a, b| a.0.total_cmp(&b.0));
+            nodes.dedup_by(|a, b| a.0 == b.0);
             cuts.extend(grid.iter().copied().filter(|&g| g > lo && g < hi));
             cuts.sort_by(f64::total_cmp);
             cuts.dedup();
+            let at = |r: f64| interp(&nodes, r);
             let inside = |r: f64| at(r).is_some_and(|w| omega(r) > 0.0 && (w / (n * omega(r)) - 1.0).abs() < margin);
             let gap = |r: f64| at(r).filter(|_| omega(r) > 0.0).map(|w| (w / (n * omega(r)) - 1.0).abs());
             let mut open: Option<(f64, f64)> = None;
