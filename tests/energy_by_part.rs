@@ -44,18 +44,29 @@ fn shares_sum_to_one_on_the_paper_cases() {
         assert!(e.has_dampers);
         let cf = col(&e, BLADE_CENTRIFUGAL);
         let diss = e.dissipation();
+        let mut moving = 0;
         for k in 0..m.len() {
             let s: f64 = e.strain[k].iter().sum();
             assert!((s - 1.0).abs() < 1e-12, "{case} mode {k}: {s}");
             for (j, &x) in e.strain[k].iter().enumerate() {
                 assert!(j == cf || x > -1e-12, "{case} mode {k} column {}: {x}", e.columns[j]);
             }
+            // Shares of the dissipation sum to 1, or are all 0 for a mode
+            // the damper does not move (a flap mode of an unconed blade:
+            // round-off dissipation only).
             let d: f64 = diss[k].iter().sum();
-            assert!((d - 1.0).abs() < 1e-12, "{case} mode {k}: dissipation {d}");
-            // Case I-III's only damper is the lag damper.
-            assert!((diss[k][col(&e, "lag_damper")] - 1.0).abs() < 1e-12);
+            let zeta_e = e.predicted_damping_ratio[k];
+            if zeta_e > 1e-11 {
+                assert!((d - 1.0).abs() < 1e-12, "{case} mode {k}: dissipation {d}");
+                // Case I-III's only damper is the lag damper.
+                assert!((diss[k][col(&e, "lag_damper")] - 1.0).abs() < 1e-12);
+                moving += 1;
+            } else {
+                assert!(d == 0.0 || (d - 1.0).abs() < 1e-12, "{case} mode {k}: dissipation {d}");
+            }
             assert_eq!(e.structural[k].iter().sum::<f64>(), 0.0);
         }
+        assert!(moving >= 2, "{case}: {moving} modes move the lag damper");
     }
 }
 

@@ -29,9 +29,13 @@ def test_shares_sum_to_one_and_columns_follow_the_retention():
     assert e.parts == [*rotor.retention.part_names, "blade (elastic)", "blade (centrifugal)"]
     assert e.strain.shape == (len(modes), len(e.parts))
     np.testing.assert_allclose(e.strain.sum(axis=1), 1.0, atol=1e-12)
-    np.testing.assert_allclose(e.dissipation.sum(axis=1), 1.0, atol=1e-12)
-    # The lag damper is Case II's only damper: all the dissipation is its.
-    np.testing.assert_allclose(e.dissipation[:, e.parts.index("lag_damper")], 1.0, atol=1e-12)
+    # The lag damper is Case II's only damper: all the dissipation is its,
+    # in every mode that moves it (not the unconed blade's flap modes).
+    moving = e.predicted_damping_ratio > 1e-11
+    assert moving[e.kind.index("lag 1")] and not moving[e.kind.index("flap 1")]
+    np.testing.assert_allclose(e.dissipation[moving].sum(axis=1), 1.0, atol=1e-12)
+    np.testing.assert_allclose(e.dissipation[moving, e.parts.index("lag_damper")], 1.0, atol=1e-12)
+    np.testing.assert_array_equal(e.dissipation[e.kind.index("flap 1")], 0.0)
     assert e.kind == modes.kind
     np.testing.assert_array_equal(e.damping_ratio, modes.damping_ratio)
 

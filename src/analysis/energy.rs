@@ -45,7 +45,8 @@ pub struct EnergyByPart {
     pub viscous: Vec<Vec<f64>>,
     /// Share of the energy dissipated per cycle by loss factors (`η`).
     /// `viscous + structural` sums to 1 over a row, or is all 0 where the
-    /// mode dissipates nothing (no damper, or none it moves).
+    /// mode dissipates nothing (no damper, or none it moves: below
+    /// [`DISSIPATION_FLOOR`]).
     pub structural: Vec<Vec<f64>>,
     /// The damping ratio the energy method predicts,
     /// `ζ_E = (|λ| Σ xᴴB_e x + Σ xᴴD_e x) / (2 xᴴCx)`.
@@ -60,6 +61,10 @@ impl EnergyByPart {
         self.viscous.iter().zip(&self.structural).map(|(v, s)| v.iter().zip(s).map(|(a, b)| a + b).collect()).collect()
     }
 }
+
+/// Dissipation per cycle (over π) below this fraction of `xᴴCx` (an energy
+/// method damping ratio below 5e-13) is round-off: no shares.
+pub const DISSIPATION_FLOOR: f64 = 1e-12;
 
 /// `Re(xᴴ M x)` for a real symmetric `M` over the coordinates `idx` of `x`.
 fn form5(m: &[[f64; 5]; 5], x: &[c64; 5]) -> f64 {
@@ -151,8 +156,10 @@ impl Modes {
             let share =
                 |v: Vec<f64>, t: f64| if t != 0.0 { v.iter().map(|x| x / t).collect() } else { vec![0.0; np + 2] };
             out.strain.push(share(u, total));
-            out.viscous.push(share(dv, dissipated));
-            out.structural.push(share(ds, dissipated));
+            // Round-off dissipation (a damper a mode does not move) has no shares.
+            let d = if dissipated > DISSIPATION_FLOOR * total.abs() { dissipated } else { 0.0 };
+            out.viscous.push(share(dv, d));
+            out.structural.push(share(ds, d));
         }
         Ok(out)
     }

@@ -11,7 +11,7 @@ mod tracking;
 
 pub use convergence::convergence;
 pub use divergence::{divergence, Divergence};
-pub use energy::{EnergyByPart, BLADE_CENTRIFUGAL, BLADE_ELASTIC};
+pub use energy::{EnergyByPart, BLADE_CENTRIFUGAL, BLADE_ELASTIC, DISSIPATION_FLOOR};
 pub use placement::{placement, Crossing, NearMiss, Placement, Refiner};
 pub use references::{
     effective_alpha2, effective_delta3, first_of, lag_sdof_ratio, restraint_ratios, rigid_divergence_2dof,
