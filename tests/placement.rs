@@ -64,9 +64,11 @@ fn rigid_flap_crossings_match_the_closed_form() {
     }
     // Interpolated only: the grid's linear error, far above the refined one.
     let q = solve_placement(&rotor, &rpms, Some((40.0, 400.0)), 0.1, false);
-    let c2 = q.crossings.iter().find(|c| c.curve == 0 && c.per_rev == 2.0).unwrap();
-    let err = (c2.rpm / closed_form_rpm(2.0) - 1.0).abs();
-    assert!(!c2.refined && err > 1e-6 && err < 1e-2, "{err}");
+    // (3/rev: 1.6e-4 here; the refined crossings are within 1.1e-7, the
+    // residual flexibility of the rigidized blade, (ω_flap/ω_elastic)².)
+    let c3 = q.crossings.iter().find(|c| c.curve == 0 && c.per_rev == 3.0).unwrap();
+    let err = (c3.rpm / closed_form_rpm(3.0) - 1.0).abs();
+    assert!(!c3.refined && err > 1e-5 && err < 1e-2, "{err}");
 }
 
 #[test]

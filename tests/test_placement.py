@@ -47,9 +47,9 @@ def test_crossings_and_margin_match_the_closed_form(campbell):
     assert near[5].rpm_lo == 60.0  # cut by the band
     # Interpolated only, without solves.
     q = campbell.placement(rpm_band=(60, 400), refine=False)
-    c2 = next(c for c in q.crossings if c.curve == 0 and c.per_rev == 2)
-    assert not c2.refined
-    assert 1e-6 < abs(c2.rpm / closed_form_rpm(2) - 1) < 1e-2
+    c3 = next(c for c in q.crossings if c.curve == 0 and c.per_rev == 3)
+    assert not c3.refined
+    assert 1e-5 < abs(c3.rpm / closed_form_rpm(3) - 1) < 1e-2  # 1.6e-4: the grid's
 
 
 def test_exports_and_plot_markers(campbell):
