@@ -199,8 +199,14 @@ impl Rotor {
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
         let mut modes = Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings.clone());
         if vectors {
-            let t0 = omega * omega * bm.tension_root;
-            let ctx = crate::analysis::energy::EnergyContext { retention: self.retention.clone(), t0, bm: bm.clone() };
+            let ctx = crate::analysis::energy::EnergyContext {
+                retention: self.retention.clone(),
+                blade_tension: bm.tension_root,
+                omega,
+                collective: op.collective(),
+                frame: self.root_frame(op),
+                bm: bm.clone(),
+            };
             modes.energy_context = Some(Arc::new(ctx));
         }
         // Debug builds (the test suite) check every solve's residual.

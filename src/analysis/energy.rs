@@ -10,7 +10,7 @@ use faer::{c64, Mat};
 use crate::blade::BladeMatrices;
 use crate::error::{Error, Result};
 use crate::modes::Modes;
-use crate::retention::{Retention, RootRows};
+use crate::retention::{Retention, RootFrame, RootRows};
 
 /// What a solve keeps so that [`Modes::energy_by_part`] can split the
 /// energies afterwards: the retention, the root tension and the blade's
@@ -18,7 +18,11 @@ use crate::retention::{Retention, RootRows};
 #[derive(Debug, Clone)]
 pub(crate) struct EnergyContext {
     pub(crate) retention: Retention,
-    pub(crate) t0: f64,
+    /// The root tension per `Ω²` of the blade alone (kg·m).
+    pub(crate) blade_tension: f64,
+    pub(crate) omega: f64,
+    pub(crate) collective: f64,
+    pub(crate) frame: RootFrame,
     pub(crate) bm: Arc<BladeMatrices>,
 }
 
@@ -90,16 +94,6 @@ fn form(m: &Mat<f64>, x: &[c64]) -> f64 {
     s
 }
 
-fn empty_rows() -> RootRows {
-    RootRows {
-        stiffness: [[0.0; 5]; 5],
-        damping: [[0.0; 5]; 5],
-        structural: [[0.0; 5]; 5],
-        constraints: vec![],
-        constraint_sources: vec![],
-    }
-}
-
 impl Modes {
     /// Energy by part (docs/theory.md §5): each oscillatory mode's strain
     /// energy split over the retention's parts and the blade, each damper's
@@ -113,14 +107,7 @@ impl Modes {
             Error::Unsupported("energy_by_part needs the eigenvectors: solve with vectors (Rotor::modes)".into())
         })?;
         let parts = ctx.retention.parts();
-        let rows: Vec<RootRows> = parts
-            .iter()
-            .map(|p| {
-                let mut r = empty_rows();
-                p.kind.element().rows(&p.name, ctx.t0, &mut r);
-                r
-            })
-            .collect();
+        let rows: Vec<RootRows> = ctx.retention.part_rows(ctx.blade_tension, ctx.omega, ctx.collective, &ctx.frame);
         let has_dampers = rows.iter().any(|r| r.has_damping() || r.has_structural_damping());
         let bm = &ctx.bm;
         let root = bm.layout.root();

@@ -546,6 +546,30 @@ impl Retention {
         rows
     }
 
+    /// Each part's own rows, as [`Retention::rows_on`] forms them (its share
+    /// of the tension; a hardware mass's centrifugal block `Ω²K` added to its
+    /// stiffness and its blocks in [`RootRows::inertia`]): the split that
+    /// the energy shares of docs/theory.md §5 use.
+    pub fn part_rows(&self, blade_tension: f64, omega: f64, collective: f64, frame: &RootFrame) -> Vec<RootRows> {
+        let t0 = omega * omega * (blade_tension + self.inertia(frame).tension);
+        let load = Load { t0, omega, collective };
+        self.parts
+            .iter()
+            .zip(self.tension_shares(t0))
+            .map(|(p, share)| {
+                let mut rows = RootRows::new();
+                p.kind.element().rows_at(&p.name, &Load { t0: share, ..load }, &mut rows);
+                p.kind.element().inertia(frame, &mut rows.inertia);
+                for i in 0..5 {
+                    for j in 0..5 {
+                        rows.stiffness[i][j] += omega * omega * rows.inertia.centrifugal[i][j];
+                    }
+                }
+                rows
+            })
+            .collect()
+    }
+
     /// The rows of every part, at a root tension `t0 = T(0)` (N), zero
     /// collective. Hinge cuff terms `½T₀(ℓ_ξ ξ² + ℓ_β β²)` are included in
     /// the stiffness.
