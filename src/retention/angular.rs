@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{damping, unit_row, AngularDof, Element, Field, RootRows};
+use super::{damping, unit_row, AngularDof, Element, Field, RootRows, Wrt};
 use crate::error::{stiffness, Result};
 
 /// A spring (N·m/rad) and/or damper (N·m·s/rad) on `ξ`, `β` or `φ₀`: a
@@ -38,5 +38,14 @@ impl Element for Angular {
     }
     fn shares(&self, _param: &str) -> bool {
         false
+    }
+    /// Linear in `k`, `c` and `η` on a fixed unit row.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        let g = unit_row(self.dof.index());
+        let d = |n: &str| if name == n { 1.0 } else { 0.0 };
+        rows.add_d_element(Field(part, name), g, [0.0; 5], (self.k, d("k")), (self.c, d("c")))?;
+        rows.add_d_loss(g, [0.0; 5], (self.k, d("k")), (self.loss_factor, d("loss_factor")));
+        Ok(())
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{unit_row, Element, RootRows};
+use super::{unit_row, Element, RootRows, Wrt};
 use crate::error::Result;
 
 /// All five root DOFs held: the cantilevered blade.
@@ -25,5 +25,9 @@ impl Element for Clamp {
     }
     fn shares(&self, _param: &str) -> bool {
         false
+    }
+    /// No parameters, no tension: nothing moves.
+    fn d_rows(&self, _part: &str, _t0: f64, _wrt: Wrt<'_>, _rows: &mut RootRows) -> std::result::Result<(), String> {
+        Ok(())
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{check_snubber, point_row, Element, RootRows, Z};
+use super::{check_snubber, d_point_row, point_row, Element, RootRows, Wrt, Z};
 use crate::error::Result;
 
 /// A spring `k_sβ` (N/m) at `(x_h − lever, 0, −h)` along `z`
@@ -36,5 +36,21 @@ impl Element for FlapSnubber {
     }
     fn rows(&self, part: &str, _t0: f64, rows: &mut RootRows) {
         rows.add_element(part, point_row([self.hinge - self.lever, 0.0, -self.h], Z), self.k_sbeta, self.c);
+    }
+    /// At `(x_h − lever, 0, −h)`: the position enters the row linearly;
+    /// linear in the rate and `c`.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        let p = [self.hinge - self.lever, 0.0, -self.h];
+        let (dp, dk, dc) = match name {
+            "k_sbeta" => ([0.0; 3], 1.0, 0.0),
+            "c" => ([0.0; 3], 0.0, 1.0),
+            "lever" => ([-1.0, 0.0, 0.0], 0.0, 0.0),
+            "hinge" => ([1.0, 0.0, 0.0], 0.0, 0.0),
+            "h" => ([0.0, 0.0, -1.0], 0.0, 0.0),
+            _ => return Ok(()),
+        };
+        let dg = d_point_row(p, Z, dp, [0.0; 3]);
+        rows.add_d_element(super::Field(part, name), point_row(p, Z), dg, (self.k_sbeta, dk), (self.c, dc))
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{root, Element, Field, RootRows};
+use super::{root, Element, Field, RootRows, Wrt};
 use crate::error::{positive, Result};
 
 /// A massless beam-torsion member clamped at the hub (`x = 0`), of length
@@ -50,6 +50,80 @@ impl Element for Flexstrap {
     fn speed_dependent(&self) -> bool {
         true
     }
+    /// Through [`d_tension_beam`]: the length and rigidities, and the root
+    /// tension (the strap's speed dependence).
+    fn d_rows(&self, _part: &str, t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        // Rates of (ei_lag, ei_flap, length, t0, gj).
+        let r = match wrt {
+            Wrt::Param("ei_lag_f") => [1.0, 0.0, 0.0, 0.0, 0.0],
+            Wrt::Param("ei_flap_f") => [0.0, 1.0, 0.0, 0.0, 0.0],
+            Wrt::Param("length_f") => [0.0, 0.0, 1.0, 0.0, 0.0],
+            Wrt::Param("gj_f") => [0.0, 0.0, 0.0, 0.0, 1.0],
+            Wrt::Tension => [0.0, 0.0, 0.0, 1.0, 0.0],
+            Wrt::Param(_) => return Ok(()),
+        };
+        let dl = d_tension_beam(self.ei_lag_f, self.length_f, t0);
+        let df = d_tension_beam(self.ei_flap_f, self.length_f, t0);
+        let s = &mut rows.stiffness;
+        for (a, b, d, dei) in [(root::V0, root::XI, dl, r[0]), (root::W0, root::BETA, df, r[1])] {
+            let k: [f64; 3] = std::array::from_fn(|i| d[i][0] * dei + d[i][1] * r[2] + d[i][2] * r[3]);
+            s[a][a] += k[0];
+            s[a][b] += k[1];
+            s[b][a] += k[1];
+            s[b][b] += k[2];
+        }
+        s[root::PHI][root::PHI] += r[4] / self.length_f - r[2] * self.gj_f / (self.length_f * self.length_f);
+        Ok(())
+    }
+}
+
+/// Derivatives of [`tension_beam`]'s `(k11, k12, k22)` (rows) with respect
+/// to `(ei, len, t0)` (columns). With `u = a² = T₀ℓ²/EI`,
+/// `k11 = (EI/ℓ³) F₁₁(u)`, `k12 = −(EI/ℓ²) F₁₂(u)`, `k22 = (EI/ℓ) F₂₂(u)`;
+/// `F'(u)` from the same series below `a = 0.5` and from the closed form
+/// above it (`dF/du = (dF/da)/(2a)`), so `∂/∂T₀` is regular at `T₀ = 0`.
+pub fn d_tension_beam(ei: f64, len: f64, t0: f64) -> [[f64; 3]; 3] {
+    let u = t0.max(0.0) / ei * len * len;
+    let a = u.sqrt();
+    // (F11, F12, F22) and their u-derivatives.
+    let (f, fp): ([f64; 3], [f64; 3]) = if a < 0.5 {
+        let mut fact = [1.0f64; 40];
+        for i in 1..40 {
+            fact[i] = fact[i - 1] * i as f64;
+        }
+        let (mut n, mut np) = ([0.0; 3], [0.0; 3]);
+        let (mut d, mut dp) = (0.0, 0.0);
+        let mut pw = 1.0; // u^j
+        let mut pwm = 0.0; // j u^{j-1}
+        for j in 0..14 {
+            let c = [1.0 / fact[2 * j + 1], 1.0 / fact[2 * j + 2], (2 * j + 2) as f64 / fact[2 * j + 3]];
+            let cd = (2 * j + 2) as f64 / fact[2 * j + 4];
+            for i in 0..3 {
+                n[i] += c[i] * pw;
+                np[i] += c[i] * pwm;
+            }
+            d += cd * pw;
+            dp += cd * pwm;
+            pwm = (j + 1) as f64 * pw;
+            pw *= u;
+        }
+        (n.map(|x| x / d), std::array::from_fn(|i| (np[i] * d - n[i] * dp) / (d * d)))
+    } else {
+        let e1 = (-a).exp();
+        let e2 = e1 * e1;
+        let (s, c, cm1) = (1.0 - e2, 1.0 + e2, 1.0 + e2 - 2.0 * e1);
+        let n = [a * a * a * s, a * a * cm1, a * a * c - a * s];
+        let np = [3.0 * a * a * s + a * a * a * c, 2.0 * a * cm1 + a * a * s, a * c + a * a * s - s];
+        let d = a * s - 2.0 * cm1;
+        let dp = a * c - s;
+        (n.map(|x| x / d), std::array::from_fn(|i| (np[i] * d - n[i] * dp) / (d * d) / (2.0 * a)))
+    };
+    let (l2, l3, l4) = (len * len, len * len * len, len * len * len * len);
+    [
+        [(f[0] - u * fp[0]) / l3, ei / l4 * (-3.0 * f[0] + 2.0 * u * fp[0]), fp[0] / len],
+        [-(f[1] - u * fp[1]) / l2, -ei / l3 * (-2.0 * f[1] + 2.0 * u * fp[1]), -fp[1]],
+        [(f[2] - u * fp[2]) / len, ei / l2 * (-f[2] + 2.0 * u * fp[2]), len * fp[2]],
+    ]
 }
 
 /// End stiffnesses `(k11, k12, k22)` of a massless beam of rigidity `ei`
@@ -92,6 +166,38 @@ pub fn tension_beam(ei: f64, len: f64, t0: f64) -> (f64, f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn d_tension_beam_matches_central_differences() {
+        // Central differences of the closed form / series (O(h²)), on both
+        // sides of the a = 0.5 switch.
+        let (ei, l) = (2.0e5, 1.5);
+        for t0 in [0.0, 1.0e4, 2.0e4, 3.0e5, 4.0e6] {
+            let d = d_tension_beam(ei, l, t0);
+            let x = [ei, l, t0];
+            for c in 0..3 {
+                let h = 1e-5 * x[c].abs().max(if c == 2 { 1e3 } else { 1.0 });
+                let (mut p, mut m) = (x, x);
+                p[c] += h;
+                m[c] -= h;
+                if c == 2 && t0 == 0.0 {
+                    m[c] = 0.0; // one-sided at T = 0
+                }
+                let kp = tension_beam(p[0], p[1], p[2]);
+                let km = tension_beam(m[0], m[1], m[2]);
+                let fd = [kp.0 - km.0, kp.1 - km.1, kp.2 - km.2].map(|v| v / (p[c] - m[c]));
+                for i in 0..3 {
+                    let tol = if c == 2 && t0 == 0.0 { 1e-4 } else { 1e-7 };
+                    assert!(
+                        (d[i][c] - fd[i]).abs() <= tol * fd[i].abs().max(1e-300),
+                        "t0 {t0} k{i} d{c}: {} vs {}",
+                        d[i][c],
+                        fd[i]
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn tension_beam_euler_limit_and_continuity() {

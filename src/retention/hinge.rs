@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{point_row, root, Element, Field, HingeKind, RootRows, Y, Z};
+use super::{point_row, root, Element, Field, HingeKind, RootRows, Wrt, Y, Z};
 use crate::error::{finite, Error, Result};
 
 /// A hinge at `x_h = at ≤ 0` (m from the attachment), rotations free: a
@@ -46,5 +46,28 @@ impl Element for Hinge {
     }
     fn shares(&self, _param: &str) -> bool {
         false
+    }
+    /// Station `x_h`: each held row `[1, x_h, 0, 0, 0]` (lag) or
+    /// `[0, 0, 1, x_h, 0]` (flap) moves by a unit entry, the cuff terms by
+    /// `−T₀`; tension: the cuff terms `ℓ = −x_h`.
+    fn d_rows(&self, part: &str, t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let (dat, dt) = match wrt {
+            Wrt::Param("at") => (1.0, 0.0),
+            Wrt::Param(_) => return Ok(()),
+            Wrt::Tension => (0.0, 1.0),
+        };
+        let dell = if dat != 0.0 { -t0 } else { -self.at * dt };
+        for (on, y, dof) in [
+            (matches!(self.kind, HingeKind::Lag | HingeKind::Both), Y, root::XI),
+            (matches!(self.kind, HingeKind::Flap | HingeKind::Both), Z, root::BETA),
+        ] {
+            if on {
+                let g = point_row([self.at, 0.0, 0.0], y);
+                let dg = super::d_point_row([self.at, 0.0, 0.0], y, [dat, 0.0, 0.0], [0.0; 3]);
+                rows.add_d_element(part, g, dg, (f64::INFINITY, 0.0), (0.0, 0.0))?;
+                rows.stiffness[dof][dof] += dell;
+            }
+        }
+        Ok(())
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{damping, point_row, Element, Field, RootRows};
+use super::{d_point_row, damping, point_row, Element, Field, RootRows, Wrt};
 use crate::error::{finite, non_negative, Result};
 
 /// A viscous damper `C_ξ` (N·s/m) at `(0, ε_ξ, 0)` along `x`: rate
@@ -42,5 +42,17 @@ impl Element for LagDamper {
         let g = point_row([0.0, self.eps_xi, 0.0], [1.0, 0.0, 0.0]);
         rows.add_element(part, g, self.k, self.c_xi);
         rows.add_loss(g, self.k, self.loss_factor);
+    }
+    /// At `(0, ε_ξ, 0)` along `x`: the offset enters the row linearly;
+    /// linear in `C_ξ`, `k` and `η`.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        let (p, d) = ([0.0, self.eps_xi, 0.0], [1.0, 0.0, 0.0]);
+        let g = point_row(p, d);
+        let one = |n: &str| if name == n { 1.0 } else { 0.0 };
+        let dg = d_point_row(p, d, [0.0, one("eps_xi"), 0.0], [0.0; 3]);
+        rows.add_d_element(Field(part, name), g, dg, (self.k, one("k")), (self.c_xi, one("c_xi")))?;
+        rows.add_d_loss(g, dg, (self.k, one("k")), (self.loss_factor, one("loss_factor")));
+        Ok(())
     }
 }

@@ -30,7 +30,7 @@ mod root_stiffness;
 pub use angular::Angular;
 pub use clamp::Clamp;
 pub use flap_snubber::FlapSnubber;
-pub use flexstrap::{tension_beam, Flexstrap};
+pub use flexstrap::{d_tension_beam, tension_beam, Flexstrap};
 pub use hinge::Hinge;
 pub use lag_damper::LagDamper;
 pub use lag_snubber::LagSnubber;
@@ -153,6 +153,24 @@ pub trait Element {
     fn speed_dependent(&self) -> bool {
         false
     }
+    /// Adds the derivative of [`Element::rows`] with respect to `wrt` (one of
+    /// [`Element::params`], or the root tension `t0`) to `rows`: the
+    /// stiffness, damping and structural blocks, and the derivative of each
+    /// constraint row, in the order [`Element::rows`] adds them (none when
+    /// no constraint row moves). `Err(reason)` where the derivative is
+    /// undefined (the rate of an infinite stiffness). Design sensitivities,
+    /// docs/theory.md §8.
+    fn d_rows(&self, part: &str, t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String>;
+}
+
+/// What a derivative of retention rows is taken with respect to
+/// ([`Element::d_rows`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wrt<'a> {
+    /// One of the element's named parameters.
+    Param(&'a str),
+    /// The root tension `t0 = T(0)` (N).
+    Tension,
 }
 
 /// `params` and `set` of an element whose parameters are its `f64` fields.
@@ -277,7 +295,7 @@ pub struct RootRows {
 }
 
 impl RootRows {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         RootRows {
             stiffness: [[0.0; 5]; 5],
             damping: [[0.0; 5]; 5],
@@ -311,6 +329,43 @@ impl RootRows {
             Self::add_outer(&mut self.structural, &g, eta * k);
         }
     }
+    /// Adds the derivative of [`RootRows::add_element`]'s contribution
+    /// `(g, k, c)` for the rates `(dg, dk, dc)`: `d(k gᵀg) = dk gᵀg + k(dgᵀg + gᵀdg)`
+    /// (and the same for `c`); an infinite `k` adds the constraint row's
+    /// derivative `dg`, and is an error when `dk ≠ 0` (undefined).
+    pub(crate) fn add_d_element(
+        &mut self,
+        name: impl std::fmt::Display,
+        g: [f64; 5],
+        dg: [f64; 5],
+        (k, dk): (f64, f64),
+        (c, dc): (f64, f64),
+    ) -> std::result::Result<(), String> {
+        if k.is_infinite() {
+            if dk != 0.0 {
+                return Err(format!("{name}: the rate of an infinite (rigid) stiffness has no derivative"));
+            }
+            self.constraints.push(dg);
+            self.constraint_sources.push(name.to_string());
+        } else {
+            Self::add_d_outer(&mut self.stiffness, &g, &dg, k, dk);
+        }
+        Self::add_d_outer(&mut self.damping, &g, &dg, c, dc);
+        Ok(())
+    }
+    /// Derivative of [`RootRows::add_loss`]: `d(η k gᵀg)`.
+    pub(crate) fn add_d_loss(&mut self, g: [f64; 5], dg: [f64; 5], (k, dk): (f64, f64), (eta, deta): (f64, f64)) {
+        if k.is_finite() {
+            Self::add_d_outer(&mut self.structural, &g, &dg, eta * k, deta * k + eta * dk);
+        }
+    }
+    fn add_d_outer(m: &mut [[f64; 5]; 5], g: &[f64; 5], dg: &[f64; 5], k: f64, dk: f64) {
+        for i in 0..5 {
+            for j in 0..5 {
+                m[i][j] += dk * g[i] * g[j] + k * (dg[i] * g[j] + g[i] * dg[j]);
+            }
+        }
+    }
     /// True when some element has a non-zero loss factor (the complex
     /// eigen-problem of docs/theory.md §4).
     pub fn has_structural_damping(&self) -> bool {
@@ -320,6 +375,15 @@ impl RootRows {
     pub fn has_damping(&self) -> bool {
         self.damping.iter().flatten().any(|&x| x != 0.0)
     }
+}
+
+/// Derivative of [`point_row`] for rates `dp` of the position and `dd` of
+/// the (unit) direction.
+pub fn d_point_row(p: [f64; 3], d: [f64; 3], dp: [f64; 3], dd: [f64; 3]) -> [f64; 5] {
+    let a = point_row(dp, d);
+    let b = point_row([0.0; 3], d);
+    let c = point_row(p, dd);
+    std::array::from_fn(|i| a[i] - b[i] + c[i])
 }
 
 /// Row of a point element at `p` along the unit direction `d`:
@@ -454,6 +518,83 @@ impl Retention {
             p.kind.element().rows(&p.name, t0, &mut rows);
         }
         rows
+    }
+}
+
+/// The derivative of [`Retention::rows`] at a root tension `t0`: the 5×5
+/// blocks and the derivative of every constraint row (aligned with
+/// [`RootRows::constraints`], zero rows where a row does not move).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DRows {
+    /// `∂` of the stiffness, damping and structural blocks; its
+    /// `constraints` are the constraint rows' derivatives.
+    pub rows: RootRows,
+    /// Why the derivative is undefined (the rate of a rigid element), if it is.
+    pub undefined: Option<String>,
+}
+
+impl Retention {
+    /// The derivative of [`Retention::rows`] at a root tension `t0` (N) with
+    /// respect to a named parameter (every part it addresses, as
+    /// [`Retention::with_params`] sets them all), or to `t0` itself
+    /// (`name = None`). An unknown name is an error.
+    pub fn d_rows(&self, t0: f64, name: Option<&str>) -> Result<DRows> {
+        let mut out = RootRows::new();
+        let mut undefined = None;
+        let mut hit = name.is_none();
+        for p in &self.parts {
+            let e = p.kind.element();
+            let mut own = RootRows::new();
+            e.rows(&p.name, t0, &mut own);
+            let n_rows = own.constraints.len();
+            let mut d = RootRows::new();
+            let wrts: Vec<Wrt<'_>> = match name {
+                None => vec![Wrt::Tension],
+                Some(name) => {
+                    e.params().iter().filter(|(n, _)| matches_name(p, n, name)).map(|(n, _)| Wrt::Param(n)).collect()
+                }
+            };
+            hit |= !wrts.is_empty();
+            let mut dg = vec![[0.0; 5]; n_rows];
+            for wrt in wrts {
+                let mut one = RootRows::new();
+                if let Err(why) = e.d_rows(&p.name, t0, wrt, &mut one) {
+                    undefined.get_or_insert(why);
+                }
+                let m = one.constraints.len();
+                if m != 0 && m != n_rows {
+                    return Err(Error::Numerical(format!(
+                        "{}: {m} constraint-row derivatives for {n_rows} rows",
+                        p.name
+                    )));
+                }
+                for (o, r) in dg.iter_mut().zip(&one.constraints) {
+                    for i in 0..5 {
+                        o[i] += r[i];
+                    }
+                }
+                for i in 0..5 {
+                    for j in 0..5 {
+                        d.stiffness[i][j] += one.stiffness[i][j];
+                        d.damping[i][j] += one.damping[i][j];
+                        d.structural[i][j] += one.structural[i][j];
+                    }
+                }
+            }
+            for i in 0..5 {
+                for j in 0..5 {
+                    out.stiffness[i][j] += d.stiffness[i][j];
+                    out.damping[i][j] += d.damping[i][j];
+                    out.structural[i][j] += d.structural[i][j];
+                }
+            }
+            out.constraints.extend(dg);
+            out.constraint_sources.extend(own.constraint_sources);
+        }
+        if !hit {
+            return Err(self.unknown(name.unwrap_or_default()));
+        }
+        Ok(DRows { rows: out, undefined })
     }
 }
 

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{point_row, Element, Field, RootRows, Z};
+use super::{d_point_row, point_row, Element, Field, RootRows, Wrt, Z};
 use crate::error::{finite, stiffness, Error, Result};
 
 /// The control spring `k_c` (N/m) at `(x_h + e_θ tan δ3, e_θ, 0)` along `z`:
@@ -40,5 +40,21 @@ impl Element for PitchLink {
     fn rows(&self, part: &str, _t0: f64, rows: &mut RootRows) {
         let x = self.hinge + self.e_theta * self.delta3_deg.to_radians().tan();
         rows.add_element(part, point_row([x, self.e_theta, 0.0], Z), self.k_c, 0.0);
+    }
+    /// `x = x_h + e_θ tan δ3`: `∂x/∂δ3 = e_θ sec²δ3 · π/180` (per degree),
+    /// `∂x/∂e_θ = tan δ3`, `∂x/∂x_h = 1`; linear in `k_c`.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        let t = self.delta3_deg.to_radians().tan();
+        let p = [self.hinge + self.e_theta * t, self.e_theta, 0.0];
+        let (dp, dk) = match name {
+            "k_c" => ([0.0; 3], 1.0),
+            "e_theta" => ([t, 1.0, 0.0], 0.0),
+            "delta3_deg" => ([self.e_theta * (1.0 + t * t) * std::f64::consts::PI / 180.0, 0.0, 0.0], 0.0),
+            "hinge" => ([1.0, 0.0, 0.0], 0.0),
+            _ => return Ok(()),
+        };
+        let dg = d_point_row(p, Z, dp, [0.0; 3]);
+        rows.add_d_element(Field(part, name), point_row(p, Z), dg, (self.k_c, dk), (0.0, 0.0))
     }
 }

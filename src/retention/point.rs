@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{damping, point_row, Element, Field, RootRows};
+use super::{d_point_row, damping, point_row, Element, Field, RootRows, Wrt};
 use crate::error::{finite, stiffness, Error, Result};
 
 /// A spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`:
@@ -67,5 +67,27 @@ impl Element for Point {
     }
     fn shares(&self, _param: &str) -> bool {
         false
+    }
+    /// Linear in `k`, `c`, `η`; the position enters `g` linearly, the
+    /// direction through its normalization `d = a/|a|`, `∂d/∂a_i = (e_i − d d_i)/|a|`.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        let n = self.direction.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let d = self.direction.map(|x| x / n);
+        let g = point_row(self.at, d);
+        let (mut dp, mut dd) = ([0.0; 3], [0.0; 3]);
+        let (mut dk, mut dc, mut deta) = (0.0, 0.0, 0.0);
+        match NAMES.iter().position(|&x| x == name) {
+            Some(i @ 0..=2) => dp[i] = 1.0,
+            Some(i) => dd = std::array::from_fn(|j| ((j == i - 3) as u8 as f64 - d[j] * d[i - 3]) / n),
+            None if name == "k" => dk = 1.0,
+            None if name == "c" => dc = 1.0,
+            None if name == "loss_factor" => deta = 1.0,
+            None => return Ok(()),
+        }
+        let dg = d_point_row(self.at, d, dp, dd);
+        rows.add_d_element(super::Field(part, name), g, dg, (self.k, dk), (self.c, dc))?;
+        rows.add_d_loss(g, dg, (self.k, dk), (self.loss_factor, deta));
+        Ok(())
     }
 }

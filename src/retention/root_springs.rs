@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{root, unit_row, Element, Field, RootRows};
+use super::{root, unit_row, Element, Field, RootRows, Wrt};
 use crate::error::{stiffness, Result};
 
 /// Linear springs `k_y`, `k_z` (N/m) at the attachment and angular springs
@@ -40,5 +40,21 @@ impl Element for RootSprings {
         for ((n, k), dof) in self.params().into_iter().zip([root::V0, root::W0, root::XI, root::BETA, root::PHI]) {
             rows.add_element(Field(part, n), unit_row(dof), k, 0.0);
         }
+    }
+    /// Linear in each rate on its unit row; no constraint row moves.
+    fn d_rows(&self, part: &str, _t0: f64, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(name) = wrt else { return Ok(()) };
+        for ((n, k), dof) in self.params().into_iter().zip([root::V0, root::W0, root::XI, root::BETA, root::PHI]) {
+            if n == name {
+                if k.is_infinite() {
+                    return Err(format!(
+                        "{}: the rate of an infinite (rigid) stiffness has no derivative",
+                        Field(part, n)
+                    ));
+                }
+                rows.stiffness[dof][dof] += 1.0;
+            }
+        }
+        Ok(())
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Element, Field, RootRows};
+use super::{Element, Field, RootRows, Wrt};
 use crate::error::{finite, Error, Result};
 
 /// A symmetric positive semi-definite stiffness on `(v₀, ξ, w₀, β, φ₀)`
@@ -56,5 +56,9 @@ impl Element for RootStiffness {
     }
     fn shares(&self, _param: &str) -> bool {
         false
+    }
+    /// No parameters, no tension: nothing moves.
+    fn d_rows(&self, _part: &str, _t0: f64, _wrt: Wrt<'_>, _rows: &mut RootRows) -> std::result::Result<(), String> {
+        Ok(())
     }
 }

@@ -1,0 +1,365 @@
+#![allow(clippy::needless_range_loop)]
+//! Design sensitivities (docs/theory.md §8) against references this project
+//! did not write:
+//! - central differences of the eigenvalues through the public API (each
+//!   parameter set to `p ± h` and the rotor solved again; the error of a
+//!   central difference is `O(h²)`, any numerical analysis text);
+//! - for a conservative system, the Rayleigh-quotient form
+//!   `dω² = xᵀ(∂K − ω²∂M)x` with `xᵀMx = 1` (Lord Rayleigh, *The Theory of
+//!   Sound*, §88; Fox & Kapoor, AIAA J. 6(12), 1968), with `∂K` by central
+//!   differences of the assembled stiffness;
+//! - masks where the derivative does not exist: a double eigenvalue (equal
+//!   flap and lag rigidity on a clamp, at rest, the Euler-Bernoulli double
+//!   cantilever frequencies) and a mode at its exceptional point (critical
+//!   damping, a 2×2 Jordan block; Wilkinson, *The Algebraic Eigenvalue
+//!   Problem*, ch. 2).
+
+use faer::c64;
+use rotormodes::analysis::{with_param, Validity};
+use rotormodes::retention::{
+    Angular, FlapSnubber, Flexstrap, Hinge, HingeKind, LagDamper, LagSnubber, PitchLink, Point, RootSprings,
+    RootStiffness,
+};
+use rotormodes::{AngularDof, Blade, Error, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
+
+const INF: f64 = f64::INFINITY;
+
+/// A small LCG: reproducible random designs.
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+fn blade(rng: &mut Rng) -> Blade {
+    Blade::uniform(
+        6.0,
+        rng.uniform(0.2, 0.6),
+        rng.uniform(8.0, 12.0),
+        0.01,
+        0.05,
+        rng.uniform(1.5e5, 2.5e5),
+        rng.uniform(6e5, 9e5),
+        rng.uniform(4e4, 6e4),
+        vec![],
+        ModeCounts::new(3, 3, 2),
+    )
+    .unwrap()
+}
+
+fn add(r: &mut Retention, kind: impl Into<PartKind>) {
+    r.add(None, kind).unwrap();
+}
+
+/// Worst normalized error over every valid entry: `|dλ − dλ_fd| · s_p / |λ|`
+/// with `s_p = |p|` (or `unit` where `p = 0`), `dλ_fd` the central difference
+/// of the public solve at `p ± 1e-5 s_p`.
+fn check(rotor: &Rotor, op: &Operating, params: &[(&str, f64)], tol: f64) -> f64 {
+    let names: Vec<&str> = params.iter().map(|p| p.0).collect();
+    let s = rotor.sensitivities(op, &names, Method::Lagrange).unwrap();
+    let base = rotor.modes(op, Method::Lagrange).unwrap();
+    assert_eq!(s.eigenvalues, base.eigenvalues, "same solve, same order");
+    let mut worst = 0.0f64;
+    for (j, &(name, unit)) in params.iter().enumerate() {
+        let p = s.values[j];
+        let sp = if p != 0.0 { p.abs() } else { unit };
+        let h = 1e-5 * sp;
+        let solve = |v: f64| {
+            let (r, o) = with_param(rotor, op, name, v).unwrap();
+            r.modes(&o, Method::Lagrange).unwrap().eigenvalues
+        };
+        let (lp, lm) = (solve(p + h), solve(p - h));
+        for k in 0..s.eigenvalues.len() {
+            if s.validity[k][j] != Validity::Valid {
+                continue;
+            }
+            let lam = s.eigenvalues[k];
+            let d = s.d_eigenvalue[k][j];
+            // The perturbed eigenvalue nearest the first-order prediction.
+            let near = |l: &[c64], sgn: f64| {
+                let want = lam + d * (sgn * h);
+                *l.iter().min_by(|a, b| (*a - want).norm().total_cmp(&(*b - want).norm())).unwrap()
+            };
+            let fd = (near(&lp, 1.0) - near(&lm, -1.0)) / (2.0 * h);
+            let err = (fd - d).norm() * sp / lam.norm();
+            assert!(
+                err <= tol,
+                "{name}, mode {k} ({}): analytic {d}, central difference {fd}, error {err:.2e}",
+                s.kinds[k]
+            );
+            // Frequency and damping derivatives from the same dλ.
+            let w = lam.norm();
+            let dw = (lam.re * d.re + lam.im * d.im) / w;
+            assert!((s.d_frequency[k][j] - dw).abs() <= 1e-12 * (dw.abs() + w / sp));
+            worst = worst.max(err);
+        }
+    }
+    worst
+}
+
+/// Every element kind and geometry, finite rates, coned and pitched at
+/// speed (gyroscopic, damped, elastomeric: the general left vectors).
+#[test]
+fn every_element_matches_central_differences_on_random_designs() {
+    let mut rng = Rng(12);
+    for _ in 0..2 {
+        let b = blade(&mut rng);
+        let mut r = Retention::free();
+        let mut u = |lo, hi| rng.uniform(lo, hi);
+        add(
+            &mut r,
+            RootSprings {
+                k_y: u(3e5, 9e5),
+                k_z: u(3e5, 9e5),
+                k_xi: u(1e5, 5e5),
+                k_beta: u(1e5, 5e5),
+                k_theta: u(2e4, 6e4),
+            },
+        );
+        add(
+            &mut r,
+            PitchLink { k_c: u(5e5, 2e6), e_theta: u(0.1, 0.2), delta3_deg: u(-30.0, 30.0), hinge: u(-0.3, 0.0) },
+        );
+        add(
+            &mut r,
+            LagSnubber {
+                k_sxi: u(1e5, 3e5),
+                lever: u(0.1, 0.4),
+                h: u(0.02, 0.08),
+                hinge: u(-0.3, 0.0),
+                c: u(0.0, 50.0),
+            },
+        );
+        add(
+            &mut r,
+            FlapSnubber {
+                k_sbeta: u(1e5, 1e6),
+                lever: u(0.1, 0.4),
+                h: u(0.02, 0.08),
+                hinge: u(-0.3, 0.0),
+                c: u(0.0, 50.0),
+            },
+        );
+        add(&mut r, LagDamper { c_xi: u(1e4, 1e5), eps_xi: u(0.05, 0.2), k: u(1e5, 5e5), loss_factor: u(0.05, 0.3) });
+        add(
+            &mut r,
+            Point {
+                at: [u(-0.2, 0.2), u(-0.2, 0.2), u(-0.2, 0.2)],
+                direction: [u(-1.0, 1.0), u(-1.0, 1.0), u(0.5, 1.0)],
+                k: u(1e5, 5e5),
+                c: u(0.0, 200.0),
+                loss_factor: u(0.0, 0.2),
+            },
+        );
+        add(&mut r, Angular { dof: AngularDof::Phi, k: u(1e4, 5e4), c: u(0.0, 100.0), loss_factor: u(0.0, 0.2) });
+        let mut k = [[0.0; 5]; 5];
+        k[1][1] = u(1e4, 5e4);
+        k[3][3] = u(1e4, 5e4);
+        k[1][3] = 0.3 * (k[1][1] * k[3][3]).sqrt();
+        k[3][1] = k[1][3];
+        add(&mut r, RootStiffness { k });
+        let op = Operating { rpm: u(200.0, 350.0), collective_deg: u(2.0, 10.0), coning_deg: u(1.0, 5.0) };
+        let rotor = Rotor::new(b, r);
+        let params = [
+            ("k_y", 1.0),
+            ("k_z", 1.0),
+            ("k_xi", 1.0),
+            ("k_beta", 1.0),
+            ("k_theta", 1.0),
+            ("k_c", 1.0),
+            ("e_theta", 0.1),
+            ("delta3_deg", 1.0),
+            ("pitch_link.hinge", 0.1),
+            ("k_sxi", 1.0),
+            ("lag_snubber.lever", 0.1),
+            ("lag_snubber.h", 0.1),
+            ("lag_snubber.c", 1.0),
+            ("k_sbeta", 1.0),
+            ("flap_snubber.h", 0.1),
+            ("flap_snubber.hinge", 0.1),
+            ("flap_snubber.c", 1.0),
+            ("c_xi", 1.0),
+            ("eps_xi", 0.1),
+            ("lag_damper.k", 1.0),
+            ("lag_damper.loss_factor", 0.1),
+            ("point.x", 0.1),
+            ("point.y", 0.1),
+            ("point.z", 0.1),
+            ("point.dx", 0.1),
+            ("point.dz", 0.1),
+            ("point.k", 1.0),
+            ("point.c", 1.0),
+            ("point.loss_factor", 0.1),
+            ("angular.k", 1.0),
+            ("angular.c", 1.0),
+            ("angular.loss_factor", 0.1),
+            ("rpm", 1.0),
+            ("collective_deg", 1.0),
+            ("coning_deg", 1.0),
+        ];
+        let worst = check(&rotor, &op, &params, 1e-6);
+        eprintln!("random design: worst normalized error {worst:.2e}");
+    }
+}
+
+/// Constraints that move with the geometry: a rigid pitch link's δ3, e_θ
+/// and station, a hinge's station, a rigid snubber's lever and offset.
+#[test]
+fn constrained_geometry_matches_central_differences() {
+    let mut rng = Rng(7);
+    let b = blade(&mut rng);
+    let xh = -0.25;
+    let mut r = Retention::free();
+    add(&mut r, Hinge { at: xh, kind: HingeKind::Both });
+    add(&mut r, PitchLink { k_c: INF, e_theta: 0.17, delta3_deg: 25.0, hinge: xh });
+    add(&mut r, LagSnubber { k_sxi: 2e5, lever: 0.2, h: 0.05, hinge: xh, c: 0.0 });
+    add(&mut r, LagDamper { c_xi: 3e4, eps_xi: 0.12, k: 0.0, loss_factor: 0.0 });
+    let rotor = Rotor::new(b, r);
+    let op = Operating { rpm: 286.0, collective_deg: 4.0, coning_deg: 2.5 };
+    let params = [
+        ("hinge.at", 0.1),
+        ("delta3_deg", 1.0),
+        ("e_theta", 0.1),
+        ("pitch_link.hinge", 0.1),
+        ("k_sxi", 1.0),
+        ("lever", 0.1),
+        ("h", 0.1),
+        ("c_xi", 1.0),
+        ("rpm", 1.0),
+        ("coning_deg", 1.0),
+    ];
+    let worst = check(&rotor, &op, &params, 1e-6);
+    eprintln!("constrained: worst normalized error {worst:.2e}");
+    // A rigid lag snubber (a second moving constraint, Eq. 12b's coupling).
+    let stiff = rotor.with_retention(rotor.retention().with_params(&[("k_sxi", INF)]).unwrap());
+    check(&stiff, &op, &[("lever", 0.1), ("h", 0.1), ("delta3_deg", 1.0), ("hinge.at", 0.1)], 1e-6);
+}
+
+/// The flexstrap through its Eq. 14 tension-beam stiffness, and the rotor
+/// speed through the strap's root tension.
+#[test]
+fn flexstrap_and_rpm_match_central_differences() {
+    let mut rng = Rng(3);
+    let b = blade(&mut rng);
+    let mut r = Retention::free();
+    add(&mut r, Flexstrap { length_f: 1.2, ei_lag_f: 1.8e5, ei_flap_f: 6e4, gj_f: 6e4 });
+    add(&mut r, PitchLink { k_c: 1.7e6, e_theta: 0.17, delta3_deg: 10.0, hinge: 0.0 });
+    add(&mut r, LagDamper { c_xi: 5e4, eps_xi: 0.12, k: 0.0, loss_factor: 0.0 });
+    let rotor = Rotor::new(b, r);
+    for rpm in [30.0, 286.0] {
+        let params = [
+            ("length_f", 0.1),
+            ("ei_lag_f", 1.0),
+            ("ei_flap_f", 1.0),
+            ("gj_f", 1.0),
+            ("rpm", 1.0),
+            ("collective_deg", 1.0),
+        ];
+        check(&rotor, &Operating { rpm, collective_deg: 6.0, coning_deg: 0.0 }, &params, 1e-6);
+    }
+}
+
+/// Conservative (undamped, unconed): `dω²/dp = xᵀ ∂C x` with `xᵀAx = 1`,
+/// `∂C` by central differences of the assembled stiffness (`∂A = 0`).
+#[test]
+fn conservative_system_matches_the_rayleigh_quotient() {
+    let mut rng = Rng(5);
+    let b = blade(&mut rng);
+    let mut r = Retention::free();
+    add(&mut r, RootSprings { k_y: 6e5, k_z: 5e5, k_xi: 3e5, k_beta: 2e5, k_theta: 4e4 });
+    add(&mut r, PitchLink { k_c: 1.5e6, e_theta: 0.17, delta3_deg: 15.0, hinge: -0.1 });
+    add(&mut r, Flexstrap { length_f: 1.0, ei_lag_f: 1.8e5, ei_flap_f: 6e4, gj_f: 6e4 });
+    let rotor = Rotor::new(b, r);
+    let op = Operating { rpm: 250.0, collective_deg: 5.0, coning_deg: 0.0 };
+    let names = ["k_xi", "delta3_deg", "e_theta", "length_f", "ei_lag_f", "rpm"];
+    let s = rotor.sensitivities(&op, &names, Method::Lagrange).unwrap();
+    let m = rotor.modes(&op, Method::Lagrange).unwrap();
+    let (_, sys) = rotor.system(&op, Method::Lagrange).unwrap();
+    let n = sys.a.nrows();
+    for (j, name) in names.iter().enumerate() {
+        let p = s.values[j];
+        let h = 1e-5 * p.abs();
+        let stiff = |v: f64| {
+            let (r2, o2) = with_param(&rotor, &op, name, v).unwrap();
+            r2.system(&o2, Method::Lagrange).unwrap().1.c
+        };
+        let (cp, cm) = (stiff(p + h), stiff(p - h));
+        for k in 0..m.len() {
+            // Real mode shape (undamped): mass-normalize.
+            let x: Vec<f64> = (0..n).map(|i| m.vectors[(i, k)].re).collect();
+            let quad = |mat: &dyn Fn(usize, usize) -> f64| -> f64 {
+                (0..n).map(|a| (0..n).map(|b| x[a] * mat(a, b) * x[b]).sum::<f64>()).sum()
+            };
+            let xax = quad(&|a, b| sys.a[(a, b)]);
+            let dw2 = quad(&|a, b| (cp[(a, b)] - cm[(a, b)]) / (2.0 * h)) / xax;
+            let w = s.eigenvalues[k].norm();
+            let got = 2.0 * w * s.d_frequency[k][j];
+            assert!((got - dw2).abs() * p.abs() / (w * w) < 1e-6, "{name} mode {k}: {got} vs Rayleigh {dw2}");
+        }
+    }
+}
+
+/// Masks: a double eigenvalue, a mode at its exceptional point, the rate of
+/// a rigid element; an unknown name is a typed error with a suggestion.
+#[test]
+fn masks_and_errors() {
+    // Equal rigidities on a clamp at rest: double bending frequencies.
+    let sym = Blade::uniform(6.0, 0.0, 10.0, 0.01, 0.05, 2e5, 2e5, 5e4, vec![], ModeCounts::new(3, 3, 2)).unwrap();
+    let rotor = Rotor::new(sym.clone(), Retention::clamped());
+    let s = rotor.sensitivities(&Operating::rpm(0.0), &["rpm"], Method::Lagrange).unwrap();
+    let f1 = 1.8751040687f64.powi(2) * (2e5f64 / (10.0 * 6.0f64.powi(4))).sqrt();
+    for k in 0..2 {
+        assert!((s.eigenvalues[k].norm() / f1 - 1.0).abs() < 1e-9);
+        assert_eq!(s.validity[k][0], Validity::Repeated);
+        assert!(s.d_eigenvalue[k][0].re.is_nan());
+    }
+    assert!(s.warnings.iter().any(|w| w.contains("repeated eigenvalue")));
+
+    // The lag damper bisected to the rate where the rigid lag pair turns
+    // into two real roots (docs/theory.md, "Solver edge cases").
+    let lagblade = Blade::uniform(6.0, 0.0, 10.0, 0.01, 0.05, 2e5, 8e5, 5e4, vec![], ModeCounts::new(3, 3, 2)).unwrap();
+    let damped = |c: f64| {
+        let mut r = Retention::free();
+        add(&mut r, RootSprings { k_y: INF, k_z: INF, k_xi: 2e4, k_beta: 1e5, k_theta: 1e5 });
+        add(&mut r, LagDamper { c_xi: c, eps_xi: 1.0, k: 0.0, loss_factor: 0.0 });
+        Rotor::new(lagblade.clone(), r)
+    };
+    let slow = |c: f64| {
+        damped(c)
+            .modes(&Operating::rpm(0.0), Method::Lagrange)
+            .unwrap()
+            .real_roots
+            .iter()
+            .filter(|r| r.abs() < 20.0)
+            .count()
+    };
+    let (mut lo, mut hi) = (1e3, 8e3);
+    assert!(slow(lo) == 0 && slow(hi) == 2);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if slow(mid) > 0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    let s = damped(lo).sensitivities(&Operating::rpm(0.0), &["c_xi", "k_xi"], Method::Lagrange).unwrap();
+    let lag = s.kinds.iter().position(|k| k.starts_with("lag 1")).unwrap();
+    assert!(-s.eigenvalues[lag].re / s.eigenvalues[lag].norm() > 1.0 - 1e-6);
+    assert_eq!(s.validity[lag], vec![Validity::Exceptional; 2]);
+    assert!(s.d_frequency[lag][0].is_nan() && s.d_damping_ratio[lag][1].is_nan());
+    // The other modes stay valid.
+    assert!(s.validity.iter().enumerate().all(|(k, v)| k == lag || v.iter().all(|x| *x == Validity::Valid)));
+
+    // The rate of a rigid element: undefined, masked for every mode.
+    let s = damped(4e3).sensitivities(&Operating::rpm(0.0), &["k_y", "k_xi"], Method::Lagrange).unwrap();
+    assert!(s.validity.iter().all(|v| matches!(&v[0], Validity::Undefined(w) if w.contains("root_springs.k_y"))));
+    assert!(s.validity.iter().all(|v| v[1] == Validity::Valid));
+
+    // An unknown name: the typed error, with a suggestion.
+    let e = damped(4e3).sensitivities(&Operating::rpm(0.0), &["k_xii"], Method::Lagrange).unwrap_err();
+    assert!(matches!(e, Error::UnknownName { .. }));
+    assert!(e.to_string().contains("did you mean `k_xi`"), "{e}");
+}
