@@ -38,6 +38,7 @@ for n in (20, 30, 60):
 show("campbell_100_speeds", "ours_tracked", "faer_bare_eigen_x100_serial")
 show("sweep_10000_variants", "ours_eigenvalues_1_threads", "faer_bare_eigenvalues_x10000_serial")
 show("sweep_10000_variants", "ours_eigenvalues_2_threads", "faer_bare_eigenvalues_x10000_serial")
+show("sensitivities_N15", "ours_sensitivities_20_params", "ours_modes_with_shapes")
 one = est("sweep_10000_variants", "ours_eigenvalues_1_threads")
 two = est("sweep_10000_variants", "ours_eigenvalues_2_threads")
 if one and two:

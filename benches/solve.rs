@@ -203,5 +203,54 @@ fn sweep(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, assembly, retention, eigen_solve, rotor_solve, eigenvalues_only_qr, campbell, sweep);
+/// The 20 parameters of [`sensitivities`]: paper Case I's retention
+/// (every rate and placement), the rotor speed and the collective.
+pub const SENSITIVITY_PARAMS: [&str; 20] = [
+    "k_y",
+    "k_z",
+    "k_xi",
+    "k_beta",
+    "k_theta",
+    "k_c",
+    "e_theta",
+    "delta3_deg",
+    "pitch_link.hinge",
+    "k_sxi",
+    "lag_snubber.lever",
+    "h",
+    "lag_snubber.hinge",
+    "k_sbeta",
+    "flap_snubber.lever",
+    "flap_snubber.hinge",
+    "c_xi",
+    "eps_xi",
+    "rpm",
+    "collective_deg",
+];
+
+/// All derivatives of one solve for 20 parameters against one solve, paper
+/// Case I coned 2° (gyroscopic and damped: the general left vectors), N = 15.
+fn sensitivities(c: &mut Criterion) {
+    let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
+    let op = Operating { rpm: 286.0, collective_deg: 5.0, coning_deg: 2.0 };
+    rotor.modes(&op, Method::Lagrange).unwrap();
+    let mut g = c.benchmark_group("sensitivities_N15");
+    g.bench_function("ours_sensitivities_20_params", |b| {
+        b.iter(|| black_box(rotor.sensitivities(&op, &SENSITIVITY_PARAMS, Method::Lagrange).unwrap()))
+    });
+    g.bench_function("ours_modes_with_shapes", |b| b.iter(|| black_box(rotor.modes(&op, Method::Lagrange).unwrap())));
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    assembly,
+    retention,
+    eigen_solve,
+    rotor_solve,
+    eigenvalues_only_qr,
+    campbell,
+    sweep,
+    sensitivities
+);
 criterion_main!(benches);

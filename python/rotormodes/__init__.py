@@ -33,6 +33,7 @@ from ._core import (
 from .ground_resonance import GroundResonance
 from .io import load, save
 from .results import Campbell, Sweep
+from .sensitivity import Sensitivities
 
 __all__ = [
     "Blade",
@@ -43,6 +44,7 @@ __all__ = [
     "Modes",
     "Retention",
     "Rotor",
+    "Sensitivities",
     "SolverError",
     "Sweep",
     "formats",

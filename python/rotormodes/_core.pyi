@@ -9,6 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .results import Campbell, Sweep
+from .sensitivity import Sensitivities
 
 __version__: str
 __all__ = [
@@ -19,6 +20,7 @@ __all__ = [
     "_GroundResonance",
     "paper_case",
     "_faer_eig",
+    "_sensitivities",
     "paper_tables",
     "InputError",
     "InputTypeError",
@@ -325,6 +327,14 @@ class Rotor:
         method: str = "lagrange",
         check: bool = False,
     ) -> Modes: ...
+    def sensitivities(
+        self,
+        rpm: float,
+        parameters: Sequence[str] | str,
+        collective_deg: float = 0.0,
+        coning_deg: float = 0.0,
+        method: str = "lagrange",
+    ) -> Sensitivities: ...
     def campbell(
         self,
         rpm: _ArrayLike,
@@ -429,6 +439,14 @@ class Rotor:
 def paper_case(name: str, modes: _Modes3 | None = None, **overrides: float) -> Rotor: ...
 def paper_tables() -> dict[str, dict[str, dict[str, float | tuple[float, ...]]]]: ...
 def _faer_eig(a: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]: ...
+def _sensitivities(
+    rotor: Rotor,
+    rpm: float,
+    parameters: Sequence[str] | str,
+    collective_deg: float | None = None,
+    coning_deg: float | None = None,
+    method: str = "lagrange",
+) -> dict[str, Any]: ...
 
 @final
 class _GroundResonance:

@@ -203,6 +203,17 @@ impl Rotor {
                 _ => self.retention().param(p).map_err(|_| unknown(self, p))?,
             });
         }
+        let mut warnings = Vec::new();
+        for &p in params {
+            let v = self.retention().param_values(p);
+            if v.iter().any(|x| x.to_bits() != v[0].to_bits()) {
+                warnings.push(format!(
+                    "`{p}` addresses {} parts with different values ({}): its derivative moves them all together; name a part (`part.{p}`) for one",
+                    v.len(),
+                    v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
+                ));
+            }
+        }
         let modes = self.modes(op, method)?;
         let (bm, sys) = self.system(op, method)?;
         let omega = op.omega();
@@ -210,7 +221,6 @@ impl Rotor {
         let rows = self.retention().rows(t0);
         let lay = bm.layout;
         let idx = lay.root();
-        let mut warnings = Vec::new();
 
         // Each parameter's pencil derivative.
         let mut pencils = Vec::with_capacity(params.len());

@@ -9,6 +9,7 @@ mod paper_data;
 mod results;
 mod retention;
 mod rotor;
+mod sensitivity;
 
 use numpy::{Complex64, IntoPyArray, PyArray1};
 use pyo3::create_exception;
@@ -87,6 +88,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<ground_resonance::GroundResonance>()?;
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
     m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
     paper_data::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.

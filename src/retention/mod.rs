@@ -471,6 +471,20 @@ impl Retention {
         Err(self.unknown(name))
     }
 
+    /// The values of a named parameter in every part it addresses (more
+    /// than one for a bare name several parts share).
+    pub fn param_values(&self, name: &str) -> Vec<f64> {
+        let mut out = Vec::new();
+        for p in &self.parts {
+            for (n, v) in p.kind.element().params() {
+                if matches_name(p, n, name) {
+                    out.push(v);
+                }
+            }
+        }
+        out
+    }
+
     fn unknown(&self, name: &str) -> Error {
         Error::UnknownName {
             what: "retention parameter".into(),

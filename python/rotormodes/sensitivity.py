@@ -1,0 +1,153 @@
+"""Design sensitivities (docs/theory.md §8): the Rust core differentiates,
+this module wraps its arrays and gives them tables and exports."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+from .results import _fmt, _html_table, _warn
+
+
+class Normalized(NamedTuple):
+    """Normalized sensitivities (modes x parameters)."""
+
+    frequency: np.ndarray
+    """``(p/ω) dω/dp``: percent change of the natural frequency per percent
+    change of the parameter."""
+    damping_ratio: np.ndarray
+    """``(p/100) dζ/dp``: change of the damping ratio (absolute, e.g. 0.01 is
+    one point of critical damping) per percent change of the parameter."""
+
+
+@dataclass(frozen=True)
+class Sensitivities:
+    """First derivatives of every mode at one operating point with respect
+    to named parameters, from one solve (analytic, docs/theory.md §8).
+
+    Arrays are modes x parameters, the modes in the order of
+    ``Rotor.modes`` at the same operating point. ``d_eigenvalue`` is
+    ``dλ/dp`` (complex, rad/s per unit of the parameter), ``d_frequency``
+    ``dω/dp`` of the natural frequency ``ω = |λ|`` (rad/s per unit),
+    ``d_damping_ratio`` ``dζ/dp`` of ``ζ = -Re λ/|λ|`` (per unit). Units of
+    a parameter are SI, rpm for ``rpm`` and degrees where the name says
+    ``_deg``. Entries where the derivative is not defined (a repeated
+    eigenvalue, a mode at its exceptional point, the rate of a rigid
+    element) are NaN with ``valid`` False and ``reasons`` saying why.
+    """
+
+    parameters: list[str]
+    values: np.ndarray
+    kind: list[str]
+    eigenvalues: np.ndarray
+    d_eigenvalue: np.ndarray
+    d_frequency: np.ndarray
+    d_damping_ratio: np.ndarray
+    valid: np.ndarray
+    reasons: list[list[str | None]] = field(repr=False)
+    warnings: list[str] = field(default_factory=list, repr=False)
+    residual: float = 0.0
+    rpm: float = 0.0
+    collective_deg: float = 0.0
+    coning_deg: float = 0.0
+    normalized_frequency: np.ndarray = field(default=None, repr=False)
+    normalized_damping_ratio: np.ndarray = field(default=None, repr=False)
+    _table: str = field(default="", repr=False)
+
+    def normalized(self) -> Normalized:
+        """``(p/ω) dω/dp`` (percent of frequency per percent of the
+        parameter) and ``(p/100) dζ/dp`` (change of the damping ratio per
+        percent of the parameter); 0 for a parameter whose value is 0."""
+        return Normalized(self.normalized_frequency, self.normalized_damping_ratio)
+
+    def table(self) -> str:
+        """A printable table: one row per mode and parameter."""
+        return self._table
+
+    def to_pandas(self):
+        """A long-format DataFrame: one row per mode and parameter."""
+        import pandas as pd
+
+        rows = [
+            (
+                i,
+                k,
+                p,
+                self.values[j],
+                self.d_eigenvalue[i, j],
+                self.d_frequency[i, j],
+                self.d_damping_ratio[i, j],
+                self.normalized_frequency[i, j],
+                self.normalized_damping_ratio[i, j],
+                bool(self.valid[i, j]),
+                self.reasons[i][j],
+            )
+            for i, k in enumerate(self.kind)
+            for j, p in enumerate(self.parameters)
+        ]
+        cols = [
+            "mode",
+            "kind",
+            "parameter",
+            "value",
+            "d_eigenvalue",
+            "d_frequency",
+            "d_damping_ratio",
+            "normalized_frequency",
+            "normalized_damping_ratio",
+            "valid",
+            "reason",
+        ]
+        return pd.DataFrame(rows, columns=cols)
+
+    def _repr_html_(self) -> str:
+        """Normalized sensitivities as HTML: per mode, ``%ω per %p`` and
+        ``Δζ per %p`` of each parameter ("—" where masked)."""
+        header = ["#", "mode"]
+        for p in self.parameters:
+            header += [f"{p}: %ω/%p", f"{p}: Δζ/%p"]
+        rows = []
+        for i, k in enumerate(self.kind):
+            row = [i + 1, k]
+            for j in range(len(self.parameters)):
+                row += [
+                    _fmt(self.normalized_frequency[i, j], ".4f"),
+                    _fmt(self.normalized_damping_ratio[i, j], ".2e"),
+                ]
+            rows.append(row)
+        caption = f"Sensitivities at {self.rpm:g} rpm"
+        return _html_table(caption, header, rows, self.warnings)
+
+
+def _sensitivities(
+    self,
+    rpm,
+    parameters,
+    collective_deg=0.0,
+    coning_deg=0.0,
+    method="lagrange",
+) -> Sensitivities:
+    """Design sensitivities of every mode at ``rpm`` with respect to
+    ``parameters``: any name of ``Retention.params`` (``k_xi``,
+    ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
+    ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
+    (docs/theory.md §8). An unknown name raises ``InputError``. Warns for
+    masked entries. Returns a :class:`Sensitivities`."""
+    data = _core._sensitivities(
+        self,
+        rpm,
+        parameters,
+        collective_deg=collective_deg,
+        coning_deg=coning_deg,
+        method=method,
+    )
+    data["_table"] = data.pop("table")
+    s = Sensitivities(**data)
+    _warn(s.warnings)
+    return s
+
+
+_core.Rotor.sensitivities = _sensitivities

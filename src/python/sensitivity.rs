@@ -1,0 +1,80 @@
+//! `Rotor.sensitivities` (wrapped by `rotormodes.Sensitivities`): the
+//! design sensitivities of docs/theory.md §8 as arrays.
+
+use numpy::ndarray::Array2;
+use numpy::{Complex64, IntoPyArray};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use super::convert::{num, opt_num, type_err, vec1};
+use super::rotor::Rotor;
+use crate::rotor::Operating;
+use crate::Method;
+
+fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+    if let Ok(s) = obj.extract::<String>() {
+        return Ok(vec![s]);
+    }
+    let err = || type_err("parameters", "a sequence of parameter names (str)", obj);
+    let mut out = vec![];
+    for item in obj.try_iter().map_err(|_| err())? {
+        out.push(item?.extract::<String>().map_err(|_| err())?);
+    }
+    Ok(out)
+}
+
+/// Data of `Rotor.sensitivities`: derivatives of every mode (the order of
+/// `Rotor.modes`) with respect to `parameters`, with their validity.
+#[pyfunction]
+#[pyo3(signature = (rotor, rpm, parameters, collective_deg=None, coning_deg=None, method="lagrange"))]
+pub(crate) fn _sensitivities<'py>(
+    py: Python<'py>,
+    rotor: &Bound<'py, PyAny>,
+    rpm: &Bound<'py, PyAny>,
+    parameters: &Bound<'py, PyAny>,
+    collective_deg: Option<&Bound<'py, PyAny>>,
+    coning_deg: Option<&Bound<'py, PyAny>>,
+    method: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
+    let op = Operating {
+        rpm: num("rpm", rpm)?,
+        collective_deg: opt_num("collective_deg", collective_deg)?,
+        coning_deg: opt_num("coning_deg", coning_deg)?,
+    };
+    let method = Method::parse(method)?;
+    let params = names(parameters)?;
+    let inner = &rotor.get().inner;
+    let s = py.detach(|| {
+        let refs: Vec<&str> = params.iter().map(String::as_str).collect();
+        inner.sensitivities(&op, &refs, method)
+    })?;
+    let (m, p) = (s.eigenvalues.len(), s.params.len());
+    let grid = |v: &Vec<Vec<f64>>| Array2::from_shape_fn((m, p), |(i, j)| v[i][j]).into_pyarray(py);
+    let (nf, nz) = s.normalized();
+    let d = PyDict::new(py);
+    d.set_item("parameters", s.params.clone())?;
+    d.set_item("values", vec1(py, s.values.clone()))?;
+    d.set_item("kind", s.kinds.clone())?;
+    d.set_item("eigenvalues", s.eigenvalues.clone().into_pyarray(py))?;
+    d.set_item(
+        "d_eigenvalue",
+        Array2::from_shape_fn((m, p), |(i, j)| Complex64::new(s.d_eigenvalue[i][j].re, s.d_eigenvalue[i][j].im))
+            .into_pyarray(py),
+    )?;
+    d.set_item("d_frequency", grid(&s.d_frequency))?;
+    d.set_item("d_damping_ratio", grid(&s.d_damping_ratio))?;
+    d.set_item("normalized_frequency", grid(&nf))?;
+    d.set_item("normalized_damping_ratio", grid(&nz))?;
+    let valid = s.valid();
+    d.set_item("valid", Array2::from_shape_fn((m, p), |(i, j)| valid[i][j]).into_pyarray(py))?;
+    let reasons: Vec<Vec<Option<String>>> = s.validity.iter().map(|r| r.iter().map(|v| v.reason()).collect()).collect();
+    d.set_item("reasons", reasons)?;
+    d.set_item("warnings", s.warnings.clone())?;
+    d.set_item("residual", s.residual)?;
+    d.set_item("table", s.table())?;
+    d.set_item("rpm", op.rpm)?;
+    d.set_item("collective_deg", op.collective_deg)?;
+    d.set_item("coning_deg", op.coning_deg)?;
+    Ok(d)
+}
