@@ -363,3 +363,31 @@ fn masks_and_errors() {
     assert!(matches!(e, Error::UnknownName { .. }));
     assert!(e.to_string().contains("did you mean `k_xi`"), "{e}");
 }
+
+/// `solve_for` reaches a damping target from below and from above, checked
+/// by an independent re-solve at the value found; out of reach is an error.
+#[test]
+fn solve_for_reaches_the_target_from_both_sides() {
+    use rotormodes::analysis::Target;
+    let op = Operating::rpm(286.0);
+    for start in [2e4, 2.5e5] {
+        let rotor = rotormodes::paper::case("II", ModeCounts::new(3, 3, 2), &[("c_xi", start)]).unwrap();
+        let s =
+            rotor.solve_for(&op, "c_xi", "lag 1", Target::DampingRatio(0.15), (1e3, 3e5), Method::Lagrange).unwrap();
+        let m = rotor
+            .with_retention(rotor.retention().with_params(&[("c_xi", s.value)]).unwrap())
+            .modes(&op, Method::Lagrange)
+            .unwrap();
+        let k = m.kinds.iter().position(|k| k.to_string() == "lag 1").unwrap();
+        assert!((m.damping_ratio()[k] - 0.15).abs() < 1e-9, "start {start}: ζ {}", m.damping_ratio()[k]);
+        assert!(s.iterations <= 8, "Newton: {} steps", s.iterations);
+        // A frequency target by rotor speed (per rev), through dΩ/drpm.
+        let f = rotor.solve_for(&op, "rpm", "lag 1", Target::PerRev(0.33), (150.0, 400.0), Method::Lagrange).unwrap();
+        let m = rotor.modes(&Operating::rpm(f.value), Method::Lagrange).unwrap();
+        let k = m.kinds.iter().position(|k| k.to_string() == "lag 1").unwrap();
+        assert!((m.per_rev().unwrap()[k] - 0.33).abs() < 1e-9);
+    }
+    let rotor = rotormodes::paper::case("II", ModeCounts::new(3, 3, 2), &[]).unwrap();
+    let e = rotor.solve_for(&op, "c_xi", "lag 1", Target::DampingRatio(0.5), (1e3, 3e5), Method::Lagrange).unwrap_err();
+    assert!(matches!(&e, Error::InvalidValue { field, .. } if field == "damping_ratio"), "{e}");
+}

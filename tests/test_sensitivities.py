@@ -222,3 +222,31 @@ def test_docs_page_runs():
     from test_readme import ROOT, run
 
     run(ROOT / "docs" / "sensitivities.md")
+
+
+@pytest.mark.parametrize("start", [2e4, 2.5e5])
+def test_solve_for_damping_from_both_sides(start):
+    # Paper Case II's lag damper sized for 15 % critical damping of lag 1,
+    # starting below and above the answer; checked by a re-solve.
+    rotor = rm.paper.case("II", c_xi=start)
+    s = rotor.solve_for("c_xi", "lag 1", damping_ratio=0.15, rpm=286.0, bounds=(1e3, 3e5))
+    m = rotor.with_params(c_xi=s.value).modes(rpm=286.0)
+    assert abs(m.damping_ratio[m.kind.index("lag 1")] - 0.15) < 1e-9
+    assert s.iterations <= 8 and s.solves == s.iterations + 2
+    # A per-rev target through the rotor speed, and a frequency target.
+    f = rotor.solve_for("rpm", "lag 1", per_rev=0.33, rpm=286.0, bounds=(150.0, 400.0))
+    m = rotor.modes(rpm=f.value)
+    assert abs(m.per_rev[m.kind.index("lag 1")] - 0.33) < 1e-9
+    w = rotor.solve_for("k_sxi", "lag 1", frequency=10.0, rpm=286.0, bounds=(0.0, 1e6))
+    m = rotor.with_params(k_sxi=w.value).modes(rpm=286.0)
+    assert abs(m.frequency[m.kind.index("lag 1")] / 10.0 - 1) < 1e-9
+
+
+def test_solve_for_errors():
+    rotor = rm.paper.case("II")
+    with pytest.raises(rm.InputError, match="within reach"):
+        rotor.solve_for("c_xi", damping_ratio=0.5, rpm=286.0, bounds=(1e3, 3e5))
+    with pytest.raises(rm.InputError, match="exactly one"):
+        rotor.solve_for("c_xi", damping_ratio=0.1, per_rev=0.3, rpm=286.0, bounds=(1e3, 3e5))
+    with pytest.raises(rm.InputError, match="did you mean"):
+        rotor.solve_for("c_xii", damping_ratio=0.1, rpm=286.0, bounds=(1e3, 3e5))

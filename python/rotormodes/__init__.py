@@ -33,7 +33,7 @@ from ._core import (
 from .ground_resonance import GroundResonance
 from .io import load, save
 from .results import Campbell, Sweep
-from .sensitivity import Sensitivities
+from .sensitivity import Sensitivities, Solved
 
 __all__ = [
     "Blade",
@@ -45,6 +45,7 @@ __all__ = [
     "Retention",
     "Rotor",
     "Sensitivities",
+    "Solved",
     "SolverError",
     "Sweep",
     "formats",

@@ -9,7 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .results import Campbell, Sweep
-from .sensitivity import Sensitivities
+from .sensitivity import Sensitivities, Solved
 
 __version__: str
 __all__ = [
@@ -21,6 +21,7 @@ __all__ = [
     "paper_case",
     "_faer_eig",
     "_sensitivities",
+    "_solve_for",
     "paper_tables",
     "InputError",
     "InputTypeError",
@@ -335,6 +336,20 @@ class Rotor:
         coning_deg: float = 0.0,
         method: str = "lagrange",
     ) -> Sensitivities: ...
+    def solve_for(
+        self,
+        parameter: str,
+        mode: str = "lag 1",
+        damping_ratio: float | None = None,
+        frequency: float | None = None,
+        per_rev: float | None = None,
+        *,
+        rpm: float,
+        bounds: tuple[float, float],
+        collective_deg: float = 0.0,
+        coning_deg: float = 0.0,
+        method: str = "lagrange",
+    ) -> Solved: ...
     def campbell(
         self,
         rpm: _ArrayLike,
@@ -443,6 +458,19 @@ def _sensitivities(
     rotor: Rotor,
     rpm: float,
     parameters: Sequence[str] | str,
+    collective_deg: float | None = None,
+    coning_deg: float | None = None,
+    method: str = "lagrange",
+) -> dict[str, Any]: ...
+def _solve_for(
+    rotor: Rotor,
+    parameter: str,
+    mode: str,
+    rpm: float,
+    bounds: tuple[float, float],
+    damping_ratio: float | None = None,
+    frequency: float | None = None,
+    per_rev: float | None = None,
     collective_deg: float | None = None,
     coning_deg: float | None = None,
     method: str = "lagrange",

@@ -150,4 +150,61 @@ def _sensitivities(
     return s
 
 
+@dataclass(frozen=True)
+class Solved:
+    """The result of ``Rotor.solve_for``: ``parameter`` at ``value`` puts
+    ``mode``'s ``quantity`` (``damping_ratio``, ``frequency`` in rad/s or
+    ``per_rev``) at ``achieved`` (within 1e-10 of ``target``, relative for
+    frequencies), after ``iterations`` Newton or bisection steps
+    (``bisections`` of them bisections) and ``solves`` solves in all."""
+
+    parameter: str
+    value: float
+    mode: str
+    quantity: str
+    target: float
+    achieved: float
+    iterations: int
+    solves: int
+    bisections: int
+
+
+def _solve_for(
+    self,
+    parameter,
+    mode="lag 1",
+    damping_ratio=None,
+    frequency=None,
+    per_rev=None,
+    *,
+    rpm,
+    bounds,
+    collective_deg=0.0,
+    coning_deg=0.0,
+    method="lagrange",
+) -> Solved:
+    """The value of ``parameter`` (a retention parameter name, ``rpm``,
+    ``collective_deg`` or ``coning_deg``) in ``bounds = (lo, hi)`` at which
+    the mode named ``mode`` meets exactly one target: ``damping_ratio``,
+    ``frequency`` (rad/s) or ``per_rev``. Newton's method on the analytic
+    derivative (``Rotor.sensitivities``), bracketed by the bounds (a step
+    leaving the bracket bisects). Raises ``InputError`` when the target is
+    not between the values at the bounds. Returns a :class:`Solved`."""
+    data = _core._solve_for(
+        self,
+        parameter,
+        mode,
+        rpm,
+        tuple(bounds),
+        damping_ratio=damping_ratio,
+        frequency=frequency,
+        per_rev=per_rev,
+        collective_deg=collective_deg,
+        coning_deg=coning_deg,
+        method=method,
+    )
+    return Solved(**data)
+
+
 _core.Rotor.sensitivities = _sensitivities
+_core.Rotor.solve_for = _solve_for

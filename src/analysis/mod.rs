@@ -14,7 +14,7 @@ pub use references::{
     effective_alpha2, effective_delta3, first_of, lag_sdof_ratio, restraint_ratios, rigid_divergence_2dof,
     rigid_divergence_rpm, rigid_lag_sdof, root_stiffness, Coupling,
 };
-pub use sensitivity::{Sensitivities, Validity};
+pub use sensitivity::{Sensitivities, Solved, Target, Validity};
 pub use tracking::{assign, campbell, mac, sweep, with_param, Tracked, OPERATING_PARAMS};
 
 /// rpm from rad/s.

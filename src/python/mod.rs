@@ -89,6 +89,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
     m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.

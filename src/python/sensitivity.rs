@@ -78,3 +78,59 @@ pub(crate) fn _sensitivities<'py>(
     d.set_item("coning_deg", op.coning_deg)?;
     Ok(d)
 }
+
+/// Data of `Rotor.solve_for`: the value of `parameter` in `bounds` at which
+/// `mode` meets exactly one of `damping_ratio`, `frequency` (rad/s) or
+/// `per_rev` (Newton on the analytic derivative, bracketed).
+#[pyfunction]
+#[pyo3(signature = (rotor, parameter, mode, rpm, bounds, damping_ratio=None, frequency=None, per_rev=None, collective_deg=None, coning_deg=None, method="lagrange"))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn _solve_for<'py>(
+    py: Python<'py>,
+    rotor: &Bound<'py, PyAny>,
+    parameter: &str,
+    mode: &str,
+    rpm: &Bound<'py, PyAny>,
+    bounds: (f64, f64),
+    damping_ratio: Option<f64>,
+    frequency: Option<f64>,
+    per_rev: Option<f64>,
+    collective_deg: Option<&Bound<'py, PyAny>>,
+    coning_deg: Option<&Bound<'py, PyAny>>,
+    method: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    use crate::analysis::Target;
+    let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
+    let op = Operating {
+        rpm: num("rpm", rpm)?,
+        collective_deg: opt_num("collective_deg", collective_deg)?,
+        coning_deg: opt_num("coning_deg", coning_deg)?,
+    };
+    let method = Method::parse(method)?;
+    let targets: Vec<Target> =
+        [damping_ratio.map(Target::DampingRatio), frequency.map(Target::Frequency), per_rev.map(Target::PerRev)]
+            .into_iter()
+            .flatten()
+            .collect();
+    if targets.len() != 1 {
+        return Err(crate::error::Error::invalid(
+            "target",
+            format!("{} given", targets.len()),
+            "exactly one of damping_ratio, frequency, per_rev",
+        )
+        .into());
+    }
+    let inner = &rotor.get().inner;
+    let s = py.detach(|| inner.solve_for(&op, parameter, mode, targets[0], bounds, method))?;
+    let d = PyDict::new(py);
+    d.set_item("parameter", s.parameter)?;
+    d.set_item("value", s.value)?;
+    d.set_item("mode", mode)?;
+    d.set_item("quantity", targets[0].name())?;
+    d.set_item("target", targets[0].value())?;
+    d.set_item("achieved", s.achieved)?;
+    d.set_item("iterations", s.iterations)?;
+    d.set_item("solves", s.solves)?;
+    d.set_item("bisections", s.bisections)?;
+    Ok(d)
+}
