@@ -35,6 +35,7 @@ from .ground_resonance import GroundResonance
 from .io import load, save
 from .placement import Placement
 from .results import Campbell, Sweep
+from .sensitivity import Sensitivities, Solved
 
 __all__ = [
     "Blade",
@@ -47,6 +48,8 @@ __all__ = [
     "Placement",
     "Retention",
     "Rotor",
+    "Sensitivities",
+    "Solved",
     "SolverError",
     "Sweep",
     "formats",

@@ -10,6 +10,7 @@ import numpy.typing as npt
 
 from .energy import EnergyByPart
 from .results import Campbell, Sweep
+from .sensitivity import Sensitivities, Solved
 
 __version__: str
 __all__ = [
@@ -21,6 +22,8 @@ __all__ = [
     "paper_case",
     "_faer_eig",
     "_placement",
+    "_sensitivities",
+    "_solve_for",
     "paper_tables",
     "InputError",
     "InputTypeError",
@@ -359,6 +362,28 @@ class Rotor:
         method: str = "lagrange",
         check: bool = False,
     ) -> Modes: ...
+    def sensitivities(
+        self,
+        rpm: float,
+        parameters: Sequence[str] | str,
+        collective_deg: float = 0.0,
+        coning_deg: float = 0.0,
+        method: str = "lagrange",
+    ) -> Sensitivities: ...
+    def solve_for(
+        self,
+        parameter: str,
+        mode: str = "lag 1",
+        damping_ratio: float | None = None,
+        frequency: float | None = None,
+        per_rev: float | None = None,
+        *,
+        rpm: float,
+        bounds: tuple[float, float],
+        collective_deg: float = 0.0,
+        coning_deg: float = 0.0,
+        method: str = "lagrange",
+    ) -> Solved: ...
     def campbell(
         self,
         rpm: _ArrayLike,
@@ -471,6 +496,27 @@ def _placement(
     rpm_band: _ArrayLike | None = None,
     margin: float | None = None,
     rotor: Rotor | None = None,
+    collective_deg: float | None = None,
+    coning_deg: float | None = None,
+    method: str = "lagrange",
+) -> dict[str, Any]: ...
+def _sensitivities(
+    rotor: Rotor,
+    rpm: float,
+    parameters: Sequence[str] | str,
+    collective_deg: float | None = None,
+    coning_deg: float | None = None,
+    method: str = "lagrange",
+) -> dict[str, Any]: ...
+def _solve_for(
+    rotor: Rotor,
+    parameter: str,
+    mode: str,
+    rpm: float,
+    bounds: tuple[float, float],
+    damping_ratio: float | None = None,
+    frequency: float | None = None,
+    per_rev: float | None = None,
     collective_deg: float | None = None,
     coning_deg: float | None = None,
     method: str = "lagrange",

@@ -47,7 +47,8 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let ret = rotor.retention();
     // Root hardware: its centrifugal force adds to the tension, its
     // centrifugal blocks to K₂ (docs/theory.md §3, "Root hardware mass").
-    let hw = ret.inertia(&crate::retention::RootFrame { attachment: rotor.blade().attachment(), coning });
+    let hw_frame = crate::retention::RootFrame { attachment: rotor.blade().attachment(), coning };
+    let hw = ret.inertia(&hw_frame);
     let tau = bm.tension_root + hw.tension;
     let mut plain = crate::retention::Retention::free();
     let mut strap = crate::retention::Retention::free();
@@ -72,7 +73,7 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let mut iterations = 0;
     loop {
         let mut k5 = r0.stiffness;
-        let load = crate::retention::Load { t0: x_old * tau, omega: x_old.sqrt(), collective };
+        let load = crate::retention::Load { t0: x_old * tau, omega: x_old.sqrt(), collective, frame: hw_frame };
         let s = strap.rows_at(&load).stiffness;
         for i in 0..5 {
             for j in 0..5 {

@@ -160,7 +160,12 @@ pub fn lag_sdof_ratio(rotor: &Rotor, op: &Operating, include_snubber: bool, meth
         }
         r
     };
-    let rows = ret.rows_at(&crate::retention::Load { t0, omega: om, collective: op.collective() });
+    let rows = ret.rows_at(&crate::retention::Load {
+        t0,
+        omega: om,
+        collective: op.collective(),
+        frame: rotor.root_frame(op),
+    });
     let xi = bm.layout.root()[root::XI];
     let inertia = bm.a[(xi, xi)];
     let k = om * om * bm.k_omega[(xi, xi)] + rows.stiffness[root::XI][root::XI];

@@ -10,6 +10,7 @@ mod placement;
 mod results;
 mod retention;
 mod rotor;
+mod sensitivity;
 
 use numpy::{Complex64, IntoPyArray, PyArray1};
 use pyo3::create_exception;
@@ -88,6 +89,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<ground_resonance::GroundResonance>()?;
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
     m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
     placement::register(m)?;
     let input_error = m.py().get_type::<InputError>();

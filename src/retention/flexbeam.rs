@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{root, Element, Field, Load, RootRows};
+use super::{difference, root, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, Error, Result};
 
 /// A section property: one value along the whole span, or one value per
@@ -168,6 +168,15 @@ impl Flexbeam {
             modes: default_modes(),
             ea: f64::INFINITY,
         }
+    }
+
+    /// The smallest bending rigidity over the span (N·m²).
+    fn ei_min(&self) -> f64 {
+        let min = |p: &Profile| match p {
+            Profile::Uniform(x) => *x,
+            Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
+        };
+        min(&self.ei_lag).min(min(&self.ei_flap))
     }
 
     /// Its length `e_a` (m, the last station).
@@ -441,6 +450,43 @@ impl Element for Flexbeam {
     }
     fn speed_dependent(&self) -> bool {
         true
+    }
+    /// A central difference of the condensed stiffness (fourth order, step
+    /// 3e-3 of the value), for the rigidities, the twist and the tension
+    /// (one-sided below a tension of two steps, where it is clamped at 0);
+    /// `ea` moves only the tension shares ([`super::Retention::d_rows`]).
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let d = match wrt {
+            Wrt::Tension => {
+                let scale = self.ei_min() / (self.length() * self.length());
+                let h = 3e-3 * load.t0.abs().max(scale);
+                difference(|t| self.stiffness(t, load.collective), load.t0, h, load.t0 < 2.0 * h)
+            }
+            Wrt::Param("ea") => return Ok(()),
+            Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
+                return Err(format!("{part}.{n}: a flexbeam with mass is not implemented"));
+            }
+            Wrt::Param(n) => {
+                let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };
+                let h = 3e-3 * v.abs().max(if n == "twist_deg" { 1.0 } else { 1e-300 });
+                difference(
+                    |x| {
+                        let mut b = self.clone();
+                        b.set(n, x);
+                        b.stiffness(load.t0, load.collective)
+                    },
+                    v,
+                    h,
+                    false,
+                )
+            }
+        };
+        for i in 0..5 {
+            for j in 0..5 {
+                rows.stiffness[i][j] += d[i][j];
+            }
+        }
+        Ok(())
     }
     fn axial_stiffness(&self) -> Option<f64> {
         Some(self.ea / self.length())

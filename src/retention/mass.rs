@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Element, Field, RootFrame, RootInertia, RootRows};
+use super::{difference, Element, Field, Load, RootFrame, RootInertia, RootRows, Wrt};
 use crate::error::{finite, non_negative, Result};
 
 /// A rigid mass `m` (kg) with its centre at `at` (m, from the attachment,
@@ -134,6 +134,33 @@ impl Element for HardwareMass {
         Ok(())
     }
     fn rows(&self, _part: &str, _t0: f64, _rows: &mut RootRows) {}
+    /// The blocks' derivative in [`RootRows::inertia`]: a central
+    /// difference, exact here (the blocks are linear in the mass and the
+    /// inertias and quadratic in the position).
+    fn d_rows(&self, _part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        let Wrt::Param(n) = wrt else { return Ok(()) };
+        let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };
+        let h = 1e-2 * v.abs().max(1e-2);
+        let at = |x: f64| {
+            let mut m = self.clone();
+            m.set(n, x);
+            m.blocks(&load.frame)
+        };
+        let out = &mut rows.inertia;
+        let mass = difference(|x| at(x).mass, v, h, false);
+        let gyro = difference(|x| at(x).gyroscopic, v, h, false);
+        let cf = difference(|x| at(x).centrifugal, v, h, false);
+        let t = difference(|x| [[at(x).tension; 5]; 5], v, h, false);
+        for i in 0..5 {
+            for j in 0..5 {
+                out.mass[i][j] += mass[i][j];
+                out.gyroscopic[i][j] += gyro[i][j];
+                out.centrifugal[i][j] += cf[i][j];
+            }
+        }
+        out.tension += t[0][0];
+        Ok(())
+    }
     fn inertia(&self, frame: &RootFrame, out: &mut RootInertia) {
         out.add(&self.blocks(frame));
     }

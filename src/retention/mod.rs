@@ -33,7 +33,7 @@ pub use angular::Angular;
 pub use clamp::Clamp;
 pub use flap_snubber::FlapSnubber;
 pub use flexbeam::{Flexbeam, Profile};
-pub use flexstrap::{tension_beam, Flexstrap};
+pub use flexstrap::{d_tension_beam, tension_beam, Flexstrap};
 pub use hinge::Hinge;
 pub use lag_damper::LagDamper;
 pub use lag_snubber::LagSnubber;
@@ -171,6 +171,14 @@ pub trait Element {
     /// Adds the rigid-body inertia the element puts on the root body (root
     /// hardware, docs/theory.md §3 "Root hardware mass"); none by default.
     fn inertia(&self, _frame: &RootFrame, _out: &mut RootInertia) {}
+    /// Adds the derivative of [`Element::rows`] with respect to `wrt` (one of
+    /// [`Element::params`], or the root tension `t0`) to `rows`: the
+    /// stiffness, damping and structural blocks, and the derivative of each
+    /// constraint row, in the order [`Element::rows`] adds them (none when
+    /// no constraint row moves). `Err(reason)` where the derivative is
+    /// undefined (the rate of an infinite stiffness). Design sensitivities,
+    /// docs/theory.md §8.
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String>;
 }
 
 /// The state a retention's rows are formed at.
@@ -183,6 +191,37 @@ pub struct Load {
     pub omega: f64,
     /// Collective pitch `θ₀` (rad), which twists a flexbeam.
     pub collective: f64,
+    /// Where the root body sits (root hardware's terms depend on it).
+    pub frame: RootFrame,
+}
+
+/// What a derivative of retention rows is taken with respect to
+/// ([`Element::d_rows`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wrt<'a> {
+    /// One of the element's named parameters.
+    Param(&'a str),
+    /// The root tension `t0 = T(0)` (N).
+    Tension,
+}
+
+/// The fourth-order central difference
+/// `(8(f(v + h) − f(v − h)) − (f(v + 2h) − f(v − 2h)))/12h` of a 5×5
+/// block function (exact for polynomials up to degree four); with
+/// `forward`, the second-order one-sided `(−3f(v) + 4f(v + h) − f(v + 2h))/2h`
+/// (at a kink of `f` below `v`, e.g. a tension clamped at zero).
+pub(crate) fn difference(f: impl Fn(f64) -> [[f64; 5]; 5], v: f64, h: f64, forward: bool) -> [[f64; 5]; 5] {
+    let (p1, p2) = (f(v + h), f(v + 2.0 * h));
+    let (m1, m2) = if forward { (f(v), [[0.0; 5]; 5]) } else { (f(v - h), f(v - 2.0 * h)) };
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            if forward {
+                (-3.0 * m1[i][j] + 4.0 * p1[i][j] - p2[i][j]) / (2.0 * h)
+            } else {
+                (8.0 * (p1[i][j] - m1[i][j]) - (p2[i][j] - m2[i][j])) / (12.0 * h)
+            }
+        })
+    })
 }
 
 /// `params` and `set` of an element whose parameters are its `f64` fields.
@@ -349,10 +388,40 @@ impl RootInertia {
         }
         self.tension += o.tension;
     }
+    /// Adds `s` times another's blocks.
+    pub fn add_scaled(&mut self, o: &RootInertia, s: f64) {
+        for i in 0..5 {
+            for j in 0..5 {
+                self.mass[i][j] += s * o.mass[i][j];
+                self.gyroscopic[i][j] += s * o.gyroscopic[i][j];
+                self.centrifugal[i][j] += s * o.centrifugal[i][j];
+            }
+        }
+        self.tension += s * o.tension;
+    }
 }
 
 impl RootRows {
-    fn new() -> Self {
+    /// Adds `s` times another's blocks (and its constraint rows, entry by
+    /// entry, where both have the same number of them).
+    pub fn add_scaled(&mut self, o: &RootRows, s: f64) {
+        for i in 0..5 {
+            for j in 0..5 {
+                self.stiffness[i][j] += s * o.stiffness[i][j];
+                self.damping[i][j] += s * o.damping[i][j];
+                self.structural[i][j] += s * o.structural[i][j];
+            }
+        }
+        self.inertia.add_scaled(&o.inertia, s);
+        if self.constraints.len() == o.constraints.len() {
+            for (a, b) in self.constraints.iter_mut().zip(&o.constraints) {
+                for i in 0..5 {
+                    a[i] += s * b[i];
+                }
+            }
+        }
+    }
+    pub(crate) fn new() -> Self {
         RootRows {
             stiffness: [[0.0; 5]; 5],
             damping: [[0.0; 5]; 5],
@@ -387,6 +456,43 @@ impl RootRows {
             Self::add_outer(&mut self.structural, &g, eta * k);
         }
     }
+    /// Adds the derivative of [`RootRows::add_element`]'s contribution
+    /// `(g, k, c)` for the rates `(dg, dk, dc)`: `d(k gᵀg) = dk gᵀg + k(dgᵀg + gᵀdg)`
+    /// (and the same for `c`); an infinite `k` adds the constraint row's
+    /// derivative `dg`, and is an error when `dk ≠ 0` (undefined).
+    pub(crate) fn add_d_element(
+        &mut self,
+        name: impl std::fmt::Display,
+        g: [f64; 5],
+        dg: [f64; 5],
+        (k, dk): (f64, f64),
+        (c, dc): (f64, f64),
+    ) -> std::result::Result<(), String> {
+        if k.is_infinite() {
+            if dk != 0.0 {
+                return Err(format!("{name}: the rate of an infinite (rigid) stiffness has no derivative"));
+            }
+            self.constraints.push(dg);
+            self.constraint_sources.push(name.to_string());
+        } else {
+            Self::add_d_outer(&mut self.stiffness, &g, &dg, k, dk);
+        }
+        Self::add_d_outer(&mut self.damping, &g, &dg, c, dc);
+        Ok(())
+    }
+    /// Derivative of [`RootRows::add_loss`]: `d(η k gᵀg)`.
+    pub(crate) fn add_d_loss(&mut self, g: [f64; 5], dg: [f64; 5], (k, dk): (f64, f64), (eta, deta): (f64, f64)) {
+        if k.is_finite() {
+            Self::add_d_outer(&mut self.structural, &g, &dg, eta * k, deta * k + eta * dk);
+        }
+    }
+    fn add_d_outer(m: &mut [[f64; 5]; 5], g: &[f64; 5], dg: &[f64; 5], k: f64, dk: f64) {
+        for i in 0..5 {
+            for j in 0..5 {
+                m[i][j] += dk * g[i] * g[j] + k * (dg[i] * g[j] + g[i] * dg[j]);
+            }
+        }
+    }
     /// True when some element has a non-zero loss factor (the complex
     /// eigen-problem of docs/theory.md §4).
     pub fn has_structural_damping(&self) -> bool {
@@ -396,6 +502,15 @@ impl RootRows {
     pub fn has_damping(&self) -> bool {
         self.damping.iter().flatten().any(|&x| x != 0.0)
     }
+}
+
+/// Derivative of [`point_row`] for rates `dp` of the position and `dd` of
+/// the (unit) direction.
+pub fn d_point_row(p: [f64; 3], d: [f64; 3], dp: [f64; 3], dd: [f64; 3]) -> [f64; 5] {
+    let a = point_row(dp, d);
+    let b = point_row([0.0; 3], d);
+    let c = point_row(p, dd);
+    std::array::from_fn(|i| a[i] - b[i] + c[i])
 }
 
 /// Row of a point element at `p` along the unit direction `d`:
@@ -483,6 +598,20 @@ impl Retention {
         Err(self.unknown(name))
     }
 
+    /// The values of a named parameter in every part it addresses (more
+    /// than one for a bare name several parts share).
+    pub fn param_values(&self, name: &str) -> Vec<f64> {
+        let mut out = Vec::new();
+        for p in &self.parts {
+            for (n, v) in p.kind.element().params() {
+                if matches_name(p, n, name) {
+                    out.push(v);
+                }
+            }
+        }
+        out
+    }
+
     fn unknown(&self, name: &str) -> Error {
         Error::UnknownName {
             what: "retention parameter".into(),
@@ -541,7 +670,7 @@ impl Retention {
     pub fn rows_on(&self, blade_tension: f64, omega: f64, collective: f64, frame: &RootFrame) -> RootRows {
         let inertia = self.inertia(frame);
         let t0 = omega * omega * (blade_tension + inertia.tension);
-        let mut rows = self.rows_at(&Load { t0, omega, collective });
+        let mut rows = self.rows_at(&Load { t0, omega, collective, frame: *frame });
         rows.inertia = inertia;
         rows
     }
@@ -552,7 +681,7 @@ impl Retention {
     /// the energy shares of docs/theory.md §5 use.
     pub fn part_rows(&self, blade_tension: f64, omega: f64, collective: f64, frame: &RootFrame) -> Vec<RootRows> {
         let t0 = omega * omega * (blade_tension + self.inertia(frame).tension);
-        let load = Load { t0, omega, collective };
+        let load = Load { t0, omega, collective, frame: *frame };
         self.parts
             .iter()
             .zip(self.tension_shares(t0))
@@ -628,6 +757,155 @@ impl Retention {
             }
         }
         Ok(())
+    }
+}
+
+/// The derivative of [`Retention::rows`] at a root tension `t0`: the 5×5
+/// blocks and the derivative of every constraint row (aligned with
+/// [`RootRows::constraints`], zero rows where a row does not move).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DRows {
+    /// `∂` of the stiffness, damping and structural blocks; its
+    /// `constraints` are the constraint rows' derivatives.
+    pub rows: RootRows,
+    /// Why the derivative is undefined (the rate of a rigid element), if it is.
+    pub undefined: Option<String>,
+}
+
+impl Retention {
+    /// The derivative of [`Retention::rows_on`] at `load` (its `t0` the
+    /// whole root tension, N, hardware included) with respect to a named
+    /// parameter (every part it addresses, as [`Retention::with_params`]
+    /// sets them all), or to `t0` itself (`name = None`): each part at its
+    /// share of the tension ("Load paths", docs/theory.md §3), a hardware
+    /// mass's centrifugal force through the tension it adds, and a tension
+    /// path's `ea` through the shares it moves (a central difference of the
+    /// shares, which are algebraic in `ea`). An unknown name is an error.
+    pub fn d_rows(&self, load: &Load, name: Option<&str>) -> Result<DRows> {
+        let out;
+        let mut undefined = None;
+        let mut hit = name.is_none();
+        let frac = self.tension_shares(1.0);
+        // ∂/∂t0 of every part at its share (the tension a hardware mass adds).
+        let tension_rate = |out: &mut Option<RootRows>| -> Result<RootRows> {
+            if let Some(r) = out {
+                return Ok(r.clone());
+            }
+            let r = self.d_parts(load, &frac, None)?.0;
+            *out = Some(r.clone());
+            Ok(r)
+        };
+        let mut cached = None;
+        match name {
+            None => {
+                out = tension_rate(&mut cached)?;
+            }
+            Some(name) => {
+                let (d, why, found) =
+                    self.d_parts(load, &frac, Some(name)).map(|(d, w)| (d, w, true)).or_else(|e| {
+                        if matches!(e, Error::UnknownName { .. }) {
+                            Ok((RootRows::new(), None, false))
+                        } else {
+                            Err(e)
+                        }
+                    })?;
+                hit |= found;
+                undefined = why;
+                let mut d = d;
+                // Hardware tension: its rate acts through every part's tension rate.
+                let dt = d.inertia.tension;
+                if dt != 0.0 {
+                    let w2 = load.omega * load.omega;
+                    let r = tension_rate(&mut cached)?;
+                    d.add_scaled(&r, w2 * dt);
+                }
+                // A tension path's axial rigidity moves the shares.
+                for (i, p) in self.parts.iter().enumerate() {
+                    let Some(k) = p.kind.element().axial_stiffness() else { continue };
+                    if !p.kind.element().params().iter().any(|(n, _)| *n == "ea" && matches_name(p, n, name)) {
+                        continue;
+                    }
+                    hit = true;
+                    if !k.is_finite() {
+                        undefined.get_or_insert(format!("{}.ea = inf: the rate of an infinite axial rigidity", p.name));
+                        continue;
+                    }
+                    let ea = p.kind.element().params().iter().find(|(n, _)| *n == "ea").map(|x| x.1).unwrap_or(0.0);
+                    let h = 1e-3 * ea;
+                    let at = |v: f64| {
+                        let mut r = self.clone();
+                        r.parts[i].kind.element_mut().set("ea", v);
+                        r.rows_at(load)
+                    };
+                    let (p1, m1, p2, m2) = (at(ea + h), at(ea - h), at(ea + 2.0 * h), at(ea - 2.0 * h));
+                    for a in 0..5 {
+                        for b in 0..5 {
+                            let dd = |f: fn(&RootRows) -> &[[f64; 5]; 5]| {
+                                (8.0 * (f(&p1)[a][b] - f(&m1)[a][b]) - (f(&p2)[a][b] - f(&m2)[a][b])) / (12.0 * h)
+                            };
+                            let (k, c, s) = (dd(|r| &r.stiffness), dd(|r| &r.damping), dd(|r| &r.structural));
+                            d.stiffness[a][b] += k;
+                            d.damping[a][b] += c;
+                            d.structural[a][b] += s;
+                        }
+                    }
+                }
+                out = d;
+            }
+        }
+        if !hit {
+            return Err(self.unknown(name.unwrap_or_default()));
+        }
+        Ok(DRows { rows: out, undefined })
+    }
+
+    /// Each part's own [`Element::d_rows`] at its share of `load.t0`
+    /// (`frac`: the shares per unit tension); `None`: with respect to the
+    /// whole `t0`. `UnknownName` when `name` addresses no part.
+    fn d_parts(&self, load: &Load, frac: &[f64], name: Option<&str>) -> Result<(RootRows, Option<String>)> {
+        let mut out = RootRows::new();
+        let mut undefined = None;
+        let mut hit = name.is_none();
+        for (p, &f) in self.parts.iter().zip(frac) {
+            let e = p.kind.element();
+            let own_load = Load { t0: load.t0 * f, ..*load };
+            let mut own = RootRows::new();
+            e.rows_at(&p.name, &own_load, &mut own);
+            let n_rows = own.constraints.len();
+            let (wrts, scale): (Vec<Wrt<'_>>, f64) = match name {
+                None => (vec![Wrt::Tension], f),
+                Some(name) => (
+                    e.params().iter().filter(|(n, _)| matches_name(p, n, name)).map(|(n, _)| Wrt::Param(n)).collect(),
+                    1.0,
+                ),
+            };
+            hit |= !wrts.is_empty();
+            let mut d = RootRows::new();
+            d.constraints = vec![[0.0; 5]; n_rows];
+            for wrt in wrts {
+                let mut one = RootRows::new();
+                if let Err(why) = e.d_rows(&p.name, &own_load, wrt, &mut one) {
+                    undefined.get_or_insert(why);
+                }
+                let m = one.constraints.len();
+                if m != 0 && m != n_rows {
+                    return Err(Error::Numerical(format!(
+                        "{}: {m} constraint-row derivatives for {n_rows} rows",
+                        p.name
+                    )));
+                }
+                d.add_scaled(&one, 1.0);
+            }
+            let dg = std::mem::take(&mut d.constraints);
+            d.constraints = vec![];
+            out.add_scaled(&d, scale);
+            out.constraints.extend(dg.iter().map(|r| r.map(|x| x * scale)));
+            out.constraint_sources.extend(own.constraint_sources);
+        }
+        if !hit {
+            return Err(self.unknown(name.unwrap_or_default()));
+        }
+        Ok((out, undefined))
     }
 }
 
