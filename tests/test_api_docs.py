@@ -127,6 +127,8 @@ UNITS = {
     "c_xi": "N·s/m",
     "max_frequency": "rad/s",
 }
+# Where a name means another quantity: a lumped mass, not one per length.
+UNITS_OF = {"rotormodes.Retention.mass": {"mass": "kg"}}
 
 
 def states_unit(doc, unit):
@@ -147,7 +149,7 @@ def unit_gaps():
             if inspect.isclass(fn) and dataclasses.is_dataclass(fn):
                 continue  # fields, not arguments: their units are in the prose
             for a in arguments(fn) or []:
-                unit = UNITS.get(a)
+                unit = UNITS_OF.get(q, {}).get(a, UNITS.get(a))
                 if unit and not states_unit(doc, unit):
                     problems.append(f"{q}: argument {a!r} without its unit {unit!r}")
     return problems

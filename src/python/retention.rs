@@ -219,6 +219,19 @@ impl Retention {
     /// of its principal axes; `ea` (N, `inf` by default) shares the tension
     /// with other tension paths. `mass`, `i_yy`, `i_zz` (per length) must be 0
     /// (a flexbeam with mass is not implemented); `modes` is kept for it.
+    ///
+    /// Args:
+    ///     span: stations from the hub clamp (0) to the attachment e_a (m), increasing.
+    ///     ei_lag: lagwise bending stiffness (N·m²), a number or one per station.
+    ///     ei_flap: flapwise bending stiffness (N·m²), a number or one per station.
+    ///     gj: torsional stiffness (N·m²), a number or one per station.
+    ///     mass: mass per length (kg/m); must be 0.
+    ///     i_yy: flapwise section inertia per length (kg·m); must be 0.
+    ///     i_zz: lagwise section inertia per length (kg·m); must be 0.
+    ///     twist_deg: built-in pitch of the principal axes (deg), a number or one per station.
+    ///     modes: fixed-interface modes `(lag, flap, torsion)` kept for a flexbeam with mass.
+    ///     ea: axial rigidity EA (N; `inf` by default), by which parallel tension paths share the tension.
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, span, ei_lag, ei_flap, gj, mass=None, i_yy=None, i_zz=None, twist_deg=None, modes=None, ea=None, name=None))]
     #[allow(clippy::too_many_arguments)]
     fn flexbeam<'py>(
