@@ -84,6 +84,12 @@ impl System {
         (self.project(&self.a), self.project(&self.b), self.project(&self.c))
     }
 
+    /// Orthonormal null space of the constraint rows on the five root DOFs
+    /// (`5 × k`): the first `k` columns of [`System::z`] in the root rows.
+    pub fn root_null_space(&self) -> &Mat<f64> {
+        &self.null5
+    }
+
     /// `Zᵀ M Z`.
     pub fn project(&self, m: &Mat<f64>) -> Mat<f64> {
         let k = self.null5.ncols();
@@ -115,12 +121,18 @@ pub const STIFFNESS_SPREAD_LIMIT: f64 = 1e8;
 
 /// Warnings for finite root stiffnesses past [`STIFFNESS_SPREAD_LIMIT`].
 fn stiffness_spread_warnings(a: &Mat<f64>, c: &Mat<f64>, rows: &RootRows, idx: &[usize; 5]) -> Vec<String> {
-    const DOF: [&str; 5] = ["v0", "xi", "w0", "beta", "phi0"];
     let blade = (0..a.nrows()).filter(|j| !idx.contains(j) && a[(*j, *j)] > 0.0).map(|j| c[(j, j)] / a[(j, j)]);
     let top = blade.fold(0.0f64, f64::max);
+    spread_warnings(top, idx.map(|i| a[(i, i)]), rows)
+}
+
+/// [`stiffness_spread_warnings`] from the blade's largest `C_jj/A_jj`
+/// (`top`) and the root DOFs' diagonal masses.
+pub(crate) fn spread_warnings(top: f64, root_mass: [f64; 5], rows: &RootRows) -> Vec<String> {
+    const DOF: [&str; 5] = ["v0", "xi", "w0", "beta", "phi0"];
     let mut out = Vec::new();
     for (i, name) in DOF.iter().enumerate() {
-        let (k, m) = (rows.stiffness[i][i], a[(idx[i], idx[i])]);
+        let (k, m) = (rows.stiffness[i][i], root_mass[i]);
         if top > 0.0 && m > 0.0 && k / m > STIFFNESS_SPREAD_LIMIT * top {
             out.push(format!(
                 "root stiffness on {name} is {:.1e} times the blade's stiffest mode (per unit inertia): the lowest modes lose accuracy; model the element as rigid (inf)",

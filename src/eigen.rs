@@ -91,9 +91,18 @@ pub struct StateForm {
 /// undamped system gives a nearly normal matrix and low frequencies keep
 /// their relative accuracy.
 pub fn state_form(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<StateForm> {
-    let n = a.nrows();
-    let l = cholesky(a, "mass matrix A")?;
-    let l_inv = lower_inverse(&l);
+    state_form_factored(mass_factor(a)?, b, c)
+}
+
+/// `L⁻¹` with `A = LLᵀ` (`A` symmetric positive definite): the factor
+/// [`quadratic_factored`] and [`symmetric_quadratic_factored`] reuse when
+/// `A` is the same for many solves (a Campbell diagram's speeds).
+pub fn mass_factor(a: &Mat<f64>) -> Result<Mat<f64>> {
+    Ok(lower_inverse(&cholesky(a, "mass matrix A")?))
+}
+
+fn state_form_factored(l_inv: Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<StateForm> {
+    let n = l_inv.nrows();
     let bt = congruence(&l_inv, b);
     let kt = congruence(&l_inv, c);
     let kmax = (0..n).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
@@ -155,8 +164,13 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
 /// symmetric positive definite. Eigenvectors (in `q`) are formed only for
 /// roots with `Im λ ≥ 0`; the columns of their conjugates are left zero.
 pub fn quadratic(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
-    let n = a.nrows();
-    let sf = state_form(a, b, c)?;
+    quadratic_factored(&mass_factor(a)?, b, c, vectors)
+}
+
+/// [`quadratic`] with the mass factor `L⁻¹` ([`mass_factor`]) given.
+pub fn quadratic_factored(l_inv: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    let n = l_inv.nrows();
+    let sf = state_form_factored(l_inv.clone(), b, c)?;
     if !vectors {
         // Eigenvalues only: the small-matrix Hessenberg QR (src/hqr.rs).
         return Ok(Spectrum { lambda: crate::hqr::eigenvalues(&sf.matrix)?, vectors: Mat::zeros(0, 0) });
@@ -238,10 +252,14 @@ pub fn quadratic_complex(a: &Mat<f64>, b: &Mat<f64>, c: &Mat<f64>, d: &Mat<f64>,
 /// full relative accuracy. Returns the same [`Spectrum`] the state form gives:
 /// `±iω` for `ω² > 0`, `±√(−ω²)` for `ω² < 0`.
 pub fn symmetric_quadratic(a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
+    symmetric_quadratic_factored(&mass_factor(a)?, a, c, vectors)
+}
+
+/// [`symmetric_quadratic`] with the mass factor `L⁻¹` ([`mass_factor`] of
+/// `a`) given.
+pub fn symmetric_quadratic_factored(li: &Mat<f64>, a: &Mat<f64>, c: &Mat<f64>, vectors: bool) -> Result<Spectrum> {
     let n = a.nrows();
-    let l = cholesky(a, "mass matrix A")?;
-    let li = lower_inverse(&l);
-    let mut kt = congruence(&li, c);
+    let mut kt = congruence(li, c);
     symmetrize(&mut kt);
     let evd =
         kt.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;

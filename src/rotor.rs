@@ -4,12 +4,14 @@
 use std::f64::consts::PI;
 use std::sync::{Arc, Mutex};
 
-use crate::assembly::{assemble, Method, System};
+use faer::Mat;
+
+use crate::assembly::{assemble, spread_warnings, Method, System};
 use crate::blade::{Blade, BladeMatrices};
 use crate::eigen;
 use crate::error::{finite, Error, Result};
 use crate::modes::Modes;
-use crate::retention::Retention;
+use crate::retention::{Retention, RootRows};
 
 /// Rotor speed, collective and coning of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -57,6 +59,79 @@ impl Operating {
 struct Cache {
     entries: Vec<((u64, u64), Arc<BladeMatrices>)>,
     builds: usize,
+    reduced: Vec<(Vec<u64>, Arc<Reduced>)>,
+    reductions: usize,
+    symmetric: usize,
+}
+
+/// The speed-independent part of a solve: the blade's matrices at one
+/// `(θ₀, β_c)` projected once on the null space `Z` of the retention's
+/// constraint rows (`ZᵀAZ`, `ZᵀGZ`, `ZᵀK_eZ`, `ZᵀK_ΩZ`), with the mass factor
+/// `L⁻¹`. A speed or a finite element's value then costs the combination
+/// `K_e + Ω²K_Ω`, the `k × k` root block of the finite elements and the
+/// eigen-solve (docs/performance.md).
+#[derive(Debug)]
+struct Reduced {
+    z: Mat<f64>,
+    null5: Mat<f64>,
+    a: Mat<f64>,
+    g: Mat<f64>,
+    k_e: Mat<f64>,
+    k_omega: Mat<f64>,
+    l_inv: Mat<f64>,
+    /// Notes from the constraint reduction (redundant rows).
+    warnings: Vec<String>,
+    root_mass: [f64; 5],
+}
+
+impl Reduced {
+    fn new(bm: &BladeMatrices, rows: &RootRows) -> Result<Reduced> {
+        let only = RootRows {
+            stiffness: [[0.0; 5]; 5],
+            damping: [[0.0; 5]; 5],
+            structural: [[0.0; 5]; 5],
+            constraints: rows.constraints.clone(),
+            constraint_sources: rows.constraint_sources.clone(),
+        };
+        let sys = assemble(bm, &only, 0.0, Method::Lagrange)?;
+        let a = sys.project(&sys.a);
+        let l_inv = eigen::mass_factor(&a)?;
+        let idx = bm.layout.root();
+        Ok(Reduced {
+            null5: sys.root_null_space().clone(),
+            g: sys.project(&bm.g),
+            k_e: sys.project(&bm.k_e),
+            k_omega: sys.project(&bm.k_omega),
+            root_mass: idx.map(|i| bm.a[(i, i)]),
+            warnings: sys.warnings.clone(),
+            z: sys.z,
+            a,
+            l_inv,
+        })
+    }
+
+    /// `N₅ᵀ M N₅` of a 5 × 5 root block, added to the first `k` rows and
+    /// columns of `out`.
+    fn add_root_block(&self, m5: &[[f64; 5]; 5], out: &mut Mat<f64>) {
+        let n5 = &self.null5;
+        for i in 0..n5.ncols() {
+            for j in 0..n5.ncols() {
+                let mut acc = 0.0;
+                for s in 0..5 {
+                    for t in 0..5 {
+                        acc += n5[(s, i)] * m5[s][t] * n5[(t, j)];
+                    }
+                }
+                out[(i, j)] += acc;
+            }
+        }
+    }
+}
+
+fn constraint_key(collective: f64, coning: f64, rows: &RootRows) -> Vec<u64> {
+    let mut key = vec![collective.to_bits(), coning.to_bits()];
+    key.extend(rows.constraints.iter().flatten().map(|x| x.to_bits()));
+    key
 }
 
 /// A blade with its root retention system.
@@ -125,6 +200,21 @@ impl Rotor {
         self.cache.lock().map(|c| c.builds).unwrap_or(0)
     }
 
+    /// How many times the blade's matrices were projected on the null space
+    /// of a set of constraint rows (once per `(θ₀, β_c)` and set of rows,
+    /// by any rotor sharing the blade; rotor speed and finite elements do
+    /// not count).
+    pub fn reductions(&self) -> usize {
+        self.cache.lock().map(|c| c.reductions).unwrap_or(0)
+    }
+
+    /// How many solves took the symmetric half-size path (undamped and
+    /// non-gyroscopic on the null space of the constraints), by any rotor
+    /// sharing the blade.
+    pub fn symmetric_solves(&self) -> usize {
+        self.cache.lock().map(|c| c.symmetric).unwrap_or(0)
+    }
+
     /// The blade's modal matrices at `(θ₀, β_c)` (rad), computed once.
     pub fn blade_matrices(&self, collective: f64, coning: f64) -> Result<Arc<BladeMatrices>> {
         let key = (collective.to_bits(), coning.to_bits());
@@ -142,6 +232,68 @@ impl Rotor {
             c.entries.push((key, m.clone()));
         }
         Ok(m)
+    }
+
+    /// The reduced speed-independent matrices for these constraint rows,
+    /// computed once per blade, `(θ₀, β_c)` and set of rows.
+    fn reduced(&self, bm: &BladeMatrices, rows: &RootRows) -> Result<Arc<Reduced>> {
+        let key = constraint_key(bm.theta0, bm.beta_c, rows);
+        // Held while computing: parallel solves of one diagram wait for the
+        // first one's projection instead of repeating it.
+        let Ok(mut c) = self.cache.lock() else { return Ok(Arc::new(Reduced::new(bm, rows)?)) };
+        if let Some((_, r)) = c.reduced.iter().find(|(k, _)| *k == key) {
+            return Ok(r.clone());
+        }
+        let r = Arc::new(Reduced::new(bm, rows)?);
+        c.reductions += 1;
+        if c.reduced.len() >= 64 {
+            c.reduced.remove(0);
+        }
+        c.reduced.push((key, r.clone()));
+        Ok(r)
+    }
+
+    /// The solve on the cached reduction ([`Reduced`]): everything but the
+    /// descriptor method and complex stiffness. `None` where it does not
+    /// apply. Undamped, non-gyroscopic systems (`ZᵀBZ = 0`) take the
+    /// symmetric half-size path.
+    fn solve_reduced(&self, op: &Operating, method: Method, vectors: bool) -> Result<Option<Modes>> {
+        if method == Method::Descriptor {
+            return Ok(None);
+        }
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let omega = op.omega();
+        let rows = self.retention.rows(omega * omega * bm.tension_root);
+        let structural = rows.structural.iter().flatten().any(|&x| x != 0.0);
+        if structural || (method == Method::Pseudo && !rows.constraints.is_empty()) {
+            return Ok(None);
+        }
+        let red = self.reduced(&bm, &rows)?;
+        let w2 = omega * omega;
+        let m = red.a.nrows();
+        let mut c = Mat::<f64>::from_fn(m, m, |i, j| red.k_e[(i, j)] + w2 * red.k_omega[(i, j)]);
+        red.add_root_block(&rows.stiffness, &mut c);
+        let mut b = Mat::<f64>::from_fn(m, m, |i, j| omega * red.g[(i, j)]);
+        red.add_root_block(&rows.damping, &mut b);
+        let k = red.null5.ncols();
+        let top = (k..m).filter(|&j| red.a[(j, j)] > 0.0).map(|j| c[(j, j)] / red.a[(j, j)]).fold(0.0f64, f64::max);
+        let mut warnings = spread_warnings(top, red.root_mass, &rows);
+        warnings.extend(red.warnings.iter().cloned());
+        let undamped = (0..m).all(|j| b.col_as_slice(j).iter().all(|&x| x == 0.0));
+        let mut spec = if undamped {
+            if let Ok(mut c) = self.cache.lock() {
+                c.symmetric += 1;
+            }
+            eigen::symmetric_quadratic_factored(&red.l_inv, &red.a, &c, vectors)?
+        } else {
+            eigen::quadratic_factored(&red.l_inv, &b, &c, vectors)?
+        };
+        if vectors {
+            spec.vectors = expand(&red.z, &spec);
+        }
+        let omega_ref = self.blade.highest_retained_frequency().max(omega);
+        Ok(Some(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, warnings)))
     }
 
     /// Assembled system at an operating point.
@@ -162,6 +314,21 @@ impl Rotor {
     /// Modes at an operating point; `vectors = false` skips eigenvectors
     /// (frequencies and damping only, no names).
     pub fn solve(&self, op: &Operating, method: Method, vectors: bool) -> Result<Modes> {
+        if let Some(modes) = self.solve_reduced(op, method, vectors)? {
+            // Debug builds (the test suite) check every solve's residual.
+            if cfg!(debug_assertions) && vectors {
+                let (_, sys) = self.system(op, method)?;
+                check_residual(residual(&sys, &modes), &modes)?;
+            }
+            return Ok(modes);
+        }
+        self.solve_assembled(op, method, vectors)
+    }
+
+    /// [`Rotor::solve`] through the full assembly at this operating point
+    /// (the path of complex stiffness and of the descriptor method; for
+    /// the others, the reference the cached reduction is tested against).
+    pub fn solve_assembled(&self, op: &Operating, method: Method, vectors: bool) -> Result<Modes> {
         let (bm, sys) = self.system(op, method)?;
         let structural = sys.has_structural_damping();
         let spec = match method {

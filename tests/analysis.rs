@@ -212,3 +212,70 @@ fn symmetric_fast_path_gives_the_state_form_answers() {
         }
     }
 }
+
+/// Sorted natural frequencies of the general state form of the fully
+/// assembled system at one speed (`eigen::quadratic`, no cached reduction,
+/// no symmetric path).
+fn general_frequencies(rotor: &Rotor, op: &Operating) -> Vec<f64> {
+    let (_, sys) = rotor.system(op, Method::Lagrange).unwrap();
+    let (a, b, c) = sys.reduced();
+    let lam = rotormodes::eigen::quadratic(&a, &b, &c, false).unwrap().lambda;
+    let mut f: Vec<f64> = lam.iter().filter(|l| l.im > 1e-9 * l.norm()).map(|l| l.norm()).collect();
+    f.sort_by(f64::total_cmp);
+    f
+}
+
+#[test]
+fn campbell_takes_the_symmetric_path_and_agrees_with_the_general_solver() {
+    // Undamped, unconed systems: every speed of the diagram is solved as
+    // K x = ω² M x on the blade's matrices projected once; the tracked
+    // frequencies must equal the general state form (eigen::quadratic of the
+    // assembled system, solved here speed by speed) to 1e-9.
+    let rpms: Vec<f64> = (0..=20).map(|i| 20.0 * i as f64).collect();
+    for (name, over) in [("I", vec![("c_xi", 0.0)]), ("II", vec![("c_xi", 0.0)])] {
+        let case = paper::case(name, ModeCounts::new(5, 6, 2), &over).unwrap();
+        let blade = case.blade().with_basis(rotormodes::blade::Basis::enriched()).unwrap();
+        for rotor in [Rotor::new(blade.clone(), Retention::clamped()), Rotor::new(blade, case.retention().clone())] {
+            let t = campbell(&rotor, &rpms, 6, &Operating::default(), Method::Lagrange).unwrap();
+            // Every speed symmetric (plus refinements), one reduction, one build.
+            assert!(rotor.symmetric_solves() >= rpms.len(), "{name}: {}", rotor.symmetric_solves());
+            assert_eq!((rotor.reductions(), rotor.matrix_builds()), (1, 1), "{name}");
+            for (k, &rpm) in rpms.iter().enumerate() {
+                let g = general_frequencies(&rotor, &Operating::rpm(rpm));
+                let mut f: Vec<f64> = t.frequency[k].iter().copied().filter(|&x| x > 0.0).collect();
+                f.sort_by(f64::total_cmp);
+                // Frequency 0: a rigid mode that is a static root at rest.
+                for (x, y) in f.iter().zip(&g[..]) {
+                    assert!((x / y - 1.0).abs() <= 1e-9, "{name} {rpm} rpm: {x} vs {y}");
+                }
+                assert!(t.damping_ratio[k].iter().all(|z| z.abs() <= 1e-12 || z.abs() == 1.0), "{name} {rpm}");
+            }
+        }
+    }
+}
+
+#[test]
+fn cached_reduction_gives_the_assembled_solve() {
+    // Damped (Case I's lag damper), gyroscopic (coned) and pitched systems
+    // on the cached reduction against the full assembly at each speed.
+    for (name, coning) in [("I", 0.0), ("III", 3.0), ("II", 2.0)] {
+        let rotor = paper::case(name, ModeCounts::new(4, 5, 2), &[]).unwrap();
+        for rpm in [0.0, 150.0, 286.0, 400.0] {
+            let op = Operating { rpm, collective_deg: 8.0, coning_deg: coning };
+            let (fast, full) = (
+                rotor.solve(&op, Method::Lagrange, true).unwrap(),
+                rotor.solve_assembled(&op, Method::Lagrange, true).unwrap(),
+            );
+            assert_eq!(fast.len(), full.len(), "{name} {rpm}");
+            assert_eq!(fast.kinds, full.kinds, "{name} {rpm}");
+            for (x, y) in fast.eigenvalues.iter().zip(&full.eigenvalues) {
+                assert!((x - y).norm() <= 1e-9 * y.norm(), "{name} {rpm}: {x} vs {y}");
+            }
+            for (x, y) in fast.real_roots.iter().zip(&full.real_roots) {
+                assert!((x - y).abs() <= 1e-9 * y.abs().max(1.0), "{name} {rpm}: {x} vs {y}");
+            }
+            assert_eq!(fast.warnings, full.warnings);
+        }
+        assert_eq!(rotor.reductions(), 1, "{name}: one projection for every speed");
+    }
+}
