@@ -150,9 +150,8 @@ pub struct Tracked {
 
 struct Candidate {
     lambda: c64,
-    vector: Vec<c64>,
-    /// `A · vector`.
-    weighted: Vec<c64>,
+    /// `|λ|`.
+    abs: f64,
     /// `vectorᴴ A vector`.
     norm: f64,
     kind: String,
@@ -165,44 +164,79 @@ struct Step {
     x: Vec<f64>,
     omega: f64,
     cands: Vec<Candidate>,
+    /// The candidates' vectors (columns), real and imaginary parts.
+    re: Mat<f64>,
+    im: Mat<f64>,
+    /// `A` times them.
+    are: Mat<f64>,
+    aim: Mat<f64>,
 }
 
 impl Step {
-    fn new(x: Vec<f64>, m: &Modes, mass: &Mat<f64>) -> Step {
+    /// The candidates of a solve: its lowest `keep` oscillatory modes (all
+    /// with `keep = usize::MAX`) and every real root, with their mass
+    /// products formed as two real matrix products.
+    fn new(x: Vec<f64>, m: &Modes, mass: &Mat<f64>, keep: usize) -> Step {
         let n = m.vectors.nrows();
-        let col = |mat: &Mat<c64>, k: usize| (0..n).map(|r| mat[(r, k)]).collect::<Vec<c64>>();
-        let mut cands = Vec::new();
-        let mut push = |lambda: c64, vector: Vec<c64>, kind: String, energy: [f64; 3], real: bool| {
-            let weighted = weighted(&vector, mass);
-            let norm = dot(&vector, &weighted).re;
-            cands.push(Candidate { lambda, vector, weighted, norm, kind, energy, real });
-        };
-        for k in 0..m.len() {
-            push(m.eigenvalues[k], col(&m.vectors, k), m.kinds[k].to_string(), m.energy_fractions[k], false);
-        }
-        for k in 0..m.real_roots.len() {
-            push(
-                c64::new(m.real_roots[k], 0.0),
-                col(&m.real_vectors, k),
-                "real".into(),
-                m.real_energy_fractions[k],
-                true,
-            );
-        }
-        Step { x, omega: m.omega, cands }
+        let n_osc = m.len().min(keep);
+        let cols: Vec<(&Mat<c64>, usize)> =
+            (0..n_osc).map(|k| (&m.vectors, k)).chain((0..m.real_roots.len()).map(|k| (&m.real_vectors, k))).collect();
+        let re = Mat::<f64>::from_fn(n, cols.len(), |r, k| cols[k].0[(r, cols[k].1)].re);
+        let im = Mat::<f64>::from_fn(n, cols.len(), |r, k| cols[k].0[(r, cols[k].1)].im);
+        let (are, aim) = (mass * &re, mass * &im);
+        let cands = cols
+            .iter()
+            .enumerate()
+            .map(|(k, &(_, c))| {
+                let d = |x: &Mat<f64>, y: &Mat<f64>| -> f64 {
+                    x.col_as_slice(k).iter().zip(y.col_as_slice(k)).map(|(a, b)| a * b).sum()
+                };
+                let norm = d(&re, &are) + d(&im, &aim);
+                let real = k >= n_osc;
+                let (lambda, kind, energy) = if real {
+                    (c64::new(m.real_roots[c], 0.0), "real".to_string(), m.real_energy_fractions[c])
+                } else {
+                    (m.eigenvalues[c], m.kinds[c].to_string(), m.energy_fractions[c])
+                };
+                Candidate { lambda, abs: lambda.norm(), norm, kind, energy, real }
+            })
+            .collect();
+        Step { x, omega: m.omega, cands, re, im, are, aim }
     }
 
+    /// Mass-weighted MAC of candidate `i` here and `j` of `other`.
     fn mac(&self, i: usize, other: &Step, j: usize) -> f64 {
         let (a, b) = (&self.cands[i], &other.cands[j]);
         if a.norm <= 0.0 || b.norm <= 0.0 {
             return 0.0;
         }
-        dot(&a.vector, &b.weighted).norm_sqr() / (a.norm * b.norm)
+        let d = |x: &Mat<f64>, y: &Mat<f64>| -> f64 {
+            x.col_as_slice(i).iter().zip(y.col_as_slice(j)).map(|(a, b)| a * b).sum()
+        };
+        // aᴴ(A b) with a = aᵣ + i aᵢ, A b = wᵣ + i wᵢ: (aᵣ·wᵣ + aᵢ·wᵢ) + i(aᵣ·wᵢ − aᵢ·wᵣ).
+        let re = d(&self.re, &other.are) + d(&self.im, &other.aim);
+        let im = d(&self.re, &other.aim) - d(&self.im, &other.are);
+        (re * re + im * im) / (a.norm * b.norm)
+    }
+
+    /// Every candidate's MAC with every candidate of `other`, by four real
+    /// matrix products: `[i][j]`.
+    fn macs(&self, other: &Step) -> Mat<f64> {
+        let re = self.re.transpose() * &other.are + self.im.transpose() * &other.aim;
+        let im = self.re.transpose() * &other.aim - self.im.transpose() * &other.are;
+        Mat::from_fn(self.cands.len(), other.cands.len(), |i, j| {
+            let (a, b) = (self.cands[i].norm, other.cands[j].norm);
+            if a <= 0.0 || b <= 0.0 {
+                0.0
+            } else {
+                (re[(i, j)].powi(2) + im[(i, j)].powi(2)) / (a * b)
+            }
+        })
     }
 
     /// The `n`-th lowest oscillatory natural frequency (or the highest).
     fn nth_frequency(&self, n: usize) -> f64 {
-        let mut f: Vec<f64> = self.cands.iter().filter(|c| !c.real).map(|c| c.lambda.norm()).collect();
+        let mut f: Vec<f64> = self.cands.iter().filter(|c| !c.real).map(|c| c.abs).collect();
         f.sort_by(f64::total_cmp);
         f.get(n.saturating_sub(1)).or(f.last()).copied().unwrap_or(0.0)
     }
@@ -232,18 +266,19 @@ fn link(
     let m = b.cands.len();
     // Chains near the tracked range: below 1.25× the n-th lowest frequency.
     let cut = 1.25 * a.nth_frequency(n_modes).max(b.nth_frequency(n_modes));
-    let macs: Vec<Vec<f64>> = rows.iter().map(|&(_, i)| (0..m).map(|j| a.mac(i, b, j)).collect()).collect();
+    let all = a.macs(b);
+    let macs: Vec<Vec<f64>> = rows.iter().map(|&(_, i)| (0..m).map(|j| all[(i, j)]).collect()).collect();
     let cost: Vec<Vec<f64>> = rows
         .iter()
         .zip(&macs)
         .map(|(&(_, i), row)| {
-            let la = a.cands[i].lambda;
+            let (la, na) = (a.cands[i].lambda, a.cands[i].abs);
             let mut c: Vec<f64> = (0..m)
                 .map(|j| {
-                    let lb = b.cands[j].lambda;
+                    let (lb, nb) = (b.cands[j].lambda, b.cands[j].abs);
                     // The eigenvalue's distance breaks ties between nearly
                     // parallel shapes (repeated or zero roots).
-                    let gap = (la - lb).norm() / (la.norm() + lb.norm() + f64::MIN_POSITIVE);
+                    let gap = (la - lb).norm() / (na + nb + f64::MIN_POSITIVE);
                     1.0 - row[j] + 1e-3 * gap
                 })
                 .collect();
@@ -252,7 +287,7 @@ fn link(
         })
         .collect();
     let p = assign(&cost);
-    let relevant = |i: usize| a.cands[i].lambda.norm() <= cut;
+    let relevant = |i: usize| a.cands[i].abs <= cut;
     let same = |x: c64, y: c64| (x - y).norm() <= 1e-6 * x.norm().max(y.norm());
     let mut ambiguous = false;
     for (r, &(_, i)) in rows.iter().enumerate() {
@@ -285,8 +320,8 @@ fn link(
             if ca1.real || ca2.real || cb1.real || cb2.real {
                 continue;
             }
-            let before = ca1.lambda.norm() - ca2.lambda.norm();
-            let after = cb1.lambda.norm() - cb2.lambda.norm();
+            let before = ca1.abs - ca2.abs;
+            let after = cb1.abs - cb2.abs;
             let coupled = macs[r1][j2].max(macs[r2][j1]) > 1e-8;
             if before * after < 0.0 && coupled {
                 ambiguous = true;
@@ -456,10 +491,17 @@ where
     Ok(out)
 }
 
-fn solve_point(rotor: &Rotor, op: &Operating, method: Method, x: Vec<f64>) -> Result<Step> {
+/// Oscillatory candidates kept per step for `n_modes` curves: the tracked
+/// modes can be outranked at another step only by modes that cross them,
+/// and a chain far above the tracked range is never one of the curves.
+fn kept(n_modes: usize) -> usize {
+    2 * n_modes + 4
+}
+
+fn solve_point(rotor: &Rotor, op: &Operating, method: Method, x: Vec<f64>, n_modes: usize) -> Result<Step> {
     let m = rotor.modes(op, method)?;
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
-    Ok(Step::new(x, &m, &bm.a))
+    Ok(Step::new(x, &m, &bm.a, kept(n_modes)))
 }
 
 /// Names of the operating parameters a sweep accepts besides the
@@ -495,7 +537,9 @@ pub fn campbell(rotor: &Rotor, rpms: &[f64], n_modes: usize, op: &Operating, met
     .unwrap_or(0);
     let points: Vec<Vec<f64>> = rpms.iter().map(|&r| vec![r]).collect();
     rotor.blade_matrices(op.collective(), op.coning())?;
-    track_path(&points, reference, n_modes, |x| solve_point(rotor, &Operating { rpm: x[0], ..*op }, method, x.to_vec()))
+    track_path(&points, reference, n_modes, |x| {
+        solve_point(rotor, &Operating { rpm: x[0], ..*op }, method, x.to_vec(), n_modes)
+    })
 }
 
 /// A sweep over one or two named parameters (grid: the first varies
@@ -530,7 +574,7 @@ pub fn sweep(
     rotor.blade_matrices(op.collective(), op.coning())?;
     let t = track_path(&points, 0, n_modes, |x| {
         let (r, o) = at_point(rotor, op, params, x)?;
-        solve_point(&r, &o, method, x.to_vec())
+        solve_point(&r, &o, method, x.to_vec(), n_modes)
     })?;
     // Back to grid order.
     let mut order = vec![0usize; index.len()];
