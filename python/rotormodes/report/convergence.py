@@ -1,4 +1,5 @@
-"""Fig. 4: convergence with the number of cantilever modes."""
+"""Fig. 4: convergence with the number of cantilever modes; the paper's
+cases with both bases (docs/theory.md §2)."""
 
 from __future__ import annotations
 
@@ -6,11 +7,73 @@ import math
 
 import numpy as np
 
-from .common import RPM, Output, case
+from .. import _core
+from .common import RPM, Output, case, fmt
 from .document import Document
 
 #: Progress steps this module takes.
-STEPS = 1
+STEPS = 2
+
+#: The bases the report compares: the paper's, and the enriched one at N = 18.
+BASES = (("cantilever", (4, 4, 2)), ("enriched", (5, 6, 2)))
+#: The converged reference of the comparison (cantilever basis).
+CONVERGED = (30, 30, 20)
+
+
+def _rotor(name, basis, modes) -> _core.Rotor:
+    r = case(name, modes)
+    return _core.Rotor(r.blade.with_basis(basis), r.retention)
+
+
+def basis_table(cases=("I", "II", "III"), n_modes=6):
+    """The first ``n_modes`` frequencies (rad/s) of each paper case at
+    :data:`RPM` with each of :data:`BASES` and the :data:`CONVERGED` basis:
+    rows ``(case, mode, converged, [basis value, relative difference]...)``."""
+    rows = []
+    for name in cases:
+        ref = _rotor(name, "cantilever", CONVERGED).modes(rpm=RPM)
+        got = [_rotor(name, b, m).modes(rpm=RPM).frequency for b, m in BASES]
+        for k in range(n_modes):
+            f0 = float(ref.frequency[k])
+            row = [name, ref.kind[k], f0]
+            for f in got:
+                row += [float(f[k]), float(f[k] / f0 - 1)]
+            rows.append(row)
+    return rows
+
+
+def both_bases(out: Output, doc: Document, prog) -> None:
+    """The paper's cases with both bases against a converged solve."""
+    rows = basis_table()
+    head = ["case", "mode", f"converged {CONVERGED} (rad/s)"]
+    for b, m in BASES:
+        head += [f"{b} {m} (rad/s)", f"{b} {m} rel. diff."]
+    name = out.csv("bases.csv", head, rows)
+    worst = [max(abs(r[4 + 2 * j]) for r in rows) for j in range(len(BASES))]
+    prog.step("bases")
+    doc.section(
+        "The paper's cases with both bases",
+        [
+            f"First six frequencies at {RPM:g} rpm with the paper's basis (cantilever modes "
+            f"{BASES[0][1]}, N = 15, used for the figures of this report) and the enriched "
+            f"basis {BASES[1][1]} (N = 18, docs/theory.md §2), against a converged "
+            f"{CONVERGED} cantilever solve. Worst relative difference: {worst[0]:.1e} "
+            f"(cantilever), {worst[1]:.1e} (enriched).",
+        ],
+        csvs=[name],
+        table=(
+            head,
+            [
+                (
+                    r[0],
+                    r[1],
+                    fmt(r[2], 7),
+                    *[fmt(x, 7 if j % 2 == 0 else 2) for j, x in enumerate(r[3:])],
+                )
+                for r in rows
+            ],
+        ),
+    )
 
 
 def fig4_convergence(out: Output, doc: Document, prog) -> None:
@@ -67,5 +130,7 @@ def fig4_convergence(out: Output, doc: Document, prog) -> None:
     )
 
 
-#: Adds this module's sections to the document.
-add_sections = fig4_convergence
+def add_sections(out: Output, doc: Document, prog) -> None:
+    """Adds this module's sections to the document."""
+    fig4_convergence(out, doc, prog)
+    both_bases(out, doc, prog)
