@@ -160,6 +160,28 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
     Ok((re, im, u))
 }
 
+/// Symmetric eigen-decomposition of `m` (lower triangle read) with the
+/// per-thread workspace, sequential: eigenvalues (faer's order, ascending)
+/// and orthonormal eigenvectors.
+fn self_adjoint_evd(m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
+    use faer::linalg::evd::{self, ComputeEigenvectors};
+    let n = m.nrows();
+    let req = evd::self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, faer::Par::Seq, Default::default());
+    let mut s = faer::diag::Diag::<f64>::zeros(n);
+    let mut u = Mat::<f64>::zeros(n, n);
+    WORKSPACE
+        .with(|ws| {
+            let mut ws = ws.borrow_mut();
+            if ws.0 < req.unaligned_bytes_required() {
+                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
+            }
+            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
+            evd::self_adjoint_evd(m.as_ref(), s.as_mut(), Some(u.as_mut()), faer::Par::Seq, stack, Default::default())
+        })
+        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    Ok(((0..n).map(|i| s.column_vector()[i]).collect(), u))
+}
+
 /// Solves `A q̈ + B q̇ + C q = 0` through its [`state_form`]. `A` must be
 /// symmetric positive definite. Eigenvectors (in `q`) are formed only for
 /// roots with `Im λ ≥ 0`; the columns of their conjugates are left zero.
@@ -261,10 +283,9 @@ pub fn symmetric_quadratic_factored(li: &Mat<f64>, a: &Mat<f64>, c: &Mat<f64>, v
     let n = a.nrows();
     let mut kt = congruence(li, c);
     symmetrize(&mut kt);
-    let evd =
-        kt.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
+    let (_, u) = self_adjoint_evd(&kt)?;
     // x_k = L⁻ᵀ y_k (A-orthonormal); ω² by the Rayleigh quotient xᵀCx / xᵀAx.
-    let x = li.transpose() * evd.U();
+    let x = li.transpose() * &u;
     let (cx, ax) = (c * &x, a * &x);
     let mut lambda = Vec::with_capacity(2 * n);
     let mut q = Mat::<c64>::zeros(if vectors { n } else { 0 }, if vectors { 2 * n } else { 0 });

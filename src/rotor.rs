@@ -110,6 +110,26 @@ impl Reduced {
         })
     }
 
+    /// `q = Z p` for the roots a result keeps (`Im λ ≥ 0`; the conjugates'
+    /// columns stay zero), from `Z`'s structure: `N₅` in the root rows
+    /// (`root`), the identity on the other coordinates.
+    fn expand(&self, root: [usize; 5], spec: &eigen::Spectrum) -> Mat<faer::c64> {
+        let (n, k) = (self.z.nrows(), self.null5.ncols());
+        let mut q = Mat::<faer::c64>::zeros(n, spec.lambda.len());
+        let others: Vec<usize> = (0..n).filter(|i| !root.contains(i)).collect();
+        for c in (0..spec.lambda.len()).filter(|&c| spec.lambda[c].im >= 0.0) {
+            let p = spec.vectors.col_as_slice(c);
+            let out = q.col_as_slice_mut(c);
+            for (s, &r) in root.iter().enumerate() {
+                out[r] = (0..k).map(|j| p[j] * self.null5[(s, j)]).sum();
+            }
+            for (j, &r) in others.iter().enumerate() {
+                out[r] = p[k + j];
+            }
+        }
+        q
+    }
+
     /// `N₅ᵀ M N₅` of a 5 × 5 root block, added to the first `k` rows and
     /// columns of `out`.
     fn add_root_block(&self, m5: &[[f64; 5]; 5], out: &mut Mat<f64>) {
@@ -290,7 +310,7 @@ impl Rotor {
             eigen::quadratic_factored(&red.l_inv, &b, &c, vectors)?
         };
         if vectors {
-            spec.vectors = expand(&red.z, &spec);
+            spec.vectors = red.expand(bm.layout.root(), &spec);
         }
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
         Ok(Some(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, warnings)))
