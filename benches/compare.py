@@ -8,14 +8,17 @@ in this one process on this machine, reported as ratios.
    eigenvalues only) against numpy/scipy assembling the same state matrix and
    calling ``scipy.linalg.eig`` in a Python loop; results cross-checked.
 4. A 100-speed Campbell diagram of the cantilevered Case I blade against
-   pybmodes at equal accuracy: each at the smallest size that puts its first
-   six frequencies within 1e-4 of a converged reference at every speed.
+   pybmodes and against the paper's method written in numpy/scipy
+   (benches/own_script.py) at equal accuracy: each at the smallest size that
+   puts its first six frequencies within 1e-4 of a converged reference at
+   every speed (ours: the enriched basis).
 5. Thread scaling of the batch sweep.
 
 Every peer runs in its fastest configuration on this machine: each numpy /
 scipy / pybmodes timing is taken with OpenBLAS on one thread and on its
 default, and the faster is used; the script prints both and the choice. Ours
-is reported on one thread and on all cores.
+is reported on one and two threads (``threads=``: rayon over the speeds or
+variants; faer itself runs sequentially, ``Par::Seq``).
 
 Run: ``python benches/compare.py`` (about two minutes). Needs scipy,
 pybmodes and threadpoolctl.
@@ -37,6 +40,7 @@ import rotormodes as rm
 from rotormodes import _core
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
+sys.path.insert(0, os.path.dirname(__file__))
 
 RPM = 286.0
 OM = RPM * math.pi / 30
@@ -50,6 +54,18 @@ def best(f, repeat=5, number=1):
         for _ in range(number):
             f()
         times.append((time.perf_counter() - t) / number)
+    return min(times)
+
+
+def cpu(f, repeat=5):
+    """Best process CPU time (s) of one call over ``repeat`` runs: on a
+    shared machine it counts only this process's work (single-threaded
+    code only; threads' time adds up)."""
+    times = []
+    for _ in range(repeat):
+        t = time.process_time()
+        f()
+        times.append(time.process_time() - t)
     return min(times)
 
 
@@ -210,120 +226,152 @@ def memory():
 
 
 def campbell_vs_pybmodes():
-    print("\n4. 100-speed Campbell diagram, cantilevered Case I blade, equal accuracy (1e-4)")
+    print(
+        "\n4. 100-speed Campbell diagram (0-400 rpm), cantilevered Case I blade, equal accuracy "
+        "(first six frequencies within 1e-4 of a converged reference at every speed)"
+    )
+    import own_script
+
+    blade = rm.paper.case("I").blade
+    sec = {k: v.tolist() for k, v in blade.sections.items()}
+    props = {k: sec[k][0] for k in ("mass", "i_yy", "i_zz", "ei_flap", "ei_lag", "gj")}
+    geom = {"radius": 6.096, "attachment": 1.6383}
+    rpm = np.linspace(0.0, 400.0, 100)
+
+    def ours_at(counts, basis):
+        return rm.Rotor(rm.Blade.uniform(**geom, **props, modes=tuple(counts), basis=basis))
+
+    ref = np.sort(ours_at((30, 30, 20), "cantilever").campbell(rpm, n_modes=6).frequency, axis=1)
+
+    def err_of(f):
+        return np.max(np.abs(np.sort(f, axis=1)[:, :6] / ref[:, :6] - 1))
+
+    def smallest(ok, full=(30, 30, 20), low=(1, 1, 1)):
+        """Unpitched and unconed, the three families are uncoupled: each
+        family's smallest count with the others converged, then grown
+        together until the whole passes."""
+        counts = []
+        for fam in range(3):
+            for c in range(low[fam], full[fam] + 1):
+                trial = list(full)
+                trial[fam] = c
+                if ok(trial):
+                    counts.append(c)
+                    break
+        while not ok(counts):
+            counts = [c + 1 for c in counts]
+        return tuple(counts)
+
+    def ours_ok(counts):
+        f = ours_at(counts, "enriched").campbell(rpm, n_modes=6).frequency
+        return err_of(f) <= 1e-4
+
+    # Enriched shapes need two cantilever modes below them (lag, flap >= 3);
+    # (10, 10, 5) is converged (n^-9) and stays well conditioned.
+    n = smallest(ours_ok, full=(10, 10, 5), low=(3, 3, 1))
+    r = ours_at(n, "enriched")
+    e_ours = err_of(r.campbell(rpm, n_modes=6).frequency)
+    from threadpoolctl import threadpool_limits
+
+    # Ours uses no BLAS; OpenBLAS's idle threads (numpy's) only compete for
+    # the cores, so ours is timed with them limited to one as well.
+    with threadpool_limits(limits=1):
+        t1 = best(lambda: r.campbell(rpm, n_modes=6, threads=1), repeat=15)
+        t2 = best(lambda: r.campbell(rpm, n_modes=6, threads=2), repeat=15)
+        c1 = cpu(lambda: r.campbell(rpm, n_modes=6, threads=1), repeat=15)
+    print(
+        f"  rotormodes, enriched basis, modes {n} (N = {r.blade.n_dof}): worst error {e_ours:.1e}"
+    )
+    print(
+        f"  rotormodes timed with threads=1 and threads=2 (rayon over speeds; faer runs "
+        f"sequentially): {t1 * 1e3:.2f} ms and {t2 * 1e3:.2f} ms"
+    )
+
+    p = {**props, **geom}
+
+    # The own script is the paper's cantilever basis: its size is found with
+    # rotormodes' cantilever basis (the same numbers, checked below), which
+    # is faster to search with.
+    def cantilever_ok(counts):
+        return err_of(ours_at(counts, "cantilever").campbell(rpm, n_modes=6).frequency) <= 1e-4
+
+    n_own = smallest(cantilever_ok)
+    f_own = own_script.campbell(p, rpm, n_own)
+    same = np.max(
+        np.abs(
+            f_own
+            / np.sort(ours_at(n_own, "cantilever").campbell(rpm, n_modes=6).frequency, axis=1)[
+                :, :6
+            ]
+            - 1
+        )
+    )
+    print(
+        f"  own numpy/scipy script (benches/own_script.py), cantilever modes {n_own} "
+        f"(N = {sum(n_own)}): worst error {err_of(f_own):.1e}; equals rotormodes' cantilever "
+        f"basis at the same size to {same:.1e}"
+    )
+    own = lambda: own_script.campbell(p, rpm, n_own)  # noqa: E731
+    t_own, own_setting = fastest("own script", own, repeat=3)
+    with threadpool_limits(limits=1):
+        c_own = cpu(own, repeat=3)
+    rows = [("own numpy/scipy script", t_own, own_setting, c_own)]
+
     try:
         from pybmodes.campbell import campbell_sweep
         from pybmodes.models import RotatingBlade
         from pybmodes_deck import write_deck
     except ImportError:
         print("  pybmodes not installed: skipped")
-        return
-    blade = rm.paper.case("I").blade
-    sec = {k: v.tolist() for k, v in blade.sections.items()}
-    rpm = np.linspace(0.0, 400.0, 100)
-    ref = (
-        rm.Rotor(
-            blade.__class__.uniform(
+    else:
+        tmp = tempfile.mkdtemp()
+
+        def pyb(nel):
+            bmi = write_deck(
+                tmp,
                 radius=6.096,
-                attachment=1.6383,
-                mass=sec["mass"][0],
-                i_yy=sec["i_yy"][0],
-                i_zz=sec["i_zz"][0],
-                ei_flap=sec["ei_flap"][0],
-                ei_lag=sec["ei_lag"][0],
-                gj=sec["gj"][0],
-                modes=(30, 30, 20),
+                hub_rad=1.6383,
+                rpm=0.0,
+                span_frac=[0.0, 1.0],
+                twist_deg=[0.0, 0.0],
+                mass=sec["mass"],
+                flp_iner=sec["i_yy"],
+                edge_iner=sec["i_zz"],
+                flp_stff=sec["ei_flap"],
+                edge_stff=sec["ei_lag"],
+                tor_stff=sec["gj"],
+                n_el=nel,
             )
+            model = RotatingBlade(bmi)
+            return lambda: campbell_sweep(model, rpm, n_blade_modes=8, track_by_mac=True)
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for nel in (6, 8, 10, 13, 16, 20, 25, 30, 40, 50, 60):
+                run = pyb(nel)
+                f = np.asarray(run().frequencies)[:, :8] * 2 * np.pi
+                e_pyb = err_of(f)
+                if e_pyb <= 1e-4:
+                    break
+            t_pyb, setting = fastest(f"pybmodes at {nel} elements", run, repeat=3)
+            with threadpool_limits(limits=1):
+                c_pyb = cpu(run, repeat=3)
+        print(f"  pybmodes {_version('pybmodes')} at {nel} elements: worst error {e_pyb:.1e}")
+        rows.insert(0, (f"pybmodes campbell_sweep, {nel} elem.", t_pyb, setting, c_pyb))
+    for label, t, setting, c in rows:
+        print(f"  {label} ({setting}): {t * 1e3:.1f} ms")
+        row(f"rotormodes campbell {n}, 1 thread", t1, t, label)
+        row(f"rotormodes campbell {n}, 2 threads", t2, t, label)
+        print(
+            f"  CPU time, both on one thread: ours {c1 * 1e3:.2f} ms, {label} {c * 1e3:.1f} ms, "
+            f"ratio {c / c1:.1f}x"
         )
-        .campbell(rpm, n_modes=6)
-        .frequency
-    )
 
-    def ours_at(lag, flap, tor):
-        b = rm.Blade.uniform(
-            radius=6.096,
-            attachment=1.6383,
-            mass=sec["mass"][0],
-            i_yy=sec["i_yy"][0],
-            i_zz=sec["i_zz"][0],
-            ei_flap=sec["ei_flap"][0],
-            ei_lag=sec["ei_lag"][0],
-            gj=sec["gj"][0],
-            modes=(lag, flap, tor),
-        )
-        return rm.Rotor(b)
 
-    def err_of(f):
-        return np.max(np.abs(np.sort(f, axis=1)[:, :6] / np.sort(ref, axis=1)[:, :6] - 1))
+def _version(name):
+    from importlib.metadata import version
 
-    # Unpitched and unconed, the three families are uncoupled: find each
-    # family's smallest count (the others converged), then check the whole.
-    def ok(counts):
-        r = ours_at(*counts)
-        if r.blade.n_dof - 5 < 8:
-            return False
-        return err_of(r.campbell(rpm, n_modes=6).frequency) <= 1e-4
-
-    full = [30, 30, 20]
-    counts = []
-    for fam in range(3):
-        for c in range(1, full[fam] + 1):
-            trial = list(full)
-            trial[fam] = c
-            if ok(trial):
-                counts.append(c)
-                break
-    while not ok(counts):  # (not expected) grow all until the whole passes
-        counts = [c + 1 for c in counts]
-    r = ours_at(*counts)
-    n = tuple(counts)
-    t_ours = best(lambda: r.campbell(rpm, n_modes=6), repeat=5)
-    e_ours = err_of(r.campbell(rpm, n_modes=6).frequency)
-
-    tmp = tempfile.mkdtemp()
-
-    def pyb(nel):
-        bmi = write_deck(
-            tmp,
-            radius=6.096,
-            hub_rad=1.6383,
-            rpm=0.0,
-            span_frac=[0.0, 1.0],
-            twist_deg=[0.0, 0.0],
-            mass=sec["mass"],
-            flp_iner=sec["i_yy"],
-            edge_iner=sec["i_zz"],
-            flp_stff=sec["ei_flap"],
-            edge_stff=sec["ei_lag"],
-            tor_stff=sec["gj"],
-            n_el=nel,
-        )
-        model = RotatingBlade(bmi)
-        return lambda: campbell_sweep(model, rpm, n_blade_modes=8, track_by_mac=True)
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        for nel in (6, 8, 10, 13, 16, 20, 25, 30, 40, 50, 60):
-            run = pyb(nel)
-            f = np.asarray(run().frequencies)[:, :8] * 2 * np.pi
-            e_pyb = err_of(f)
-            if e_pyb <= 1e-4:
-                break
-        t_pyb, setting = fastest(f"pybmodes at {nel} elements", run, repeat=3)
-    print(
-        f"  converged reference: rotormodes (30, 30, 20); pybmodes at {nel} elements is within "
-        f"{e_pyb:.1e} of it"
-    )
-    print(f"  rotormodes at modes {n}: worst error {e_ours:.1e}")
-    print(f"  pybmodes timed with {setting}")
-    row(f"rotormodes campbell, modes {n}", t_ours, t_pyb, f"pybmodes campbell_sweep, {nel} elem.")
-    r1 = best(lambda: r.campbell(rpm, n_modes=6, threads=1), repeat=5)
-    row(
-        f"rotormodes campbell, modes {n}, 1 thread",
-        r1,
-        t_pyb,
-        f"pybmodes campbell_sweep, {nel} elem.",
-    )
+    return version(name)
 
 
 if __name__ == "__main__":

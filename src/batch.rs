@@ -48,16 +48,31 @@ pub struct BatchResult {
 }
 
 /// Runs `f` on a pool of `threads` threads (`None`: rayon's global pool,
-/// all cores).
+/// all cores). Pools are built once per thread count and kept (a pool's
+/// start-up costs more than a short Campbell diagram).
 pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+    use std::sync::{Arc, Mutex, OnceLock};
+    static POOLS: OnceLock<Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>>> = OnceLock::new();
     match threads {
         None => Ok(f()),
         Some(0) => Err(Error::invalid("threads", 0, "at least 1 thread")),
         Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
+            let pools = POOLS.get_or_init(Mutex::default);
+            let mut pools = pools.lock().map_err(|_| Error::Numerical("thread pool cache poisoned".into()))?;
+            let pool = match pools.iter().find(|(k, _)| *k == n) {
+                Some((_, p)) => p.clone(),
+                None => {
+                    let p = Arc::new(
+                        rayon::ThreadPoolBuilder::new()
+                            .num_threads(n)
+                            .build()
+                            .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?,
+                    );
+                    pools.push((n, p.clone()));
+                    p
+                }
+            };
+            drop(pools);
             Ok(pool.install(f))
         }
     }
