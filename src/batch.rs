@@ -52,7 +52,8 @@ pub struct BatchResult {
 /// start-up costs more than a short Campbell diagram).
 pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
     use std::sync::{Arc, Mutex, OnceLock};
-    static POOLS: OnceLock<Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>>> = OnceLock::new();
+    type Pools = Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>>;
+    static POOLS: OnceLock<Pools> = OnceLock::new();
     match threads {
         None => Ok(f()),
         Some(0) => Err(Error::invalid("threads", 0, "at least 1 thread")),
