@@ -79,6 +79,8 @@ struct Reduced {
     k_e: Mat<f64>,
     k_omega: Mat<f64>,
     l_inv: Mat<f64>,
+    /// `ZᵀGZ ≠ 0` (a coned blade).
+    gyroscopic: bool,
     /// Notes from the constraint reduction (redundant rows).
     warnings: Vec<String>,
     root_mass: [f64; 5],
@@ -97,9 +99,11 @@ impl Reduced {
         let a = sys.project(&sys.a);
         let l_inv = eigen::mass_factor(&a)?;
         let idx = bm.layout.root();
+        let g = sys.project(&bm.g);
         Ok(Reduced {
             null5: sys.root_null_space().clone(),
-            g: sys.project(&bm.g),
+            gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
+            g,
             k_e: sys.project(&bm.k_e),
             k_omega: sys.project(&bm.k_omega),
             root_mass: idx.map(|i| bm.a[(i, i)]),
@@ -294,13 +298,16 @@ impl Rotor {
         let m = red.a.nrows();
         let mut c = Mat::<f64>::from_fn(m, m, |i, j| red.k_e[(i, j)] + w2 * red.k_omega[(i, j)]);
         red.add_root_block(&rows.stiffness, &mut c);
-        let mut b = Mat::<f64>::from_fn(m, m, |i, j| omega * red.g[(i, j)]);
-        red.add_root_block(&rows.damping, &mut b);
+        let damped = red.gyroscopic || rows.damping.iter().flatten().any(|&x| x != 0.0);
+        let mut b = if damped { Mat::<f64>::from_fn(m, m, |i, j| omega * red.g[(i, j)]) } else { Mat::zeros(0, 0) };
+        if damped {
+            red.add_root_block(&rows.damping, &mut b);
+        }
         let k = red.null5.ncols();
         let top = (k..m).filter(|&j| red.a[(j, j)] > 0.0).map(|j| c[(j, j)] / red.a[(j, j)]).fold(0.0f64, f64::max);
         let mut warnings = spread_warnings(top, red.root_mass, &rows);
         warnings.extend(red.warnings.iter().cloned());
-        let undamped = (0..m).all(|j| b.col_as_slice(j).iter().all(|&x| x == 0.0));
+        let undamped = (0..b.ncols()).all(|j| b.col_as_slice(j).iter().all(|&x| x == 0.0));
         let mut spec = if undamped {
             if let Ok(mut c) = self.cache.lock() {
                 c.symmetric += 1;
