@@ -120,8 +120,16 @@ pub fn solve(
             });
         }
     }
-    // Build the blade matrices once, before the threads need them.
-    rotor.blade_matrices(op.collective(), op.coning())?;
+    // Build the blade matrices and their reduction once, before the threads
+    // need them.
+    match designs.len() {
+        0 => rotor.blade_matrices(op.collective(), op.coning()).map(drop)?,
+        _ => {
+            let (r, o) =
+                variant(rotor, op, designs, 0).map_err(|e| Error::Variant { index: 0, source: Box::new(e) })?;
+            r.prepare(&o).map_err(|e| Error::Variant { index: 0, source: Box::new(e) })?;
+        }
+    }
     let mut frequency = vec![f64::NAN; designs.len() * n_modes];
     let mut damping_ratio = vec![f64::NAN; designs.len() * n_modes];
     let name = |i: usize, e: Error| Error::Variant { index: i, source: Box::new(e) };

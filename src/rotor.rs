@@ -262,18 +262,21 @@ impl Rotor {
     /// computed once per blade, `(θ₀, β_c)` and set of rows.
     fn reduced(&self, bm: &BladeMatrices, rows: &RootRows) -> Result<Arc<Reduced>> {
         let key = constraint_key(bm.theta0, bm.beta_c, rows);
-        // Held while computing: parallel solves of one diagram wait for the
-        // first one's projection instead of repeating it.
-        let Ok(mut c) = self.cache.lock() else { return Ok(Arc::new(Reduced::new(bm, rows)?)) };
-        if let Some((_, r)) = c.reduced.iter().find(|(k, _)| *k == key) {
-            return Ok(r.clone());
+        if let Ok(c) = self.cache.lock() {
+            if let Some((_, r)) = c.reduced.iter().find(|(k, _)| *k == key) {
+                return Ok(r.clone());
+            }
         }
+        // Computed outside the lock: parallel variants with different
+        // constraint rows do not wait for each other.
         let r = Arc::new(Reduced::new(bm, rows)?);
-        c.reductions += 1;
-        if c.reduced.len() >= 64 {
-            c.reduced.remove(0);
+        if let Ok(mut c) = self.cache.lock() {
+            c.reductions += 1;
+            if c.reduced.len() >= 64 {
+                c.reduced.remove(0);
+            }
+            c.reduced.push((key, r.clone()));
         }
-        c.reduced.push((key, r.clone()));
         Ok(r)
     }
 
@@ -321,6 +324,17 @@ impl Rotor {
         }
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
         Ok(Some(Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, warnings)))
+    }
+
+    /// Builds what every solve at `op`'s `(θ₀, β_c)` on this retention
+    /// shares (the blade's matrices and their reduction) before parallel
+    /// solves need it, so it is built once.
+    pub fn prepare(&self, op: &Operating) -> Result<()> {
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let omega = op.omega();
+        let rows = self.retention.rows(omega * omega * bm.tension_root);
+        self.reduced(&bm, &rows).map(drop)
     }
 
     /// Assembled system at an operating point.

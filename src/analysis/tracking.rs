@@ -537,7 +537,7 @@ pub fn campbell(rotor: &Rotor, rpms: &[f64], n_modes: usize, op: &Operating, met
     }
     .unwrap_or(0);
     let points: Vec<Vec<f64>> = rpms.iter().map(|&r| vec![r]).collect();
-    rotor.blade_matrices(op.collective(), op.coning())?;
+    rotor.prepare(&Operating { rpm: rpms.first().copied().unwrap_or(0.0), ..*op })?;
     track_path(&points, reference, n_modes, |x| {
         solve_point(rotor, &Operating { rpm: x[0], ..*op }, method, x.to_vec(), n_modes)
     })
@@ -572,7 +572,10 @@ pub fn sweep(
     for x in &points {
         at_point(rotor, op, params, x)?;
     }
-    rotor.blade_matrices(op.collective(), op.coning())?;
+    if let Some(x) = points.first() {
+        let (r, o) = at_point(rotor, op, params, x)?;
+        r.prepare(&o)?;
+    }
     let t = track_path(&points, 0, n_modes, |x| {
         let (r, o) = at_point(rotor, op, params, x)?;
         solve_point(&r, &o, method, x.to_vec(), n_modes)
