@@ -53,7 +53,7 @@ def matrices(p: dict, counts: tuple[int, int, int], nq: int = 400):
     s, w = 0.5 * length * (xq + 1), 0.5 * length * wq
     tension = m * (ea * (length - s) + 0.5 * (length**2 - s**2))  # T(s)/Ω²
     blocks = []
-    for fam, n in zip(("lag", "flap"), counts[:2]):
+    for fam, n in zip(("lag", "flap"), counts[:2], strict=True):
         f, f1, f2 = bending(n, length, s)
         a = m * (f.T * w) @ f
         ke = p["ei_" + fam] * (f2.T * w) @ f2
