@@ -205,21 +205,6 @@ impl Step {
         Step { x, omega: m.omega, cands, re, im, are, aim }
     }
 
-    /// Mass-weighted MAC of candidate `i` here and `j` of `other`.
-    fn mac(&self, i: usize, other: &Step, j: usize) -> f64 {
-        let (a, b) = (&self.cands[i], &other.cands[j]);
-        if a.norm <= 0.0 || b.norm <= 0.0 {
-            return 0.0;
-        }
-        let d = |x: &Mat<f64>, y: &Mat<f64>| -> f64 {
-            x.col_as_slice(i).iter().zip(y.col_as_slice(j)).map(|(a, b)| a * b).sum()
-        };
-        // aᴴ(A b) with a = aᵣ + i aᵢ, A b = wᵣ + i wᵢ: (aᵣ·wᵣ + aᵢ·wᵢ) + i(aᵣ·wᵢ − aᵢ·wᵣ).
-        let re = d(&self.re, &other.are) + d(&self.im, &other.aim);
-        let im = d(&self.re, &other.aim) - d(&self.im, &other.are);
-        (re * re + im * im) / (a.norm * b.norm)
-    }
-
     /// Every candidate's MAC with every candidate of `other`, by four real
     /// matrix products: `[i][j]`.
     fn macs(&self, other: &Step) -> Mat<f64> {
@@ -407,12 +392,14 @@ where
     // shape (overdamped, or ±r past a divergence): show the one with the
     // largest real part, the root that dominates the response.
     for (k, step) in steps.iter().enumerate() {
+        let mut own: Option<Mat<f64>> = None;
         for &c in &curves {
             let Some(i) = at[k][c].filter(|&i| step.cands[i].real) else { continue };
+            let own = own.get_or_insert_with(|| step.macs(step));
             let used: Vec<usize> = curves.iter().filter_map(|&d| at[k][d]).collect();
             let lead = (0..step.cands.len())
                 .filter(|&j| step.cands[j].real && !used.contains(&j))
-                .filter(|&j| step.cands[j].lambda.re > step.cands[i].lambda.re && step.mac(i, step, j) > 0.5)
+                .filter(|&j| step.cands[j].lambda.re > step.cands[i].lambda.re && own[(i, j)] > 0.5)
                 .max_by(|&x, &y| step.cands[x].lambda.re.total_cmp(&step.cands[y].lambda.re));
             if let Some(j) = lead {
                 at[k][c] = Some(j);
