@@ -48,16 +48,32 @@ pub struct BatchResult {
 }
 
 /// Runs `f` on a pool of `threads` threads (`None`: rayon's global pool,
-/// all cores).
+/// all cores). Pools are built once per thread count and kept (a pool's
+/// start-up costs more than a short Campbell diagram).
 pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+    use std::sync::{Arc, Mutex, OnceLock};
+    type Pools = Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>>;
+    static POOLS: OnceLock<Pools> = OnceLock::new();
     match threads {
         None => Ok(f()),
         Some(0) => Err(Error::invalid("threads", 0, "at least 1 thread")),
         Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
+            let pools = POOLS.get_or_init(Mutex::default);
+            let mut pools = pools.lock().map_err(|_| Error::Numerical("thread pool cache poisoned".into()))?;
+            let pool = match pools.iter().find(|(k, _)| *k == n) {
+                Some((_, p)) => p.clone(),
+                None => {
+                    let p = Arc::new(
+                        rayon::ThreadPoolBuilder::new()
+                            .num_threads(n)
+                            .build()
+                            .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?,
+                    );
+                    pools.push((n, p.clone()));
+                    p
+                }
+            };
+            drop(pools);
             Ok(pool.install(f))
         }
     }
@@ -104,8 +120,16 @@ pub fn solve(
             });
         }
     }
-    // Build the blade matrices once, before the threads need them.
-    rotor.blade_matrices(op.collective(), op.coning())?;
+    // Build the blade matrices and their reduction once, before the threads
+    // need them.
+    match designs.len() {
+        0 => rotor.blade_matrices(op.collective(), op.coning()).map(drop)?,
+        _ => {
+            let (r, o) =
+                variant(rotor, op, designs, 0).map_err(|e| Error::Variant { index: 0, source: Box::new(e) })?;
+            r.prepare(&o).map_err(|e| Error::Variant { index: 0, source: Box::new(e) })?;
+        }
+    }
     let mut frequency = vec![f64::NAN; designs.len() * n_modes];
     let mut damping_ratio = vec![f64::NAN; designs.len() * n_modes];
     let name = |i: usize, e: Error| Error::Variant { index: i, source: Box::new(e) };

@@ -4,12 +4,14 @@
 use std::f64::consts::PI;
 use std::sync::{Arc, Mutex};
 
-use crate::assembly::{assemble, Method, System};
+use faer::Mat;
+
+use crate::assembly::{assemble, spread_warnings, Method, System};
 use crate::blade::{Blade, BladeMatrices};
 use crate::eigen;
 use crate::error::{finite, Error, Result};
 use crate::modes::Modes;
-use crate::retention::Retention;
+use crate::retention::{Retention, RootInertia, RootRows};
 
 /// Rotor speed, collective and coning of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -57,6 +59,104 @@ impl Operating {
 struct Cache {
     entries: Vec<((u64, u64), Arc<BladeMatrices>)>,
     builds: usize,
+    reduced: Vec<(Vec<u64>, Arc<Reduced>)>,
+    reductions: usize,
+    symmetric: usize,
+}
+
+/// The speed-independent part of a solve: the blade's matrices at one
+/// `(θ₀, β_c)` projected once on the null space `Z` of the retention's
+/// constraint rows (`ZᵀAZ`, `ZᵀGZ`, `ZᵀK_eZ`, `ZᵀK_ΩZ`), with the mass factor
+/// `L⁻¹`. A speed or a finite element's value then costs the combination
+/// `K_e + Ω²K_Ω`, the `k × k` root block of the finite elements and the
+/// eigen-solve (docs/performance.md).
+#[derive(Debug)]
+struct Reduced {
+    z: Mat<f64>,
+    null5: Mat<f64>,
+    a: Mat<f64>,
+    g: Mat<f64>,
+    k_e: Mat<f64>,
+    k_omega: Mat<f64>,
+    l_inv: Mat<f64>,
+    /// `ZᵀGZ ≠ 0` (a coned blade).
+    gyroscopic: bool,
+    /// Notes from the constraint reduction (redundant rows).
+    warnings: Vec<String>,
+    root_mass: [f64; 5],
+}
+
+impl Reduced {
+    fn new(bm: &BladeMatrices, rows: &RootRows) -> Result<Reduced> {
+        let only = RootRows {
+            stiffness: [[0.0; 5]; 5],
+            damping: [[0.0; 5]; 5],
+            structural: [[0.0; 5]; 5],
+            constraints: rows.constraints.clone(),
+            constraint_sources: rows.constraint_sources.clone(),
+            inertia: RootInertia::default(),
+        };
+        let sys = assemble(bm, &only, 0.0, Method::Lagrange)?;
+        let a = sys.project(&sys.a);
+        let l_inv = eigen::mass_factor(&a)?;
+        let idx = bm.layout.root();
+        let g = sys.project(&bm.g);
+        Ok(Reduced {
+            null5: sys.root_null_space().clone(),
+            gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
+            g,
+            k_e: sys.project(&bm.k_e),
+            k_omega: sys.project(&bm.k_omega),
+            root_mass: idx.map(|i| bm.a[(i, i)]),
+            warnings: sys.warnings.clone(),
+            z: sys.z,
+            a,
+            l_inv,
+        })
+    }
+
+    /// `q = Z p` for the roots a result keeps (`Im λ ≥ 0`; the conjugates'
+    /// columns stay zero), from `Z`'s structure: `N₅` in the root rows
+    /// (`root`), the identity on the other coordinates.
+    fn expand(&self, root: [usize; 5], spec: &eigen::Spectrum) -> Mat<faer::c64> {
+        let (n, k) = (self.z.nrows(), self.null5.ncols());
+        let mut q = Mat::<faer::c64>::zeros(n, spec.lambda.len());
+        let others: Vec<usize> = (0..n).filter(|i| !root.contains(i)).collect();
+        for c in (0..spec.lambda.len()).filter(|&c| spec.lambda[c].im >= 0.0) {
+            let p = spec.vectors.col_as_slice(c);
+            let out = q.col_as_slice_mut(c);
+            for (s, &r) in root.iter().enumerate() {
+                out[r] = (0..k).map(|j| p[j] * self.null5[(s, j)]).sum();
+            }
+            for (j, &r) in others.iter().enumerate() {
+                out[r] = p[k + j];
+            }
+        }
+        q
+    }
+
+    /// `N₅ᵀ M N₅` of a 5 × 5 root block, added to the first `k` rows and
+    /// columns of `out`.
+    fn add_root_block(&self, m5: &[[f64; 5]; 5], out: &mut Mat<f64>) {
+        let n5 = &self.null5;
+        for i in 0..n5.ncols() {
+            for j in 0..n5.ncols() {
+                let mut acc = 0.0;
+                for s in 0..5 {
+                    for t in 0..5 {
+                        acc += n5[(s, i)] * m5[s][t] * n5[(t, j)];
+                    }
+                }
+                out[(i, j)] += acc;
+            }
+        }
+    }
+}
+
+fn constraint_key(collective: f64, coning: f64, rows: &RootRows) -> Vec<u64> {
+    let mut key = vec![collective.to_bits(), coning.to_bits()];
+    key.extend(rows.constraints.iter().flatten().map(|x| x.to_bits()));
+    key
 }
 
 /// A blade with its root retention system.
@@ -125,6 +225,21 @@ impl Rotor {
         self.cache.lock().map(|c| c.builds).unwrap_or(0)
     }
 
+    /// How many times the blade's matrices were projected on the null space
+    /// of a set of constraint rows (once per `(θ₀, β_c)` and set of rows,
+    /// by any rotor sharing the blade; rotor speed and finite elements do
+    /// not count).
+    pub fn reductions(&self) -> usize {
+        self.cache.lock().map(|c| c.reductions).unwrap_or(0)
+    }
+
+    /// How many solves took the symmetric half-size path (undamped and
+    /// non-gyroscopic on the null space of the constraints), by any rotor
+    /// sharing the blade.
+    pub fn symmetric_solves(&self) -> usize {
+        self.cache.lock().map(|c| c.symmetric).unwrap_or(0)
+    }
+
     /// The blade's modal matrices at `(θ₀, β_c)` (rad), computed once.
     pub fn blade_matrices(&self, collective: f64, coning: f64) -> Result<Arc<BladeMatrices>> {
         let key = (collective.to_bits(), coning.to_bits());
@@ -150,6 +265,107 @@ impl Rotor {
         crate::retention::RootFrame { attachment: self.blade.attachment(), coning: op.coning() }
     }
 
+    /// The reduced speed-independent matrices for these constraint rows,
+    /// computed once per blade, `(θ₀, β_c)` and set of rows.
+    fn reduced(&self, bm: &BladeMatrices, rows: &RootRows) -> Result<Arc<Reduced>> {
+        let key = constraint_key(bm.theta0, bm.beta_c, rows);
+        if let Ok(c) = self.cache.lock() {
+            if let Some((_, r)) = c.reduced.iter().find(|(k, _)| *k == key) {
+                return Ok(r.clone());
+            }
+        }
+        // Computed outside the lock: parallel variants with different
+        // constraint rows do not wait for each other.
+        let r = Arc::new(Reduced::new(bm, rows)?);
+        if let Ok(mut c) = self.cache.lock() {
+            c.reductions += 1;
+            if c.reduced.len() >= 64 {
+                c.reduced.remove(0);
+            }
+            c.reduced.push((key, r.clone()));
+        }
+        Ok(r)
+    }
+
+    /// The solve on the cached reduction ([`Reduced`]): everything but the
+    /// descriptor method and complex stiffness. `None` where it does not
+    /// apply. Undamped, non-gyroscopic systems (`ZᵀBZ = 0`) take the
+    /// symmetric half-size path.
+    fn solve_reduced(&self, op: &Operating, method: Method, vectors: bool) -> Result<Option<Modes>> {
+        if method == Method::Descriptor {
+            return Ok(None);
+        }
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let omega = op.omega();
+        self.retention.check_attachment(self.blade.attachment())?;
+        let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
+        let structural = rows.structural.iter().flatten().any(|&x| x != 0.0);
+        // Root hardware puts mass, Coriolis and centrifugal blocks on the
+        // root DOFs: the full assembly (the reduction caches A without them).
+        if structural
+            || rows.inertia != RootInertia::default()
+            || (method == Method::Pseudo && !rows.constraints.is_empty())
+        {
+            return Ok(None);
+        }
+        let red = self.reduced(&bm, &rows)?;
+        let w2 = omega * omega;
+        let m = red.a.nrows();
+        let mut c = Mat::<f64>::from_fn(m, m, |i, j| red.k_e[(i, j)] + w2 * red.k_omega[(i, j)]);
+        red.add_root_block(&rows.stiffness, &mut c);
+        let damped = red.gyroscopic || rows.damping.iter().flatten().any(|&x| x != 0.0);
+        let mut b = if damped { Mat::<f64>::from_fn(m, m, |i, j| omega * red.g[(i, j)]) } else { Mat::zeros(0, 0) };
+        if damped {
+            red.add_root_block(&rows.damping, &mut b);
+        }
+        let k = red.null5.ncols();
+        let top = (k..m).filter(|&j| red.a[(j, j)] > 0.0).map(|j| c[(j, j)] / red.a[(j, j)]).fold(0.0f64, f64::max);
+        let mut warnings = spread_warnings(top, red.root_mass, &rows);
+        warnings.extend(red.warnings.iter().cloned());
+        let undamped = (0..b.ncols()).all(|j| b.col_as_slice(j).iter().all(|&x| x == 0.0));
+        let mut spec = if undamped {
+            if let Ok(mut c) = self.cache.lock() {
+                c.symmetric += 1;
+            }
+            eigen::symmetric_quadratic_factored(&red.l_inv, &red.a, &c, vectors)?
+        } else {
+            eigen::quadratic_factored(&red.l_inv, &b, &c, vectors)?
+        };
+        if vectors {
+            spec.vectors = red.expand(bm.layout.root(), &spec);
+        }
+        let omega_ref = self.blade.highest_retained_frequency().max(omega);
+        let mut modes = Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, warnings);
+        if vectors {
+            modes.energy_context = Some(self.energy_context(op, &bm));
+        }
+        Ok(Some(modes))
+    }
+
+    /// Builds what every solve at `op`'s `(θ₀, β_c)` on this retention
+    /// shares (the blade's matrices and their reduction) before parallel
+    /// solves need it, so it is built once.
+    pub fn prepare(&self, op: &Operating) -> Result<()> {
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let omega = op.omega();
+        let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
+        self.reduced(&bm, &rows).map(drop)
+    }
+
+    /// What [`Modes::energy_by_part`] needs of this solve.
+    fn energy_context(&self, op: &Operating, bm: &Arc<BladeMatrices>) -> Arc<crate::analysis::energy::EnergyContext> {
+        Arc::new(crate::analysis::energy::EnergyContext {
+            retention: self.retention.clone(),
+            blade_tension: bm.tension_root,
+            omega: op.omega(),
+            collective: op.collective(),
+            frame: self.root_frame(op),
+            bm: bm.clone(),
+        })
+    }
+
     /// Assembled system at an operating point.
     pub fn system(&self, op: &Operating, method: Method) -> Result<(Arc<BladeMatrices>, System)> {
         op.check()?;
@@ -169,6 +385,21 @@ impl Rotor {
     /// Modes at an operating point; `vectors = false` skips eigenvectors
     /// (frequencies and damping only, no names).
     pub fn solve(&self, op: &Operating, method: Method, vectors: bool) -> Result<Modes> {
+        if let Some(modes) = self.solve_reduced(op, method, vectors)? {
+            // Debug builds (the test suite) check every solve's residual.
+            if cfg!(debug_assertions) && vectors {
+                let (_, sys) = self.system(op, method)?;
+                check_residual(residual(&sys, &modes), &modes)?;
+            }
+            return Ok(modes);
+        }
+        self.solve_assembled(op, method, vectors)
+    }
+
+    /// [`Rotor::solve`] through the full assembly at this operating point
+    /// (the path of complex stiffness and of the descriptor method; for
+    /// the others, the reference the cached reduction is tested against).
+    pub fn solve_assembled(&self, op: &Operating, method: Method, vectors: bool) -> Result<Modes> {
         let (bm, sys) = self.system(op, method)?;
         let structural = sys.has_structural_damping();
         let spec = match method {
@@ -199,15 +430,7 @@ impl Rotor {
         let omega_ref = self.blade.highest_retained_frequency().max(omega);
         let mut modes = Modes::from_spectrum(self.blade.clone(), &bm, omega, spec, omega_ref, sys.warnings.clone());
         if vectors {
-            let ctx = crate::analysis::energy::EnergyContext {
-                retention: self.retention.clone(),
-                blade_tension: bm.tension_root,
-                omega,
-                collective: op.collective(),
-                frame: self.root_frame(op),
-                bm: bm.clone(),
-            };
-            modes.energy_context = Some(Arc::new(ctx));
+            modes.energy_context = Some(self.energy_context(op, &bm));
         }
         // Debug builds (the test suite) check every solve's residual.
         if cfg!(debug_assertions) && vectors {
