@@ -29,7 +29,9 @@ class EnergyByPart:
     (together they sum to 1 over a row, or are all 0 where the mode
     dissipates nothing). ``predicted_damping_ratio``: the energy method's
     damping ratio; ``damping_ratio`` the solve's, beside it. Constraint rows
-    (infinite stiffnesses, hinges, clamps) store no energy.
+    (infinite stiffnesses, hinges, clamps) store no energy. ``kind`` and
+    ``frequency`` (rad/s) name the rows as ``Modes`` does; ``has_dampers``
+    says whether any part dissipates.
     """
 
     parts: list[str]

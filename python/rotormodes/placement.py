@@ -43,7 +43,9 @@ class NearMiss:
 class Placement:
     """Result of :meth:`Campbell.placement`: ``crossings`` (a list of
     :class:`Crossing`) and ``near`` (a list of :class:`NearMiss`) for the
-    per-rev lines ``per_rev`` inside ``rpm_band`` (rpm) with ``margin``."""
+    per-rev lines ``per_rev`` inside ``rpm_band`` (rpm) with ``margin``;
+    ``warnings``: notes (a band clipped to the diagram, a crossing left
+    interpolated)."""
 
     per_rev: list[float]
     rpm_band: tuple[float, float]

@@ -37,6 +37,13 @@ class Sensitivities:
     ``_deg``. Entries where the derivative is not defined (a repeated
     eigenvalue, a mode at its exceptional point, the rate of a rigid
     element) are NaN with ``valid`` False and ``reasons`` saying why.
+
+    Also: ``values`` (each parameter's value, in its unit), ``kind`` (the
+    modes' names), ``eigenvalues`` (``λ``, rad/s), ``warnings`` (the masked
+    entries and other notes), ``residual`` (the largest normwise backward
+    error of the right and left eigenvectors), the operating point ``rpm``,
+    ``collective_deg``, ``coning_deg``, and ``normalized_frequency``,
+    ``normalized_damping_ratio`` (as :meth:`normalized` returns them).
     """
 
     parameters: list[str]
@@ -134,7 +141,9 @@ def _sensitivities(
     ``parameters``: any name of ``Retention.params`` (``k_xi``,
     ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
     ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
-    (docs/theory.md §8). An unknown name raises ``InputError``. Warns for
+    (docs/theory.md §8), at ``collective_deg`` and ``coning_deg`` (deg),
+    with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
+    ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
     masked entries. Returns a :class:`Sensitivities`."""
     data = _core._sensitivities(
         self,
