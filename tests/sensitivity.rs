@@ -424,6 +424,8 @@ fn bearingless_root_with_hardware_matches_central_differences() {
             ("beam.ea", 1.0),
             ("strap.ea", 1.0),
             ("strap.ei_flap_f", 1.0),
+            // The strap's length moves its EA/ℓ, so both paths' tension shares.
+            ("strap.length_f", 0.1),
             ("cuff.mass", 1.0),
             ("cuff.x", 0.1),
             ("cuff.z", 0.1),

@@ -91,3 +91,15 @@ def test_bad_input(campbell):
         campbell.placement(per_rev=[0])
     with pytest.raises(rm.InputTypeError, match="margin"):
         campbell.placement(margin="wide")
+
+
+def test_bad_per_rev_and_band_are_typed_errors_naming_the_field():
+    campbell = rm.paper.case("III").campbell(rpm=range(0, 401, 50), n_modes=3)
+    for kwargs, field in [
+        (dict(per_rev="12"), "per_rev"),
+        (dict(per_rev=["3"]), "per_rev"),
+        (dict(per_rev=2), "per_rev"),
+        (dict(rpm_band=100), "rpm_band"),
+    ]:
+        with pytest.raises(rm.InputTypeError, match=f"`{field}`"):
+            campbell.placement(**kwargs)

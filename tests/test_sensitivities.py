@@ -250,3 +250,20 @@ def test_solve_for_errors():
         rotor.solve_for("c_xi", damping_ratio=0.1, per_rev=0.3, rpm=286.0, bounds=(1e3, 3e5))
     with pytest.raises(rm.InputError, match="did you mean"):
         rotor.solve_for("c_xii", damping_ratio=0.1, rpm=286.0, bounds=(1e3, 3e5))
+
+
+def test_solve_for_bad_arguments_are_typed_errors_naming_the_field():
+    rotor = rm.paper.case("II")
+    for kwargs, field in [
+        (dict(bounds=1e3), "bounds"),
+        (dict(bounds=(1e3, 3e5, 5)), "bounds"),
+        (dict(bounds=("a", "b")), "bounds"),
+        (dict(bounds=(1e4, 1e6), mode=0), "mode"),
+    ]:
+        args = dict(mode="lag 1", damping_ratio=0.15, rpm=286, bounds=(1e4, 1e6))
+        args.update(kwargs)
+        with pytest.raises(rm.InputTypeError, match=f"`{field}`"):
+            rotor.solve_for("c_xi", **args)
+    # An unknown name lists the operating parameters too.
+    with pytest.raises(rm.InputError, match="rpm"):
+        rotor.solve_for("c_x", mode="lag 1", damping_ratio=0.15, rpm=286, bounds=(1e4, 1e6))

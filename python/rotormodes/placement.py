@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from . import _core
+from .sensitivity import _is_number, _pair
 
 
 @dataclass(frozen=True)
@@ -150,6 +151,17 @@ class Placement:
         return _html_table(caption, header, rows, self.warnings)
 
 
+def _numbers(field, value):
+    """A list of numbers from a number sequence (``range(1, 7)``, a list, an
+    array), or an ``InputTypeError`` naming ``field``."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        raise _core.InputTypeError(f"`{field}`: expected a sequence of numbers, got {value!r}")
+    out = list(value)
+    if not all(_is_number(x) for x in out):
+        raise _core.InputTypeError(f"`{field}`: expected a sequence of numbers, got {value!r}")
+    return [float(x) for x in out]
+
+
 def placement(campbell, per_rev=range(1, 7), rpm_band=None, margin=0.1, refine=True) -> Placement:
     """See :meth:`Campbell.placement`."""
     src = campbell._source if refine else None
@@ -162,8 +174,8 @@ def placement(campbell, per_rev=range(1, 7), rpm_band=None, margin=0.1, refine=T
         campbell.rpm,
         campbell.frequency,
         list(campbell.kind),
-        list(per_rev),
-        rpm_band=None if rpm_band is None else tuple(rpm_band),
+        _numbers("per_rev", per_rev),
+        rpm_band=None if rpm_band is None else _pair("rpm_band", rpm_band),
         margin=margin,
         **kw,
     )

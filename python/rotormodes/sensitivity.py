@@ -178,6 +178,21 @@ class Solved:
     bisections: int
 
 
+def _pair(field, value):
+    """``(lo, hi)`` from a pair of numbers, or an ``InputTypeError`` naming ``field``."""
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise _core.InputTypeError(f"`{field}`: expected a (lo, hi) pair, got {value!r}") from None
+    if isinstance(value, str) or not all(_is_number(x) for x in (lo, hi)):
+        raise _core.InputTypeError(f"`{field}`: expected a (lo, hi) pair of numbers, got {value!r}")
+    return (float(lo), float(hi))
+
+
+def _is_number(x):
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
+
+
 def _solve_for(
     self,
     parameter,
@@ -199,12 +214,20 @@ def _solve_for(
     derivative (``Rotor.sensitivities``), bracketed by the bounds (a step
     leaving the bracket bisects). Raises ``InputError`` when the target is
     not between the values at the bounds. Returns a :class:`Solved`."""
+    if not isinstance(parameter, str):
+        raise _core.InputTypeError(
+            f"`parameter`: expected a parameter name (str), got {parameter!r}"
+        )
+    if not isinstance(mode, str):
+        raise _core.InputTypeError(
+            f"`mode`: expected a mode name such as 'lag 1' (str), got {mode!r}"
+        )
     data = _core._solve_for(
         self,
         parameter,
         mode,
         rpm,
-        tuple(bounds),
+        _pair("bounds", bounds),
         damping_ratio=damping_ratio,
         frequency=frequency,
         per_rev=per_rev,

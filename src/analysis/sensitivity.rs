@@ -81,7 +81,7 @@ pub struct Sensitivities {
     pub params: Vec<String>,
     /// Their values at the solve (SI; degrees and rpm where the name says so).
     pub values: Vec<f64>,
-    /// The modes' names (as [`Modes::labels`]).
+    /// The modes' names (as [`crate::Modes::labels`]).
     pub kinds: Vec<String>,
     /// The eigenvalues `λ` differentiated.
     pub eigenvalues: Vec<c64>,
@@ -263,9 +263,9 @@ impl Rotor {
                     let (th, be) = (op.collective(), op.coning());
                     let h = ANGLE_STEP;
                     let (p1, m1) = if p == "collective_deg" {
-                        (self.blade().matrices(th + h, be)?, self.blade().matrices(th - h, be)?)
+                        (self.blade_matrices(th + h, be)?, self.blade_matrices(th - h, be)?)
                     } else {
-                        (self.blade().matrices(th, be + h)?, self.blade().matrices(th, be - h)?)
+                        (self.blade_matrices(th, be + h)?, self.blade_matrices(th, be - h)?)
                     };
                     let s = PI / 180.0 / (2.0 * h);
                     let n = lay.n();
@@ -624,6 +624,9 @@ impl Rotor {
         bounds: (f64, f64),
         method: Method,
     ) -> Result<Solved> {
+        if op_value(self, op, param).is_none() {
+            return Err(unknown(self, param));
+        }
         let (lo, hi) = bounds;
         if !(lo.is_finite() && hi.is_finite() && lo < hi) {
             return Err(Error::invalid("bounds", format!("({lo}, {hi})"), "finite (lo, hi) with lo < hi"));

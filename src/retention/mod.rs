@@ -819,34 +819,45 @@ impl Retention {
                     let r = tension_rate(&mut cached)?;
                     d.add_scaled(&r, w2 * dt);
                 }
-                // A tension path's axial rigidity moves the shares.
+                // The shares t0 k_i/Σk move with the paths' axial stiffness
+                // k_i = EA_i/ℓ_i (its `ea`, a strap's length, a beam's span).
+                let ks: Vec<Option<f64>> = self.parts.iter().map(|p| p.kind.element().axial_stiffness()).collect();
+                let all_finite = ks.iter().flatten().all(|k| k.is_finite());
+                let sum: f64 = ks.iter().flatten().sum();
                 for (i, p) in self.parts.iter().enumerate() {
-                    let Some(k) = p.kind.element().axial_stiffness() else { continue };
-                    if !p.kind.element().params().iter().any(|(n, _)| *n == "ea" && matches_name(p, n, name)) {
-                        continue;
-                    }
-                    hit = true;
-                    if !k.is_finite() {
-                        undefined.get_or_insert(format!("{}.ea = inf: the rate of an infinite axial rigidity", p.name));
-                        continue;
-                    }
-                    let ea = p.kind.element().params().iter().find(|(n, _)| *n == "ea").map(|x| x.1).unwrap_or(0.0);
-                    let h = 1e-3 * ea;
-                    let at = |v: f64| {
-                        let mut r = self.clone();
-                        r.parts[i].kind.element_mut().set("ea", v);
-                        r.rows_at(load)
-                    };
-                    let (p1, m1, p2, m2) = (at(ea + h), at(ea - h), at(ea + 2.0 * h), at(ea - 2.0 * h));
-                    for a in 0..5 {
-                        for b in 0..5 {
-                            let dd = |f: fn(&RootRows) -> &[[f64; 5]; 5]| {
-                                (8.0 * (f(&p1)[a][b] - f(&m1)[a][b]) - (f(&p2)[a][b] - f(&m2)[a][b])) / (12.0 * h)
-                            };
-                            let (k, c, s) = (dd(|r| &r.stiffness), dd(|r| &r.damping), dd(|r| &r.structural));
-                            d.stiffness[a][b] += k;
-                            d.damping[a][b] += c;
-                            d.structural[a][b] += s;
+                    let Some(k) = ks[i] else { continue };
+                    for (n, v) in p.kind.element().params() {
+                        if !matches_name(p, n, name) {
+                            continue;
+                        }
+                        if n == "ea" && !k.is_finite() {
+                            undefined
+                                .get_or_insert(format!("{}.ea = inf: the rate of an infinite axial rigidity", p.name));
+                            continue;
+                        }
+                        // With a rigid path the finite ones carry nothing, whatever their k.
+                        if !all_finite {
+                            continue;
+                        }
+                        let h = 1e-6 * v.abs().max(1e-6);
+                        let k_at = |x: f64| {
+                            let mut e = p.kind.clone();
+                            e.element_mut().set(n, x);
+                            e.element().axial_stiffness().unwrap_or(k)
+                        };
+                        let dk = (k_at(v + h) - k_at(v - h)) / (2.0 * h);
+                        if dk == 0.0 {
+                            continue;
+                        }
+                        for (j, q) in self.parts.iter().enumerate() {
+                            let Some(kj) = ks[j] else { continue };
+                            let ds = load.t0 * (if i == j { sum } else { 0.0 } - kj) / (sum * sum) * dk;
+                            let mut one = RootRows::new();
+                            let own = Load { t0: load.t0 * frac[j], ..*load };
+                            if let Err(why) = q.kind.element().d_rows(&q.name, &own, Wrt::Tension, &mut one) {
+                                undefined.get_or_insert(why);
+                            }
+                            d.add_scaled(&one, ds);
                         }
                     }
                 }
