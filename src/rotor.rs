@@ -299,6 +299,8 @@ impl Rotor {
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
         self.retention.check_attachment(self.blade.attachment())?;
+        self.retention
+            .check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&self.root_frame(op)).tension))?;
         let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
         let structural = rows.structural.iter().flatten().any(|&x| x != 0.0);
         // Root hardware puts mass, Coriolis and centrifugal blocks on the
@@ -372,6 +374,8 @@ impl Rotor {
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
         self.retention.check_attachment(self.blade.attachment())?;
+        self.retention
+            .check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&self.root_frame(op)).tension))?;
         let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
         let sys = assemble(&bm, &rows, omega, method)?;
         Ok((bm, sys))

@@ -412,3 +412,16 @@ fn flexbeam_reads_and_writes_toml() {
     let r2 = r.with_params(&[("flexbeam.twist_deg", 7.0)]).unwrap();
     assert_eq!(r2.param("flexbeam.twist_deg").unwrap(), 7.0);
 }
+
+/// A flexbeam so soft under its tension that it acts as a string
+/// (`√(T₀/EI) e_a` above [`Flexbeam::MAX_TENSION_NUMBER`]) is a typed error
+/// naming its softest rigidity, not a long integration.
+#[test]
+fn a_string_like_flexbeam_is_an_error_naming_its_rigidity() {
+    let beam = Flexbeam::new(vec![0.0, 1.0], 1e-3, 2e-3, 1.0);
+    let mut r = Retention::free();
+    r.add(Some("beam"), beam).unwrap();
+    let err = r.check_tension(1e6).unwrap_err();
+    assert!(err.to_string().contains("beam.ei_lag"), "{err}");
+    assert!(r.check_tension(0.0).is_ok());
+}

@@ -179,6 +179,31 @@ impl Flexbeam {
         min(&self.ei_lag).min(min(&self.ei_flap))
     }
 
+    /// The largest `√(T₀/EI_min) e_a` a flexbeam is condensed at.
+    pub const MAX_TENSION_NUMBER: f64 = 200.0;
+
+    /// An error naming `part.ei_lag`/`ei_flap` when `√(t0/EI_min) e_a`
+    /// exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
+    pub fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
+        let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.length();
+        if a > Self::MAX_TENSION_NUMBER || a.is_nan() {
+            let min = |p: &Profile| match p {
+                Profile::Uniform(x) => *x,
+                Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
+            };
+            let which = if min(&self.ei_lag) <= min(&self.ei_flap) { "ei_lag" } else { "ei_flap" };
+            return Err(Error::invalid(
+                Field(part, which),
+                self.ei_min(),
+                format!(
+                    "a rigidity for which √(T₀/EI)·e_a ≤ {} at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
+                    Self::MAX_TENSION_NUMBER
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Its length `e_a` (m, the last station).
     pub fn length(&self) -> f64 {
         self.span.last().copied().unwrap_or(0.0)
@@ -256,7 +281,8 @@ impl Flexbeam {
             // Steps: at most 1/128 of the span and 0.04/κ, κ = √(T/EI).
             let kappa = (t / ei_min).sqrt();
             let dmax = refine * (len / 128.0).min(if kappa > 0.0 { 0.04 / kappa } else { f64::INFINITY });
-            let n = ((h / dmax).ceil() as usize).max(4);
+            // (Bounded: `Retention::check_tension` keeps κ e_a ≤ 200 before a solve.)
+            let n = ((h / dmax).ceil().min(1e6) as usize).max(4);
             let ds = h / n as f64;
             let b_at = |x: f64| -> [f64; 3] {
                 let r = x / h;

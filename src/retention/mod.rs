@@ -741,6 +741,19 @@ impl Retention {
             .collect()
     }
 
+    /// Checks that every flexbeam can be condensed at a root tension `t0`
+    /// (N): `√(T₀/EI_min) e_a` at most [`Flexbeam::MAX_TENSION_NUMBER`]
+    /// (beyond it the beam is a string and its integration too long);
+    /// an error naming the part's smallest rigidity otherwise.
+    pub fn check_tension(&self, t0: f64) -> Result<()> {
+        for p in &self.parts {
+            if let PartKind::Flexbeam(f) = &p.kind {
+                f.check_tension(&p.name, t0)?;
+            }
+        }
+        Ok(())
+    }
+
     /// Checks the parts that must end at the blade's attachment `e_a` (m):
     /// a flexbeam's last station.
     pub fn check_attachment(&self, attachment: f64) -> Result<()> {
