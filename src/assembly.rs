@@ -145,12 +145,22 @@ pub(crate) fn spread_warnings(top: f64, root_mass: [f64; 5], rows: &RootRows) ->
 
 /// Combines blade matrices and retention rows at rotor speed `omega` (rad/s).
 pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method) -> Result<System> {
+    rows.check()?;
     let lay: Layout = bm.layout;
-    let n = lay.n();
+    let nb = lay.n();
+    // A flexbeam with mass adds its own coordinates after the blade's
+    // (docs/theory.md §3, "Flexbeam with mass").
+    let n = nb + rows.attached_len();
     let idx = lay.root();
-    let mut a = bm.a.clone();
-    let mut b = Mat::<f64>::from_fn(n, n, |i, j| omega * bm.g[(i, j)]);
-    let mut c = Mat::<f64>::from_fn(n, n, |i, j| bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]);
+    let mut a = Mat::<f64>::from_fn(n, n, |i, j| if i < nb && j < nb { bm.a[(i, j)] } else { 0.0 });
+    let mut b = Mat::<f64>::from_fn(n, n, |i, j| if i < nb && j < nb { omega * bm.g[(i, j)] } else { 0.0 });
+    let mut c = Mat::<f64>::from_fn(n, n, |i, j| {
+        if i < nb && j < nb {
+            bm.k_e[(i, j)] + omega * omega * bm.k_omega[(i, j)]
+        } else {
+            0.0
+        }
+    });
     let mut d = Mat::<f64>::zeros(n, n);
     let hw = &rows.inertia;
     for i in 0..5 {
@@ -161,6 +171,19 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
             c[(idx[i], idx[j])] += rows.stiffness[i][j] + omega * omega * hw.centrifugal[i][j];
             d[(idx[i], idx[j])] += rows.structural[i][j];
         }
+    }
+    let mut offset = nb;
+    for at in &rows.attached {
+        let m = at.len();
+        let map = |k: usize| if k < 5 { idx[k] } else { offset + k - 5 };
+        for i in 0..5 + m {
+            for j in 0..5 + m {
+                a[(map(i), map(j))] += at.mass[(i, j)];
+                b[(map(i), map(j))] += at.damping[(i, j)];
+                c[(map(i), map(j))] += at.stiffness[(i, j)];
+            }
+        }
+        offset += m;
     }
     let mut warnings = stiffness_spread_warnings(&a, &c, rows, &idx);
     if method == Method::Pseudo && !rows.constraints.is_empty() {

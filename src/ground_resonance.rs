@@ -187,6 +187,7 @@ impl BladeModel {
     /// §7, "Blade modes"), each a modal oscillator with the mode's exact
     /// roots and its best real shape, mass-normalized.
     pub fn modal(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<BladeModel> {
+        rotor.retention().without_own_coordinates("ground resonance")?;
         if n_modes == 0 {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
         }
@@ -300,6 +301,7 @@ impl BladeModel {
     /// The whole blade, every coordinate of the constrained blade model (no
     /// modal truncation): the reference the modal model converges to.
     pub fn full(rotor: &Rotor, op: &Operating, method: Method) -> Result<BladeModel> {
+        rotor.retention().without_own_coordinates("ground resonance")?;
         let (_, sys) = rotor.system(op, method)?;
         let (a, b, c) = sys.reduced();
         let (st_q, sr_q) = first_moment_rows(rotor, op);
@@ -636,6 +638,7 @@ impl GroundResonance {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
         }
         hub.check()?;
+        rotor.retention().without_own_coordinates("ground resonance")?;
         let op = rotor.default_operating();
         Ok(GroundResonance {
             rotor,

@@ -66,10 +66,16 @@ pub struct Modes {
     pub omega: f64,
     /// Oscillatory eigenvalues `λ = σ + iω_d` (`ω_d > 0`), sorted by `|λ|`.
     pub eigenvalues: Vec<c64>,
-    /// Eigenvectors in the generalized coordinates (`N × n_modes`),
+    /// Eigenvectors in the blade's generalized coordinates (`N × n_modes`),
     /// normalized so the largest of the tip `v`, `w`, `φ` is `1 + 0i`.
     /// Empty when vectors were not requested.
     pub vectors: Mat<c64>,
+    /// The same eigenvectors in the coordinates the retention adds after
+    /// the blade's (a flexbeam with mass: its fixed-interface modes,
+    /// docs/theory.md §3; `Σm × n_modes`, empty without them).
+    pub attached_vectors: Mat<c64>,
+    /// [`Modes::attached_vectors`] of the real roots.
+    pub attached_real_vectors: Mat<c64>,
     /// Each mode's name.
     pub kinds: Vec<ModeKind>,
     /// Kinetic-energy fractions `(lag, flap, torsion)` of each mode.
@@ -156,6 +162,28 @@ impl Modes {
             energy = kinetic_fractions(&vectors, &bm.a, lay);
             real_energy = kinetic_fractions(&real_vectors, &bm.a, lay);
         }
+        // The retention's own coordinates (rows past the blade's), scaled alike.
+        let extra = if has_vec { spec.vectors.nrows().saturating_sub(n) } else { 0 };
+        let mut attached_vectors = Mat::<c64>::zeros(extra, if extra > 0 { osc.len() } else { 0 });
+        let mut attached_real_vectors = Mat::<c64>::zeros(extra, if extra > 0 { real.len() } else { 0 });
+        if let (Some(tip), true) = (&tip, extra > 0) {
+            let cols = osc.iter().map(|&i| (i, false)).chain(real.iter().map(|r| (r.1, true)));
+            let (mut ko, mut kr) = (0, 0);
+            for (i, is_real) in cols {
+                let v = spec.vectors.col_as_slice(i);
+                let scale = normalizer(v, tip, lay.nv, lay.nw);
+                let out = if is_real {
+                    kr += 1;
+                    attached_real_vectors.col_as_slice_mut(kr - 1)
+                } else {
+                    ko += 1;
+                    attached_vectors.col_as_slice_mut(ko - 1)
+                };
+                for (o, x) in out.iter_mut().zip(&v[n..]) {
+                    *o = x / scale;
+                }
+            }
+        }
         let root_idx = lay.root();
         let real_root_dofs = (0..real_vectors.ncols())
             .map(|k| {
@@ -177,6 +205,8 @@ impl Modes {
             omega,
             eigenvalues,
             vectors,
+            attached_vectors,
+            attached_real_vectors,
             kinds,
             energy_fractions: energy,
             real_energy_fractions: real_energy,

@@ -95,6 +95,7 @@ impl Reduced {
             constraints: rows.constraints.clone(),
             constraint_sources: rows.constraint_sources.clone(),
             inertia: RootInertia::default(),
+            attached: vec![],
         };
         let sys = assemble(bm, &only, 0.0, Method::Lagrange)?;
         let a = sys.project(&sys.a);
@@ -307,6 +308,7 @@ impl Rotor {
         // root DOFs: the full assembly (the reduction caches A without them).
         if structural
             || rows.inertia != RootInertia::default()
+            || !rows.attached.is_empty()
             || (method == Method::Pseudo && !rows.constraints.is_empty())
         {
             return Ok(None);
@@ -482,11 +484,19 @@ pub fn residual(sys: &crate::assembly::System, m: &Modes) -> f64 {
     let z = &sys.z;
     let n = z.ncols();
     let mut worst = 0.0f64;
-    let cols = (0..m.vectors.ncols()).map(|k| (m.eigenvalues[k], &m.vectors, k));
-    let reals = (0..m.real_vectors.ncols()).map(|k| (faer::c64::new(m.real_roots[k], 0.0), &m.real_vectors, k));
-    for (lam, v, k) in cols.chain(reals) {
-        // p = Zᵀ q (Z has orthonormal columns and q = Z p).
-        let q = v.col_as_slice(k);
+    let cols = (0..m.vectors.ncols()).map(|k| (m.eigenvalues[k], &m.vectors, &m.attached_vectors, k));
+    let reals = (0..m.real_vectors.ncols())
+        .map(|k| (faer::c64::new(m.real_roots[k], 0.0), &m.real_vectors, &m.attached_real_vectors, k));
+    for (lam, v, extra, k) in cols.chain(reals) {
+        // p = Zᵀ q (Z has orthonormal columns and q = Z p); q includes the
+        // retention's own coordinates after the blade's.
+        let mut q = v.col_as_slice(k).to_vec();
+        if extra.ncols() > k {
+            q.extend_from_slice(extra.col_as_slice(k));
+        }
+        if q.len() != z.nrows() {
+            return f64::INFINITY;
+        }
         let p: Vec<faer::c64> = (0..n).map(|j| (0..z.nrows()).map(|i| q[i] * z[(i, j)]).sum()).collect();
         let pn = p.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
         if pn == 0.0 {

@@ -7,7 +7,7 @@ mod common;
 use common::rel;
 use faer::prelude::Solve;
 use rotormodes::retention::{tension_beam, Flexbeam, Flexstrap, PitchLink, Profile, RootStiffness};
-use rotormodes::{paper, Error, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
+use rotormodes::{paper, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
 use std::f64::consts::PI;
 
 /// Case III's strap (the paper's Table 1): ℓ_f = e_a, EI_lag, EI_flap, GJ.
@@ -388,8 +388,9 @@ fn flexbeam_input_errors_name_the_field() {
     let e = r.add(None, PartKind::Flexbeam(b)).unwrap_err();
     assert_eq!(e.field(), Some("flexbeam.ei_lag[1]"), "{e}");
     let mut b = uniform_beam(3);
-    b.mass = Profile::Uniform(2.0);
-    assert!(matches!(r.add(None, PartKind::Flexbeam(b)).unwrap_err(), Error::Unsupported(_)));
+    b.mass = Profile::Stations(vec![2.0, -1.0, 2.0]);
+    let e = r.add(None, PartKind::Flexbeam(b)).unwrap_err();
+    assert_eq!(e.field(), Some("flexbeam.mass[1]"), "{e}");
     // The span must end at the blade's attachment e_a.
     let mut b = uniform_beam(3);
     b.span[2] = 1.5;

@@ -201,8 +201,8 @@ def test_flexbeam_errors_name_the_field():
         rm.Retention().flexbeam(span=[0.1, E_A], ei_lag=1e5, ei_flap=1e4, gj=1e4)
     with pytest.raises(rm.InputError, match=r"flexbeam\.gj"):
         rm.Retention().flexbeam(span=[0, 1, E_A], ei_lag=1e5, ei_flap=1e4, gj=[1e4, 2e4])
-    with pytest.raises(rm.InputError, match="mass"):
-        rm.Retention().flexbeam(span=[0, E_A], ei_lag=1e5, ei_flap=1e4, gj=1e4, mass=3.0)
+    with pytest.raises(rm.InputError, match=r"flexbeam\.mass"):
+        rm.Retention().flexbeam(span=[0, E_A], ei_lag=1e5, ei_flap=1e4, gj=1e4, mass=-3.0)
     with pytest.raises(rm.InputTypeError, match="span"):
         rm.Retention().flexbeam(span="x", ei_lag=1e5, ei_flap=1e4, gj=1e4)
     # The span must end at the blade's attachment e_a.

@@ -75,7 +75,9 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         let mut k5 = r0.stiffness;
         strap.check_tension(x_old * tau)?;
         let load = crate::retention::Load { t0: x_old * tau, omega: x_old.sqrt(), collective, frame: hw_frame };
-        let s = strap.rows_at(&load).stiffness;
+        let srows = strap.rows_at(&load);
+        srows.check()?;
+        let s = srows.stiffness;
         for i in 0..5 {
             for j in 0..5 {
                 k5[i][j] += s[i][j];

@@ -108,6 +108,12 @@ impl Modes {
         })?;
         let parts = ctx.retention.parts();
         let rows: Vec<RootRows> = ctx.retention.part_rows(ctx.blade_tension, ctx.omega, ctx.collective, &ctx.frame);
+        let own: usize = rows.iter().map(RootRows::attached_len).sum();
+        if self.attached_vectors.nrows() != own {
+            return Err(Error::Unsupported(
+                "energy_by_part needs the vectors of the retention's own coordinates (a flexbeam with mass)".into(),
+            ));
+        }
         let has_dampers = rows.iter().any(|r| r.has_damping() || r.has_structural_damping());
         let bm = &ctx.bm;
         let root = bm.layout.root();
@@ -128,7 +134,23 @@ impl Modes {
         for (k, lambda) in self.eigenvalues.iter().enumerate() {
             let x: Vec<c64> = (0..n).map(|i| self.vectors[(i, k)]).collect();
             let xr: [c64; 5] = std::array::from_fn(|t| x[root[t]]);
-            let mut u: Vec<f64> = rows.iter().map(|r| form5(&r.stiffness, &xr)).collect();
+            // A flexbeam with mass also stores energy in its own coordinates
+            // (after the blade's, in part order; docs/theory.md §3).
+            let mut offset = 0;
+            let mut u: Vec<f64> = rows
+                .iter()
+                .map(|r| {
+                    let mut e = form5(&r.stiffness, &xr);
+                    for at in &r.attached {
+                        let m = at.len();
+                        let own: Vec<c64> = (0..m).map(|i| self.attached_vectors[(offset + i, k)]).collect();
+                        let kk = Mat::<f64>::from_fn(m, m, |i, j| at.stiffness[(5 + i, 5 + j)]);
+                        e += form(&kk, &own);
+                        offset += m;
+                    }
+                    e
+                })
+                .collect();
             u.push(form(&bm.k_e, &x));
             u.push(w2 * form(&bm.k_omega, &x));
             // Energy dissipated per cycle over π: |λ| xᴴBx (viscous), xᴴDx (loss).

@@ -203,6 +203,7 @@ impl Rotor {
     /// accepted ones.
     pub fn sensitivities(&self, op: &Operating, params: &[&str], method: Method) -> Result<Sensitivities> {
         op.check()?;
+        self.retention().without_own_coordinates("sensitivities")?;
         let mut values = Vec::with_capacity(params.len());
         for &p in params {
             values.push(match p {

@@ -217,19 +217,21 @@ impl Retention {
     /// (`span[-1] = e_a`, m): rigidities `ei_lag`, `ei_flap`, `gj` (N·m²),
     /// each a number or one value per station; `twist_deg` the built-in pitch
     /// of its principal axes; `ea` (N, `inf` by default) shares the tension
-    /// with other tension paths. `mass`, `i_yy`, `i_zz` (per length) must be 0
-    /// (a flexbeam with mass is not implemented); `modes` is kept for it.
+    /// with other tension paths. With `mass`, `i_yy` or `i_zz` (per length)
+    /// the beam carries its own centrifugal tension and inertia, and its
+    /// lowest `modes = (lag, flap, torsion)` fixed-interface modes become
+    /// coordinates of the system (docs/theory.md §3, "Flexbeam with mass").
     ///
     /// Args:
     ///     span: stations from the hub clamp (0) to the attachment e_a (m), increasing.
     ///     ei_lag: lagwise bending stiffness (N·m²), a number or one per station.
     ///     ei_flap: flapwise bending stiffness (N·m²), a number or one per station.
     ///     gj: torsional stiffness (N·m²), a number or one per station.
-    ///     mass: mass per length (kg/m); must be 0.
-    ///     i_yy: flapwise section inertia per length (kg·m); must be 0.
-    ///     i_zz: lagwise section inertia per length (kg·m); must be 0.
+    ///     mass: mass per length (kg/m), a number or one per station (default 0).
+    ///     i_yy: flapwise section inertia per length (kg·m), a number or one per station (default 0).
+    ///     i_zz: lagwise section inertia per length (kg·m), a number or one per station (default 0).
     ///     twist_deg: built-in pitch of the principal axes (deg), a number or one per station.
-    ///     modes: fixed-interface modes `(lag, flap, torsion)` kept for a flexbeam with mass.
+    ///     modes: fixed-interface modes `(lag, flap, torsion)` of a flexbeam with mass (default (4, 4, 2)).
     ///     ea: axial rigidity EA (N; `inf` by default), by which parallel tension paths share the tension.
     ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
     #[pyo3(signature = (*, span, ei_lag, ei_flap, gj, mass=None, i_yy=None, i_zz=None, twist_deg=None, modes=None, ea=None, name=None))]

@@ -49,7 +49,7 @@ impl Profile {
             Profile::Stations(v) => v.clone(),
         }
     }
-    fn is_zero(&self) -> bool {
+    pub(super) fn is_zero(&self) -> bool {
         self.values().iter().all(|&x| x == 0.0)
     }
     /// Checks the length against `n` stations and each value with `check`.
@@ -126,13 +126,14 @@ pub struct Flexbeam {
     pub ei_flap: Profile,
     /// Torsional rigidity (N·m²).
     pub gj: Profile,
-    /// Mass per length (kg/m); only 0 is supported.
+    /// Mass per length (kg/m); with mass or rotary inertia the beam adds
+    /// its fixed-interface modes as coordinates (docs/theory.md §3).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub mass: Profile,
-    /// Rotary inertia per length about the chordwise axis (kg·m); only 0 is supported.
+    /// Rotary inertia per length about the chordwise axis (kg·m).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub i_yy: Profile,
-    /// Rotary inertia per length about the vertical axis (kg·m); only 0 is supported.
+    /// Rotary inertia per length about the vertical axis (kg·m).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub i_zz: Profile,
     /// Built-in pitch of the principal axes (degrees, nose up).
@@ -171,7 +172,7 @@ impl Flexbeam {
     }
 
     /// The smallest bending rigidity over the span (N·m²).
-    fn ei_min(&self) -> f64 {
+    pub(super) fn ei_min(&self) -> f64 {
         let min = |p: &Profile| match p {
             Profile::Uniform(x) => *x,
             Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
@@ -222,7 +223,7 @@ impl Flexbeam {
     }
 
     /// `∫₀ˢ dσ/GJ` at every station (GJ linear on each interval).
-    fn torsion_compliance(&self) -> Vec<f64> {
+    pub(super) fn torsion_compliance(&self) -> Vec<f64> {
         let mut out = vec![0.0];
         for i in 0..self.span.len() - 1 {
             let h = self.span[i + 1] - self.span[i];
@@ -313,7 +314,7 @@ impl Flexbeam {
 }
 
 /// `∫₀ˣ dσ / (g_a + (g_b − g_a) σ/h)`.
-fn inv_linear(ga: f64, gb: f64, h: f64, x: f64) -> f64 {
+pub(super) fn inv_linear(ga: f64, gb: f64, h: f64, x: f64) -> f64 {
     let slope = (gb - ga) / h;
     let r = slope * x / ga;
     if r.abs() < 1e-8 {
@@ -452,10 +453,15 @@ impl Element for Flexbeam {
         self.twist_deg.check(part, "twist_deg", n, finite_value)?;
         for (name, p) in [("mass", &self.mass), ("i_yy", &self.i_yy), ("i_zz", &self.i_zz)] {
             p.check(part, name, n, non_negative)?;
-            if !p.is_zero() {
-                return Err(Error::Unsupported(format!(
-                    "flexbeam with mass (`{part}.{name}` > 0) is not implemented; give a massless flexbeam and its mass as root hardware"
-                )));
+        }
+        if self.has_mass() {
+            let [l, f, t] = self.modes;
+            if l + f + t > 60 {
+                return Err(Error::invalid(
+                    Field(part, "modes"),
+                    format!("({l}, {f}, {t})"),
+                    "at most 60 fixed-interface modes in all",
+                ));
             }
         }
         if !(self.ea > 0.0) {
@@ -466,8 +472,15 @@ impl Element for Flexbeam {
     fn rows(&self, part: &str, t0: f64, rows: &mut RootRows) {
         self.rows_at(part, &Load { t0, ..Load::default() }, rows);
     }
-    fn rows_at(&self, _part: &str, load: &Load, rows: &mut RootRows) {
-        let k = self.stiffness(load.t0, load.collective);
+    fn rows_at(&self, part: &str, load: &Load, rows: &mut RootRows) {
+        let k = if self.has_mass() {
+            // docs/theory.md §3, "Flexbeam with mass".
+            let r = self.reduce(part, load, 1);
+            rows.attached.push(r.attached);
+            r.static_stiffness
+        } else {
+            self.stiffness(load.t0, load.collective)
+        };
         for i in 0..5 {
             for j in 0..5 {
                 rows.stiffness[i][j] += k[i][j];
@@ -482,6 +495,9 @@ impl Element for Flexbeam {
     /// (one-sided below a tension of two steps, where it is clamped at 0);
     /// `ea` moves only the tension shares ([`super::Retention::d_rows`]).
     fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+        if self.has_mass() {
+            return Err(format!("{part}: the sensitivities of a flexbeam with mass are not implemented"));
+        }
         let d = match wrt {
             Wrt::Tension => {
                 let scale = self.ei_min() / (self.length() * self.length());
@@ -490,7 +506,7 @@ impl Element for Flexbeam {
             }
             Wrt::Param("ea") => return Ok(()),
             Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
-                return Err(format!("{part}.{n}: a flexbeam with mass is not implemented"));
+                return Err(format!("{part}.{n}: the sensitivities of a flexbeam with mass are not implemented"));
             }
             Wrt::Param(n) => {
                 let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };

@@ -19,6 +19,7 @@ mod angular;
 mod clamp;
 mod flap_snubber;
 mod flexbeam;
+mod flexbeam_modes;
 mod flexstrap;
 mod hinge;
 mod lag_damper;
@@ -348,6 +349,44 @@ pub struct RootRows {
     /// Mass, Coriolis and centrifugal blocks of the root hardware (zero
     /// without `mass` parts; set by [`Retention::rows_at`]).
     pub inertia: RootInertia,
+    /// Generalized coordinates the parts add to the system (a flexbeam with
+    /// mass: its fixed-interface modes), in part order.
+    pub attached: Vec<Attached>,
+}
+
+/// Generalized coordinates a part adds to the system (docs/theory.md §3,
+/// "Flexbeam with mass"): its blocks over the five root DOFs followed by
+/// its own `m` coordinates (`(5 + m) × (5 + m)`), assembled as `A += mass`,
+/// `B += damping`, `C += stiffness`. The part's static stiffness on the
+/// root DOFs is in [`RootRows::stiffness`], not here: `stiffness` has only
+/// its own-coordinate block (the fixed-interface modes are uncoupled from
+/// the static shapes in stiffness).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attached {
+    /// The part the coordinates belong to.
+    pub source: String,
+    /// Names of its own coordinates (`"flexbeam.flap 1"` …).
+    pub names: Vec<String>,
+    /// Mass (kg, kg·m, kg·m² by coordinate).
+    pub mass: faer::Mat<f64>,
+    /// Gyroscopic (Coriolis) matrix at this speed, `Ω G` (skew).
+    pub damping: faer::Mat<f64>,
+    /// Stiffness of its own coordinates (zero on the root rows and columns).
+    pub stiffness: faer::Mat<f64>,
+    /// Why the part could not be reduced at this load (then the solve is an
+    /// error naming it).
+    pub error: Option<Error>,
+}
+
+impl Attached {
+    /// Its own coordinates' count `m`.
+    pub fn len(&self) -> usize {
+        self.mass.nrows().saturating_sub(5)
+    }
+    /// True when it adds no coordinate.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// Where the root body sits: what root hardware's rotating-frame terms
@@ -429,7 +468,22 @@ impl RootRows {
             constraints: vec![],
             constraint_sources: vec![],
             inertia: RootInertia::default(),
+            attached: vec![],
         }
+    }
+
+    /// The error of the first part that could not be reduced at this load
+    /// ([`Attached::error`]).
+    pub fn check(&self) -> Result<()> {
+        match self.attached.iter().find_map(|a| a.error.clone()) {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// How many generalized coordinates the parts add (`Σ m`).
+    pub fn attached_len(&self) -> usize {
+        self.attached.iter().map(Attached::len).sum()
     }
     fn add_outer(m: &mut [[f64; 5]; 5], g: &[f64; 5], k: f64) {
         for i in 0..5 {
@@ -649,6 +703,23 @@ impl Retention {
     /// than through `Ω²` (a flexstrap, a flexbeam).
     pub fn has_flexstrap(&self) -> bool {
         self.parts.iter().any(|p| p.kind.element().speed_dependent())
+    }
+
+    /// True when some part adds generalized coordinates (a flexbeam with
+    /// mass, docs/theory.md §3).
+    pub fn has_own_coordinates(&self) -> bool {
+        self.parts.iter().any(|p| matches!(&p.kind, PartKind::Flexbeam(f) if f.has_mass()))
+    }
+
+    /// An `Unsupported` error for an analysis (`what`) that does not take a
+    /// flexbeam with mass.
+    pub(crate) fn without_own_coordinates(&self, what: &str) -> Result<()> {
+        if self.has_own_coordinates() {
+            return Err(Error::Unsupported(format!(
+                "{what} does not take a flexbeam with mass (its fixed-interface coordinates); give its mass as root hardware and a massless flexbeam"
+            )));
+        }
+        Ok(())
     }
 
     /// The root hardware's blocks (every `mass` part) for a blade attached

@@ -1,0 +1,325 @@
+//! A flexbeam with mass (docs/theory.md §3, "Flexbeam with mass"): a
+//! finite-element model of the beam between the hub clamp and the
+//! attachment, reduced at each load to its static shapes on the five root
+//! DOFs plus its lowest fixed-interface modes per family (Craig & Bampton,
+//! AIAA J. 6, 1968), which become generalized coordinates of the system.
+
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Side};
+
+use super::flexbeam::{inv_linear, Flexbeam};
+use super::{Attached, Load};
+use crate::error::Error;
+
+/// Elements along the span (at least; more under high tension).
+pub const ELEMENTS: usize = 24;
+
+/// Elements along the span at most (the tension's boundary layer is
+/// resolved to `0.5/√(T/EI_min)` up to this count).
+pub const MAX_ELEMENTS: usize = 120;
+
+/// Nodes and weights of the 6-point Gauss-Legendre rule on `[0, 1]`.
+fn gauss01() -> ([f64; 6], [f64; 6]) {
+    let (x, w) = crate::quadrature::gauss_legendre(6);
+    (std::array::from_fn(|i| 0.5 * (x[i] + 1.0)), std::array::from_fn(|i| 0.5 * w[i]))
+}
+
+/// The beam's section at a point: linear interpolation on its table interval.
+struct Section {
+    mass: f64,
+    ip: f64,
+    prop: f64,
+    e: [f64; 3],
+    gj: f64,
+}
+
+/// The reduction at one load: the static (constraint) stiffness on the root
+/// DOFs and the attached coordinates.
+pub(super) struct Reduction {
+    pub(super) static_stiffness: [[f64; 5]; 5],
+    pub(super) attached: Attached,
+}
+
+impl Flexbeam {
+    /// True when the beam has mass or rotary inertia somewhere.
+    pub fn has_mass(&self) -> bool {
+        [&self.mass, &self.i_yy, &self.i_zz].iter().any(|p| !p.is_zero())
+    }
+
+    /// Own centrifugal tension per `Ω²` at station `s` (kg·m):
+    /// `cos²β_c ∫_s^{e_a} m σ dσ` (the beam lies along the coned axis from
+    /// the rotor axis; docs/theory.md §3).
+    fn own_tension(&self, s: f64, cb: f64) -> f64 {
+        let mut t = 0.0;
+        for i in 0..self.span.len() - 1 {
+            let (a, b) = (self.span[i].max(s), self.span[i + 1]);
+            if b <= a {
+                continue;
+            }
+            let (sa, h) = (self.span[i], self.span[i + 1] - self.span[i]);
+            let (ma, mb) = (self.mass.at(i), self.mass.at(i + 1));
+            // m(σ) = ma + k (σ − sa): ∫ m σ dσ in closed form.
+            let k = (mb - ma) / h;
+            let c0 = ma - k * sa;
+            let f = |x: f64| c0 * x * x / 2.0 + k * x * x * x / 3.0;
+            t += f(b) - f(a);
+        }
+        cb * cb * t
+    }
+
+    /// Number of finite elements on each table interval: about
+    /// `ELEMENTS · refine` over the span, at least two per interval, and
+    /// steps of at most `0.5/√(T/EI_min)` under the tension `t_max` (N), up
+    /// to `MAX_ELEMENTS · refine`.
+    fn elements(&self, t_max: f64, refine: usize) -> Vec<usize> {
+        let len = self.length();
+        let kappa = (t_max.max(0.0) / self.ei_min()).sqrt();
+        let total = ((ELEMENTS * refine) as f64).max((2.0 * kappa * len).min(MAX_ELEMENTS as f64) * refine as f64);
+        (0..self.span.len() - 1)
+            .map(|i| (((self.span[i + 1] - self.span[i]) / len * total).ceil() as usize).max(2))
+            .collect()
+    }
+
+    fn section(&self, i: usize, x: f64, g: &[f64], theta0: f64, cb: f64) -> Section {
+        let h = self.span[i + 1] - self.span[i];
+        let r = x / h;
+        let lerp = |p: &super::Profile| p.at(i) + (p.at(i + 1) - p.at(i)) * r;
+        let (el, ef) = (lerp(&self.ei_lag), lerp(&self.ei_flap));
+        let gl = *g.last().unwrap_or(&1.0);
+        let tau = (g[i] + inv_linear(self.gj.at(i), self.gj.at(i + 1), h, x)) / gl;
+        let th = lerp(&self.twist_deg).to_radians() + theta0 * tau;
+        let (s, c) = th.sin_cos();
+        let (iyy, izz) = (lerp(&self.i_yy), lerp(&self.i_zz));
+        Section {
+            mass: lerp(&self.mass),
+            ip: iyy + izz,
+            prop: (izz - iyy) * (2.0 * th).cos() * cb * cb,
+            // E = R diag(EI_lag, EI_flap) Rᵀ on (v'', w''), as the blade's (§2).
+            e: [el * c * c + ef * s * s, (el - ef) * s * c, el * s * s + ef * c * c],
+            gj: lerp(&self.gj),
+        }
+    }
+
+    /// The finite-element matrices `(M, G per Ω, K)` at `load` (its `t0`
+    /// the tension share this beam carries from outboard), over the DOFs
+    /// `[interior …, v₀, ξ, w₀, β, φ₀]`: cubic Hermite elements in lag and
+    /// flap (`v, v', w, w'` at each node), quadratic ones in torsion (a
+    /// mid-node `φ`), 6-point Gauss on each element; the hub node is clamped.
+    fn fe_matrices(&self, load: &Load, refine: usize) -> (Mat<f64>, Mat<f64>, Mat<f64>, usize) {
+        let (sb, cb) = load.frame.coning.sin_cos();
+        let w2 = load.omega * load.omega;
+        let t_tip = load.t0.max(0.0);
+        let counts = self.elements(t_tip + w2 * self.own_tension(0.0, cb), refine);
+        let n_el: usize = counts.iter().sum();
+        let ndof = 6 * n_el;
+        let n_int = ndof - 5;
+        // Global index of node j's DOF d (node 0 clamped: None).
+        let node = |j: usize, d: usize| -> Option<usize> {
+            if j == 0 {
+                None
+            } else if j == n_el {
+                Some(n_int + d)
+            } else {
+                Some(5 * (j - 1) + d)
+            }
+        };
+        let g = self.torsion_compliance();
+        let (gx, gw) = gauss01();
+        let mut m = Mat::<f64>::zeros(ndof, ndof);
+        let mut gy = Mat::<f64>::zeros(ndof, ndof);
+        let mut k = Mat::<f64>::zeros(ndof, ndof);
+        let mut e = 0;
+        for (i, &ne) in counts.iter().enumerate() {
+            let h_int = self.span[i + 1] - self.span[i];
+            let h = h_int / ne as f64;
+            for sub in 0..ne {
+                let x0 = sub as f64 * h;
+                // Local DOFs: v_a, v'_a, v_b, v'_b | w_a, w'_a, w_b, w'_b | φ_a, φ_mid, φ_b.
+                let mut dofs = [None; 11];
+                for (l, (nd, d)) in
+                    [(e, 0), (e, 1), (e + 1, 0), (e + 1, 1), (e, 2), (e, 3), (e + 1, 2), (e + 1, 3), (e, 4)]
+                        .into_iter()
+                        .enumerate()
+                {
+                    dofs[l] = node(nd, d);
+                }
+                dofs[9] = Some(5 * (n_el - 1) + e);
+                dofs[10] = node(e + 1, 4);
+                for q in 0..6 {
+                    let xi = gx[q];
+                    let x = x0 + xi * h;
+                    let s = self.span[i] + x;
+                    let wq = gw[q] * h;
+                    let sec = self.section(i, x, &g, load.collective, cb);
+                    let tens = t_tip + w2 * self.own_tension(s, cb);
+                    let hm = [
+                        1.0 - 3.0 * xi * xi + 2.0 * xi.powi(3),
+                        h * (xi - 2.0 * xi * xi + xi.powi(3)),
+                        3.0 * xi * xi - 2.0 * xi.powi(3),
+                        h * (-xi * xi + xi.powi(3)),
+                    ];
+                    let h1 = [
+                        (-6.0 * xi + 6.0 * xi * xi) / h,
+                        1.0 - 4.0 * xi + 3.0 * xi * xi,
+                        (6.0 * xi - 6.0 * xi * xi) / h,
+                        -2.0 * xi + 3.0 * xi * xi,
+                    ];
+                    let h2 = [
+                        (-6.0 + 12.0 * xi) / (h * h),
+                        (-4.0 + 6.0 * xi) / h,
+                        (6.0 - 12.0 * xi) / (h * h),
+                        (-2.0 + 6.0 * xi) / h,
+                    ];
+                    let lq = [2.0 * (xi - 0.5) * (xi - 1.0), -4.0 * xi * (xi - 1.0), 2.0 * xi * (xi - 0.5)];
+                    let l1 = [(4.0 * xi - 3.0) / h, (4.0 - 8.0 * xi) / h, (4.0 * xi - 1.0) / h];
+                    let add = |mat: &mut Mat<f64>, a: Option<usize>, b: Option<usize>, x: f64| {
+                        if let (Some(a), Some(b)) = (a, b) {
+                            mat[(a, b)] += x;
+                        }
+                    };
+                    for a in 0..4 {
+                        for b in 0..4 {
+                            let (va, vb, wa, wb) = (dofs[a], dofs[b], dofs[4 + a], dofs[4 + b]);
+                            let nn = wq * hm[a] * hm[b];
+                            let d1 = wq * h1[a] * h1[b];
+                            let d2 = wq * h2[a] * h2[b];
+                            add(&mut m, va, vb, sec.mass * nn);
+                            add(&mut m, wa, wb, sec.mass * nn);
+                            // Coriolis of a coned beam, as the blade's (§2).
+                            add(&mut gy, va, wb, -2.0 * sb * sec.mass * nn);
+                            add(&mut gy, wb, va, 2.0 * sb * sec.mass * nn);
+                            add(&mut k, va, vb, sec.e[0] * d2 + tens * d1 - w2 * sec.mass * nn);
+                            add(&mut k, wa, wb, sec.e[2] * d2 + tens * d1 - w2 * sb * sb * sec.mass * nn);
+                            add(&mut k, va, wb, sec.e[1] * d2);
+                            add(&mut k, wb, va, sec.e[1] * d2);
+                        }
+                    }
+                    for a in 0..3 {
+                        for b in 0..3 {
+                            let (pa, pb) = (dofs[8 + a], dofs[8 + b]);
+                            add(&mut m, pa, pb, wq * sec.ip * lq[a] * lq[b]);
+                            add(&mut k, pa, pb, wq * (sec.gj * l1[a] * l1[b] + w2 * sec.prop * lq[a] * lq[b]));
+                        }
+                    }
+                }
+                e += 1;
+            }
+        }
+        (m, gy, k, n_int)
+    }
+
+    /// The static condensation on `(v₀, ξ, w₀, β, φ₀)` of the beam with
+    /// mass at `load` (`t0` its tension share), with `refine` times the
+    /// elements: the convergence study of the tests. An error when its
+    /// interior is not stable.
+    pub fn condensed_with(&self, load: &Load, refine: usize) -> crate::error::Result<[[f64; 5]; 5]> {
+        let r = self.reduce("flexbeam", load, refine.max(1));
+        match r.attached.error {
+            Some(e) => Err(e),
+            None => Ok(r.static_stiffness),
+        }
+    }
+
+    /// The reduction at `load` (`refine` multiplies the element count: the
+    /// convergence study of the tests).
+    pub(super) fn reduce(&self, part: &str, load: &Load, refine: usize) -> Reduction {
+        let (m, g, k, ni) = self.fe_matrices(load, refine);
+        let fail = |why: String| Reduction {
+            static_stiffness: [[0.0; 5]; 5],
+            attached: Attached {
+                source: part.into(),
+                names: vec![],
+                mass: Mat::zeros(5, 5),
+                damping: Mat::zeros(5, 5),
+                stiffness: Mat::zeros(5, 5),
+                error: Some(Error::Numerical(format!("{part}: {why}"))),
+            },
+        };
+        let kii = k.submatrix(0, 0, ni, ni).to_owned();
+        let Ok(llt) = kii.llt(Side::Lower) else {
+            return fail("the flexbeam clamped at both ends is not stable at this speed (its interior stiffness is not positive definite)".into());
+        };
+        // Static shapes Ψ = −K_II⁻¹ K_IB.
+        let kib = k.submatrix(0, ni, ni, 5).to_owned();
+        let psi = -llt.solve(&kib);
+        // Fixed-interface modes: K_II φ = ω² M_II φ as L⁻¹ M_II L⁻ᵀ y = y/ω²
+        // (M_II may be singular where a family has no inertia).
+        let l = llt.L().to_owned();
+        let mut li = Mat::<f64>::identity(ni, ni);
+        faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), li.as_mut(), faer::Par::Seq);
+        let mii = m.submatrix(0, 0, ni, ni);
+        let c = &li * mii * li.transpose();
+        let c = Mat::<f64>::from_fn(ni, ni, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+        let Ok(evd) = c.self_adjoint_eigen(Side::Lower) else {
+            return fail("its fixed-interface eigen-problem did not converge".into());
+        };
+        let (mu, y) = (evd.S().column_vector().to_owned(), evd.U().to_owned());
+        let phi_all = li.transpose() * &y;
+        let top = (0..ni).map(|i| mu[i]).fold(0.0f64, f64::max);
+        // Family of a DOF: interior nodes (v, v', w, w', φ) then mid-nodes (φ).
+        // ni = 6 n_el − 5: 5 (n_el − 1) node DOFs, then n_el mid-nodes.
+        let node_dofs = 5 * (ni.div_ceil(6) - 1);
+        let family = |r: usize| if r < node_dofs { [0, 0, 1, 1, 2][r % 5] } else { 2 };
+        let mut picked: Vec<(usize, usize)> = vec![];
+        let mut counts = [0usize; 3];
+        // Largest μ first: the lowest frequencies.
+        let mut order: Vec<usize> = (0..ni).filter(|&j| mu[j] > 1e-14 * top).collect();
+        order.sort_by(|&a, &b| mu[b].total_cmp(&mu[a]));
+        for j in order {
+            let col = phi_all.col(j);
+            let mphi = mii * col;
+            let mut share = [0.0f64; 3];
+            for r in 0..ni {
+                share[family(r)] += col[r] * mphi[r];
+            }
+            let f = (0..3).max_by(|&a, &b| share[a].total_cmp(&share[b])).unwrap_or(0);
+            if counts[f] < self.modes[f] {
+                counts[f] += 1;
+                picked.push((j, f));
+            }
+        }
+        let nm = picked.len();
+        let n = ni + 5;
+        // T = [[Ψ, Φ], [I, 0]], Φ mass-normalized.
+        let mut t = Mat::<f64>::zeros(n, 5 + nm);
+        for r in 0..ni {
+            for c in 0..5 {
+                t[(r, c)] = psi[(r, c)];
+            }
+        }
+        for c in 0..5 {
+            t[(ni + c, c)] = 1.0;
+        }
+        const FAMILY: [&str; 3] = ["lag", "flap", "torsion"];
+        let mut names = vec![];
+        let mut seen = [0usize; 3];
+        for (c, &(j, f)) in picked.iter().enumerate() {
+            // φ = L⁻ᵀ y has φᵀ K_II φ = 1: scale to φᵀ M_II φ = 1.
+            let scale = 1.0 / mu[j].sqrt();
+            for r in 0..ni {
+                t[(r, 5 + c)] = phi_all[(r, j)] * scale;
+            }
+            seen[f] += 1;
+            names.push(format!("{part}.{} {}", FAMILY[f], seen[f]));
+        }
+        let tt = t.transpose();
+        let sym = |x: Mat<f64>| Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| 0.5 * (x[(i, j)] + x[(j, i)]));
+        let mr = sym(tt * &m * &t);
+        let kr = sym(tt * &k * &t);
+        let gr = tt * &g * &t;
+        let mut static_stiffness = [[0.0; 5]; 5];
+        for i in 0..5 {
+            for j in 0..5 {
+                static_stiffness[i][j] = kr[(i, j)];
+            }
+        }
+        // Own-coordinate stiffness: Φᵀ K_II Φ (the coupling to the static
+        // shapes vanishes: K_II Ψ + K_IB = 0).
+        let stiffness = Mat::<f64>::from_fn(5 + nm, 5 + nm, |i, j| if i >= 5 && j >= 5 { kr[(i, j)] } else { 0.0 });
+        let damping = Mat::<f64>::from_fn(5 + nm, 5 + nm, |i, j| load.omega * gr[(i, j)]);
+        Reduction {
+            static_stiffness,
+            attached: Attached { source: part.into(), names, mass: mr, damping, stiffness, error: None },
+        }
+    }
+}
