@@ -239,3 +239,33 @@ def test_input_format_flexbeam_example_parses():
         .modes(rpm=RPM, collective_deg=8.0)
     )
     assert np.all(m.frequency[:6] > 0)
+
+
+def test_flexbeam_with_mass_from_python():
+    """A flexbeam with mass (docs/theory.md §3, "Flexbeam with mass"),
+    checked against an FE model of flexbeam + blade in tests/flexbeam_mass.rs;
+    here: the API, the input file and the energy balance of §5."""
+
+    def beam(mass):
+        return lambda r: r.flexbeam(
+            span=[0, E_A], ei_lag=EI_LAG, ei_flap=EI_FLAP, gj=GJ, mass=mass, i_zz=0.01, modes=(3, 3, 1)
+        )
+
+    heavy, light = case_iii(beam([6.0, 4.0])), case_iii(beam(0.0))
+    m = heavy.modes(rpm=RPM)
+    assert m.vectors.shape[0] == heavy.blade.n_dof
+    assert not np.allclose(m.frequency[:6], light.modes(rpm=RPM).frequency[:6], rtol=1e-4)
+    again = rm.Rotor.from_toml(heavy.to_toml())
+    np.testing.assert_allclose(again.modes(rpm=RPM).frequency, m.frequency, rtol=1e-12)
+    # Energy method (first order in the damping): with a light damper the
+    # predicted damping ratio, from the strain energy including the
+    # flexbeam's own coordinates, matches the solved one.
+    soft = heavy.with_retention(heavy.retention.with_params(**{"lag_damper.c_xi": 0.01 * T1["c_xi"]}))
+    sm = soft.modes(rpm=RPM)
+    e = sm.energy_by_part()
+    np.testing.assert_allclose(e.strain.sum(axis=1), 1.0, atol=1e-12)
+    lag = sm.kind.index("lag 1")
+    assert e.strain[lag, e.parts.index("flexbeam")] > 0.0
+    assert abs(e.predicted_damping_ratio[lag] / sm.damping_ratio[lag] - 1.0) < 1e-2
+    with pytest.raises(rm.InputError, match="flexbeam with mass"):
+        heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi"])
