@@ -240,3 +240,20 @@ fn loss_factor_input_is_checked_and_reads_back() {
     let back = Retention::from_toml(&r.to_toml().unwrap()).unwrap();
     assert_eq!(back, r);
 }
+
+/// The shipped bearingless root stiffens with its tension faster than the
+/// blade softens: no divergence. The fixed-point search stops where the
+/// flexbeam would act as a string (docs/theory.md, "Divergence"); the
+/// eigen-solve (a different path) finds no positive real root below it.
+#[test]
+fn bearingless_example_has_no_divergence_below_its_string_limit() {
+    let rotor = Rotor::from_toml(include_str!("../python/rotormodes/examples/bearingless.toml")).unwrap();
+    let d = rotormodes::analysis::divergence(&rotor, 0.0, 0.0).unwrap();
+    assert_eq!(d.rpm, None, "{d:?}");
+    let top = d.searched_to_rpm.expect("the search stops at the string limit");
+    assert!(top > 2000.0, "{d:?}");
+    for frac in [0.25, 0.5, 0.75, 0.99] {
+        let m = rotor.modes(&Operating::rpm(frac * top), Method::Lagrange).unwrap();
+        assert!(m.divergent_roots().is_empty(), "{} rpm: {:?}", frac * top, m.real_roots);
+    }
+}

@@ -478,6 +478,7 @@ def _cmd_divergence(args) -> None:
                 "divergence_rpm": _finite(d["rpm"]),
                 "rigid_eq15_rpm": _finite(d["rigid_rpm"]),
                 "neutral_directions": d["neutral"],
+                "searched_to_rpm": _finite(d["searched_to_rpm"]),
             },
             sys.stdout,
             indent=1,
@@ -485,7 +486,12 @@ def _cmd_divergence(args) -> None:
         print()
         return
     rpm = d["rpm"]
-    if rpm is None:
+    if rpm is None and d["searched_to_rpm"] is not None:
+        print(
+            f"divergence: none up to {d['searched_to_rpm']:.0f} rpm, beyond which a flexbeam "
+            "acts as a string (outside the model)"
+        )
+    elif rpm is None:
         print("divergence: none (the stiffness stays positive at every speed)")
     elif rpm == 0.0:
         print("divergence: statically unstable at any speed")

@@ -23,6 +23,11 @@ pub struct Divergence {
     pub neutral: usize,
     /// Flexstrap fixed-point iterations used (0 without a flexstrap).
     pub iterations: usize,
+    /// Where the search stopped without finding a divergence, when a
+    /// flexbeam would act as a string beyond it (tension number above
+    /// [`crate::retention::Flexbeam::MAX_TENSION_NUMBER`]): no divergence
+    /// below this speed (rpm), and none the model can resolve above it.
+    pub searched_to_rpm: Option<f64>,
 }
 
 fn embed(k5: &[[f64; 5]; 5], idx: [usize; 5], n: usize) -> Mat<f64> {
@@ -86,12 +91,17 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         let k0 = zt * (&bm.k_e + embed(&k5, idx, n)) * z;
         let (x, neutral) = smallest_divergence(&k0, &k2)?;
         if !has_strap || x.is_none() || iterations >= 200 {
-            return Ok(Divergence { rpm: x.map(|x| rpm_of(x.sqrt())), neutral, iterations });
+            return Ok(Divergence { rpm: x.map(|x| rpm_of(x.sqrt())), neutral, iterations, searched_to_rpm: None });
         }
         let x = x.unwrap_or(0.0);
         iterations += 1;
+        // A stiffening flexbeam pushes the fixed point up to where it acts as
+        // a string (the neutral lag about the rotor centre): stop there.
+        if strap.check_tension(x * tau).is_err() {
+            return Ok(Divergence { rpm: None, neutral, iterations, searched_to_rpm: Some(rpm_of(x_old.sqrt())) });
+        }
         if (x - x_old).abs() <= 1e-12 * x.max(1e-300) {
-            return Ok(Divergence { rpm: Some(rpm_of(x.sqrt())), neutral, iterations });
+            return Ok(Divergence { rpm: Some(rpm_of(x.sqrt())), neutral, iterations, searched_to_rpm: None });
         }
         x_old = x;
     }

@@ -353,7 +353,9 @@ impl Rotor {
     }
 
     /// Divergence details: dict with `rpm`, `neutral` (directions with no
-    /// stiffness at any speed) and `rigid_rpm` (paper Eq. 15 for this root).
+    /// stiffness at any speed), `searched_to_rpm` (rpm; where the search
+    /// stopped without a divergence because a flexbeam would act as a
+    /// string beyond it, else None) and `rigid_rpm` (paper Eq. 15 for this root).
     /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0).
     #[pyo3(signature = (collective_deg=None, coning_deg=None))]
     fn divergence<'py>(
@@ -367,6 +369,7 @@ impl Rotor {
         let out = PyDict::new(py);
         out.set_item("rpm", d.rpm)?;
         out.set_item("neutral", d.neutral)?;
+        out.set_item("searched_to_rpm", d.searched_to_rpm)?;
         out.set_item("rigid_rpm", crate::analysis::rigid_divergence_rpm(&self.inner)?)?;
         Ok(out)
     }

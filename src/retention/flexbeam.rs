@@ -43,6 +43,13 @@ impl Profile {
             Profile::Stations(v) => v[i],
         }
     }
+    /// The smallest value along the span.
+    fn min(&self) -> f64 {
+        match self {
+            Profile::Uniform(x) => *x,
+            Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
+        }
+    }
     fn values(&self) -> Vec<f64> {
         match self {
             Profile::Uniform(x) => vec![*x],
@@ -173,11 +180,7 @@ impl Flexbeam {
 
     /// The smallest bending rigidity over the span (N·m²).
     pub(super) fn ei_min(&self) -> f64 {
-        let min = |p: &Profile| match p {
-            Profile::Uniform(x) => *x,
-            Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
-        };
-        min(&self.ei_lag).min(min(&self.ei_flap))
+        self.ei_lag.min().min(self.ei_flap.min())
     }
 
     /// The largest `√(T₀/EI_min) e_a` a flexbeam is condensed at.
@@ -188,11 +191,7 @@ impl Flexbeam {
     pub fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
         let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.length();
         if a > Self::MAX_TENSION_NUMBER || a.is_nan() {
-            let min = |p: &Profile| match p {
-                Profile::Uniform(x) => *x,
-                Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
-            };
-            let which = if min(&self.ei_lag) <= min(&self.ei_flap) { "ei_lag" } else { "ei_flap" };
+            let which = if self.ei_lag.min() <= self.ei_flap.min() { "ei_lag" } else { "ei_flap" };
             return Err(Error::invalid(
                 Field(part, which),
                 self.ei_min(),
