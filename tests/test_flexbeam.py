@@ -2,6 +2,8 @@
 "Flexbeam" and "Load paths")."""
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -248,7 +250,13 @@ def test_flexbeam_with_mass_from_python():
 
     def beam(mass):
         return lambda r: r.flexbeam(
-            span=[0, E_A], ei_lag=EI_LAG, ei_flap=EI_FLAP, gj=GJ, mass=mass, i_zz=0.01, modes=(3, 3, 1)
+            span=[0, E_A],
+            ei_lag=EI_LAG,
+            ei_flap=EI_FLAP,
+            gj=GJ,
+            mass=mass,
+            i_zz=0.01,
+            modes=(3, 3, 1),
         )
 
     heavy, light = case_iii(beam([6.0, 4.0])), case_iii(beam(0.0))
@@ -260,7 +268,9 @@ def test_flexbeam_with_mass_from_python():
     # Energy method (first order in the damping): with a light damper the
     # predicted damping ratio, from the strain energy including the
     # flexbeam's own coordinates, matches the solved one.
-    soft = heavy.with_retention(heavy.retention.with_params(**{"lag_damper.c_xi": 0.01 * T1["c_xi"]}))
+    soft = heavy.with_retention(
+        heavy.retention.with_params(**{"lag_damper.c_xi": 0.01 * T1["c_xi"]})
+    )
     sm = soft.modes(rpm=RPM)
     e = sm.energy_by_part()
     np.testing.assert_allclose(e.strain.sum(axis=1), 1.0, atol=1e-12)
@@ -269,3 +279,26 @@ def test_flexbeam_with_mass_from_python():
     assert abs(e.predicted_damping_ratio[lag] / sm.damping_ratio[lag] - 1.0) < 1e-2
     with pytest.raises(rm.InputError, match="flexbeam with mass"):
         heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi"])
+
+
+def test_bearingless_divergence_stops_at_the_string_limit(tmp_path):
+    """A stiffening flexbeam has no divergence; the search says how far it
+    looked (docs/theory.md §3, "Flexbeam"); the eigen-solve agrees."""
+    rotor = rm.load(rm.io.example_path("bearingless"))
+    d = rotor.divergence()
+    assert d["rpm"] is None and d["searched_to_rpm"] > 2000.0
+    m = rotor.modes(rpm=0.9 * d["searched_to_rpm"])
+    assert len(m.divergent_roots) == 0
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rotormodes.cli",
+            "divergence",
+            str(rm.io.example_path("bearingless")),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    assert "none up to" in out and "string" in out
