@@ -235,52 +235,77 @@ impl Flexbeam {
                 error: Some(Error::Numerical(format!("{part}: {why}"))),
             },
         };
-        let kii = k.submatrix(0, 0, ni, ni).to_owned();
-        let Ok(llt) = kii.llt(Side::Lower) else {
-            return fail("the flexbeam clamped at both ends is not stable at this speed (its interior stiffness is not positive definite)".into());
-        };
-        // Static shapes Ψ = −K_II⁻¹ K_IB.
-        let kib = k.submatrix(0, ni, ni, 5).to_owned();
-        let psi = -llt.solve(&kib);
-        // Fixed-interface modes: K_II φ = ω² M_II φ as L⁻¹ M_II L⁻ᵀ y = y/ω²
-        // (M_II may be singular where a family has no inertia).
-        let l = llt.L().to_owned();
-        let mut li = Mat::<f64>::identity(ni, ni);
-        faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), li.as_mut(), faer::Par::Seq);
-        let mii = m.submatrix(0, 0, ni, ni);
-        let c = &li * mii * li.transpose();
-        let c = Mat::<f64>::from_fn(ni, ni, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-        let Ok(evd) = c.self_adjoint_eigen(Side::Lower) else {
-            return fail("its fixed-interface eigen-problem did not converge".into());
-        };
-        let (mu, y) = (evd.S().column_vector().to_owned(), evd.U().to_owned());
-        let phi_all = li.transpose() * &y;
-        let top = (0..ni).map(|i| mu[i]).fold(0.0f64, f64::max);
         // Family of a DOF: interior nodes (v, v', w, w', φ) then mid-nodes (φ).
         // ni = 6 n_el − 5: 5 (n_el − 1) node DOFs, then n_el mid-nodes.
         let node_dofs = 5 * (ni.div_ceil(6) - 1);
         let family = |r: usize| if r < node_dofs { [0, 0, 1, 1, 2][r % 5] } else { 2 };
-        let mut picked: Vec<(usize, usize)> = vec![];
-        let mut counts = [0usize; 3];
-        // Largest μ first: the lowest frequencies.
-        let mut order: Vec<usize> = (0..ni).filter(|&j| mu[j] > 1e-14 * top).collect();
-        order.sort_by(|&a, &b| mu[b].total_cmp(&mu[a]));
-        for j in order {
-            let col = phi_all.col(j);
-            let mphi = mii * col;
-            let mut share = [0.0f64; 3];
-            for r in 0..ni {
-                share[family(r)] += col[r] * mphi[r];
+        let n = ni + 5;
+        // T = [[Ψ, Φ], [I, 0]], Φ mass-normalized; bending (v, w) and torsion
+        // share no term, so each group is reduced on its own.
+        let mut psi = Mat::<f64>::zeros(ni, 5);
+        let mut modes: Vec<(usize, Vec<(usize, f64)>)> = vec![];
+        for torsion in [false, true] {
+            let idx: Vec<usize> = (0..ni).filter(|&r| (family(r) == 2) == torsion).collect();
+            let ng = idx.len();
+            let kg = Mat::<f64>::from_fn(ng, ng, |i, j| k[(idx[i], idx[j])]);
+            let Ok(llt) = kg.llt(Side::Lower) else {
+                return fail("the flexbeam clamped at both ends is not stable at this speed (its interior stiffness is not positive definite)".into());
+            };
+            // Static shapes Ψ = −K_II⁻¹ K_IB.
+            let kgb = Mat::<f64>::from_fn(ng, 5, |i, j| k[(idx[i], ni + j)]);
+            let pg = llt.solve(&kgb);
+            for (i, &r) in idx.iter().enumerate() {
+                for c in 0..5 {
+                    psi[(r, c)] = -pg[(i, c)];
+                }
             }
-            let f = (0..3).max_by(|&a, &b| share[a].total_cmp(&share[b])).unwrap_or(0);
-            if counts[f] < self.modes[f] {
-                counts[f] += 1;
-                picked.push((j, f));
+            let want: usize = if torsion { self.modes[2] } else { self.modes[0] + self.modes[1] };
+            let mg = Mat::<f64>::from_fn(ng, ng, |i, j| m[(idx[i], idx[j])]);
+            if want == 0 || mg.norm_max() == 0.0 {
+                continue;
+            }
+            // Fixed-interface modes: K φ = ω² M φ as L⁻¹ M L⁻ᵀ y = y/ω² (M may
+            // be singular where a family has no inertia): two triangular solves.
+            let l = llt.L();
+            let mut x = mg.clone();
+            faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, x.as_mut(), faer::Par::Seq);
+            let mut c = x.transpose().to_owned();
+            faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, c.as_mut(), faer::Par::Seq);
+            let c = Mat::<f64>::from_fn(ng, ng, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+            let Ok(evd) = c.self_adjoint_eigen(Side::Lower) else {
+                return fail("its fixed-interface eigen-problem did not converge".into());
+            };
+            let (mu, y) = (evd.S().column_vector(), evd.U());
+            let top = (0..ng).map(|i| mu[i]).fold(0.0f64, f64::max);
+            // Largest μ first: the lowest frequencies.
+            let mut order: Vec<usize> = (0..ng).filter(|&j| mu[j] > 1e-14 * top).collect();
+            order.sort_by(|&a, &b| mu[b].total_cmp(&mu[a]));
+            let mut counts = [0usize; 3];
+            for j in order {
+                // φ = L⁻ᵀ y has φᵀ K φ = 1: scaled to φᵀ M φ = 1.
+                let mut phi = y.col(j).to_owned();
+                faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+                    l.transpose(),
+                    phi.as_mat_mut(),
+                    faer::Par::Seq,
+                );
+                let mphi = &mg * &phi;
+                let mut share = [0.0f64; 3];
+                for i in 0..ng {
+                    share[family(idx[i])] += phi[i] * mphi[i];
+                }
+                let f = (0..3).max_by(|&a, &b| share[a].total_cmp(&share[b])).unwrap_or(0);
+                if counts[f] < self.modes[f] {
+                    counts[f] += 1;
+                    let scale = 1.0 / mu[j].sqrt();
+                    modes.push((f, idx.iter().zip(phi.iter()).map(|(&r, &v)| (r, v * scale)).collect()));
+                }
+                if counts.iter().sum::<usize>() == want {
+                    break;
+                }
             }
         }
-        let nm = picked.len();
-        let n = ni + 5;
-        // T = [[Ψ, Φ], [I, 0]], Φ mass-normalized.
+        let nm = modes.len();
         let mut t = Mat::<f64>::zeros(n, 5 + nm);
         for r in 0..ni {
             for c in 0..5 {
@@ -293,14 +318,13 @@ impl Flexbeam {
         const FAMILY: [&str; 3] = ["lag", "flap", "torsion"];
         let mut names = vec![];
         let mut seen = [0usize; 3];
-        for (c, &(j, f)) in picked.iter().enumerate() {
-            // φ = L⁻ᵀ y has φᵀ K_II φ = 1: scale to φᵀ M_II φ = 1.
-            let scale = 1.0 / mu[j].sqrt();
-            for r in 0..ni {
-                t[(r, 5 + c)] = phi_all[(r, j)] * scale;
+        modes.sort_by_key(|x| x.0);
+        for (c, (f, phi)) in modes.iter().enumerate() {
+            for &(r, v) in phi {
+                t[(r, 5 + c)] = v;
             }
-            seen[f] += 1;
-            names.push(format!("{part}.{} {}", FAMILY[f], seen[f]));
+            seen[*f] += 1;
+            names.push(format!("{part}.{} {}", FAMILY[*f], seen[*f]));
         }
         let tt = t.transpose();
         let sym = |x: Mat<f64>| Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| 0.5 * (x[(i, j)] + x[(j, i)]));
