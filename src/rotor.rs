@@ -293,7 +293,8 @@ impl Rotor {
     /// apply. Undamped, non-gyroscopic systems (`ZᵀBZ = 0`) take the
     /// symmetric half-size path.
     fn solve_reduced(&self, op: &Operating, method: Method, vectors: bool) -> Result<Option<Modes>> {
-        if method == Method::Descriptor {
+        // A flexbeam with mass brings its own coordinates: the full assembly.
+        if method == Method::Descriptor || self.retention.has_own_coordinates() {
             return Ok(None);
         }
         op.check()?;

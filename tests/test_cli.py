@@ -58,7 +58,7 @@ def test_every_command_on_every_example(name, tmp_path):
     )
     assert len(data["values"]) == 5
     d = json.loads(run("divergence", f, "--json").stdout)
-    assert set(d) == {"divergence_rpm", "rigid_eq15_rpm", "neutral_directions"}
+    assert set(d) == {"divergence_rpm", "rigid_eq15_rpm", "neutral_directions", "searched_to_rpm"}
     assert "divergence" in run("divergence", f).stdout
 
 
