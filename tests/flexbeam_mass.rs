@@ -210,11 +210,9 @@ fn negligible_mass_is_the_massless_flexbeam() {
 }
 
 #[test]
-fn analyses_that_do_not_take_a_flexbeam_with_mass_say_so() {
+fn ground_resonance_does_not_take_a_flexbeam_with_mass_and_says_so() {
     let rotor = rotor_on(flexbeam(true), ModeCounts::new(4, 4, 2));
     let op = Operating::rpm(300.0);
-    let e = rotor.sensitivities(&op, &["flexbeam.ei_lag"], Method::Lagrange).unwrap_err();
-    assert!(matches!(&e, Error::Unsupported(s) if s.contains("flexbeam with mass")), "{e}");
     let hub = Hub::new(100.0, 100.0, 1e6, 1e6, 1e3, 1e3).unwrap();
     let e = GroundResonance::new(rotor.with_operating(op), 4, hub, 4).err().unwrap();
     assert!(matches!(&e, Error::Unsupported(s) if s.contains("flexbeam with mass")), "{e}");
@@ -251,5 +249,70 @@ fn flexbeam_with_mass_reads_and_writes_toml_and_agrees_across_methods() {
     assert_eq!(a.attached_vectors.nrows(), 7);
     for k in 0..6 {
         assert!((a.eigenvalues[k] - b.eigenvalues[k]).norm() < 1e-8 * a.eigenvalues[k].norm());
+    }
+}
+
+/// The sensitivities of a rotor with a flexbeam with mass come from central
+/// differences of the whole solve (docs/theory.md §8). Checked against the
+/// analytic ones (bordered pencil) of the same rotor with a massless
+/// flexbeam, to which a negligible mass is equal up to the elements'
+/// discretization (above): every parameter kind, damped and pitched.
+#[test]
+fn flexbeam_with_mass_sensitivities_by_difference_match_the_analytic_ones() {
+    let build = |mass: f64| {
+        let mut b = tapered_twisted();
+        (b.ei_lag, b.gj) = (Profile::Uniform(2.0e5), Profile::Uniform(6.0e4));
+        if mass > 0.0 {
+            b.mass = Profile::Uniform(mass);
+        }
+        let mut r = Retention::free();
+        r.add(Some("fb"), PartKind::Flexbeam(b)).unwrap();
+        r.add(
+            None,
+            PartKind::PitchLink(rotormodes::retention::PitchLink {
+                k_c: 2e6,
+                e_theta: 0.15,
+                delta3_deg: 20.0,
+                hinge: 0.0,
+            }),
+        )
+        .unwrap();
+        r.add(
+            None,
+            PartKind::LagDamper(rotormodes::retention::LagDamper { c_xi: 2e3, eps_xi: 0.2, k: 0.0, loss_factor: 0.0 }),
+        )
+        .unwrap();
+        Rotor::new(paper::blade(false, ModeCounts::new(4, 4, 2)).unwrap(), r)
+    };
+    let (fd, an) = (build(1e-9), build(0.0));
+    let op = Operating { rpm: 286.0, collective_deg: 6.0, coning_deg: 0.0 };
+    let params =
+        ["rpm", "collective_deg", "fb.ei_lag", "fb.gj", "pitch_link.k_c", "pitch_link.delta3_deg", "lag_damper.c_xi"];
+    let (a, b) = (
+        fd.sensitivities(&op, &params, Method::Lagrange).unwrap(),
+        an.sensitivities(&op, &params, Method::Lagrange).unwrap(),
+    );
+    assert!(a.warnings.iter().any(|w| w.contains("central differences")), "{:?}", a.warnings);
+    assert!(!b.warnings.iter().any(|w| w.contains("central differences")));
+    let mut worst = 0.0f64;
+    for k in 0..6 {
+        assert!((a.eigenvalues[k] - b.eigenvalues[k]).norm() < 1e-5 * b.eigenvalues[k].norm());
+        for j in 0..params.len() {
+            let p = b.values[j].abs().max(1.0);
+            let e = (a.d_eigenvalue[k][j] - b.d_eigenvalue[k][j]).norm() * p / b.eigenvalues[k].norm();
+            assert!(e.is_finite(), "{} / {}", a.kinds[k], params[j]);
+            worst = worst.max(e);
+        }
+    }
+    assert!(worst < 1e-5, "worst normalized difference {worst:.2e}");
+    // At rest (rpm 0 − h is not a speed): the forward difference.
+    let rest = Operating { rpm: 0.0, ..op };
+    let (a, b) = (
+        fd.sensitivities(&rest, &["rpm"], Method::Lagrange).unwrap(),
+        an.sensitivities(&rest, &["rpm"], Method::Lagrange).unwrap(),
+    );
+    for k in 0..6 {
+        let e = (a.d_eigenvalue[k][0] - b.d_eigenvalue[k][0]).norm() / b.eigenvalues[k].norm();
+        assert!(e < 1e-6, "{}: {e:.2e}", a.kinds[k]);
     }
 }

@@ -277,8 +277,11 @@ def test_flexbeam_with_mass_from_python():
     lag = sm.kind.index("lag 1")
     assert e.strain[lag, e.parts.index("flexbeam")] > 0.0
     assert abs(e.predicted_damping_ratio[lag] / sm.damping_ratio[lag] - 1.0) < 1e-2
-    with pytest.raises(rm.InputError, match="flexbeam with mass"):
-        heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi"])
+    # Sensitivities by differences of the solve (checked against the
+    # analytic ones in tests/flexbeam_mass.rs), said in a warning.
+    sens = heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi", "pitch_link.k_c"])
+    assert any("central differences" in w for w in sens.warnings)
+    assert np.isfinite(sens.d_frequency[:6]).all()
 
 
 def test_bearingless_divergence_stops_at_the_string_limit(tmp_path):

@@ -141,7 +141,8 @@ def _sensitivities(
     ``parameters``: any name of ``Retention.params`` (``k_xi``,
     ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
     ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
-    (docs/theory.md §8), at ``collective_deg`` and ``coning_deg`` (deg),
+    (docs/theory.md §8; by central differences of the solve, with a
+    warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg),
     with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
     ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
     masked entries. Returns a :class:`Sensitivities`."""

@@ -20,6 +20,7 @@ use faer::{c64, Mat};
 
 use crate::assembly::Method;
 use crate::error::{Error, Result};
+use crate::modes::Modes;
 use crate::retention::Load;
 use crate::rotor::{Operating, Rotor};
 
@@ -200,10 +201,12 @@ impl Rotor {
     /// [`crate::retention::Element::d_rows`]); for the collective and the
     /// coning the blade matrices are differentiated by a central difference
     /// of step [`ANGLE_STEP`]. An unknown name is an error naming the
-    /// accepted ones.
+    /// accepted ones. A retention that adds coordinates (a flexbeam with
+    /// mass, whose reduction changes with every parameter) is differentiated
+    /// by central differences of the whole solve instead
+    /// ([`DIFFERENCE_STEP`], modes matched by MAC), with a warning saying so.
     pub fn sensitivities(&self, op: &Operating, params: &[&str], method: Method) -> Result<Sensitivities> {
         op.check()?;
-        self.retention().without_own_coordinates("sensitivities")?;
         let mut values = Vec::with_capacity(params.len());
         for &p in params {
             values.push(match p {
@@ -223,6 +226,9 @@ impl Rotor {
                     v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
                 ));
             }
+        }
+        if self.retention().has_own_coordinates() {
+            return self.sensitivities_by_difference(op, params, values, warnings, method);
         }
         let modes = self.modes(op, method)?;
         let (bm, sys) = self.system(op, method)?;
@@ -321,7 +327,6 @@ impl Rotor {
         let mut d_eig = vec![vec![c64::new(f64::NAN, 0.0); params.len()]; n_modes];
         let mut validity = vec![vec![Validity::Valid; params.len()]; n_modes];
         let mut residual = 0.0f64;
-        let labels = modes.labels();
         for k in 0..n_modes {
             let lam = modes.eigenvalues[k];
             let x: Vec<c64> = modes.vectors.col_as_slice(k).to_vec();
@@ -362,21 +367,7 @@ impl Rotor {
             let (xr, yr): ([c64; 5], [c64; 5]) =
                 (std::array::from_fn(|t| x[idx[t]]), std::array::from_fn(|t| y[idx[t]]));
 
-            // Mode-level validity.
-            let repeated = modes
-                .eigenvalues
-                .iter()
-                .enumerate()
-                .any(|(j, m)| j != k && (m - lam).norm() <= REPEATED_TOLERANCE * lam.norm())
-                || modes.real_roots.iter().any(|&r| (c64::new(r, 0.0) - lam).norm() <= REPEATED_TOLERANCE * lam.norm());
-            let exceptional = 2.0 * lam.im <= EXCEPTIONAL_TOLERANCE * lam.norm() || !(kappa <= CONDITION_LIMIT);
-            let mode_state = if exceptional {
-                Validity::Exceptional
-            } else if repeated {
-                Validity::Repeated
-            } else {
-                Validity::Valid
-            };
+            let mode_state = mode_validity(&modes, k, kappa);
             for (j, pen) in pencils.iter().enumerate() {
                 if let Some(why) = &pen.undefined {
                     validity[k][j] = Validity::Undefined(why.clone());
@@ -411,6 +402,129 @@ impl Rotor {
                 d_eig[k][j] = -num / den;
             }
         }
+        Ok(finish(params, values, &modes, d_eig, validity, warnings, residual))
+    }
+
+    /// [`Rotor::sensitivities`] by central differences of the solve (step
+    /// [`DIFFERENCE_STEP`] of the value; a forward second-order difference
+    /// where the value minus the step is not accepted), each mode matched in
+    /// the perturbed solves by its MAC with the blade's mass.
+    fn sensitivities_by_difference(
+        &self,
+        op: &Operating,
+        params: &[&str],
+        values: Vec<f64>,
+        mut warnings: Vec<String>,
+        method: Method,
+    ) -> Result<Sensitivities> {
+        let modes = self.modes(op, method)?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let n_modes = modes.len();
+        warnings.push(
+            "the retention adds coordinates (a flexbeam with mass): derivatives by central differences of the solve"
+                .into(),
+        );
+        let mut d_eig = vec![vec![c64::new(f64::NAN, 0.0); params.len()]; n_modes];
+        let mut validity: Vec<Vec<Validity>> =
+            (0..n_modes).map(|k| vec![mode_validity(&modes, k, 0.0); params.len()]).collect();
+        for (j, (&p, &v)) in params.iter().zip(&values).enumerate() {
+            if !v.is_finite() {
+                for row in validity.iter_mut() {
+                    row[j] = Validity::Undefined(format!("{p} = {v}: the rate of an infinite value is not defined"));
+                }
+                continue;
+            }
+            let floor = match p {
+                "rpm" => 1e-2,
+                "collective_deg" | "coning_deg" => 1e-3,
+                _ => 1e-6,
+            };
+            let h = DIFFERENCE_STEP * v.abs().max(floor / DIFFERENCE_STEP);
+            let at = |x: f64| -> Result<Modes> {
+                match p {
+                    "rpm" => self.modes(&Operating { rpm: x, ..*op }, method),
+                    "collective_deg" => self.modes(&Operating { collective_deg: x, ..*op }, method),
+                    "coning_deg" => self.modes(&Operating { coning_deg: x, ..*op }, method),
+                    _ => self.with_retention(self.retention().with_params(&[(p, x)])?).modes(op, method),
+                }
+            };
+            // Central where v − h is accepted, else forward (second order):
+            // (−3f(v) + 4f(v+h) − f(v+2h))/2h.
+            let (solved, weights, own) = match at(v - h) {
+                Ok(minus) => (vec![minus, at(v + h)?], [-0.5, 0.5], 0.0),
+                Err(_) => (vec![at(v + h)?, at(v + 2.0 * h)?], [2.0, -0.5], -1.5),
+            };
+            for k in 0..n_modes {
+                if validity[k][j] != Validity::Valid {
+                    continue;
+                }
+                let x = modes.vectors.col_as_slice(k);
+                let mut dl = modes.eigenvalues[k] * own;
+                for (m, w) in solved.iter().zip(&weights) {
+                    let best = (0..m.len())
+                        .map(|i| (i, crate::analysis::mac(x, m.vectors.col_as_slice(i), &bm.a)))
+                        .max_by(|a, b| a.1.total_cmp(&b.1));
+                    match best {
+                        Some((i, mac)) if mac > MATCH_MAC => dl += m.eigenvalues[i] * *w,
+                        _ => {
+                            validity[k][j] = Validity::Undefined(format!(
+                                "{p}: mode {} not found in the perturbed solve (MAC below {MATCH_MAC})",
+                                k + 1
+                            ));
+                            break;
+                        }
+                    }
+                }
+                if validity[k][j] == Validity::Valid {
+                    d_eig[k][j] = dl / h;
+                }
+            }
+        }
+        let residual = modes.residual.unwrap_or(0.0);
+        Ok(finish(params, values, &modes, d_eig, validity, warnings, residual))
+    }
+}
+
+/// Relative step of [`Rotor::sensitivities`]' central differences.
+pub const DIFFERENCE_STEP: f64 = 1e-4;
+
+/// The MAC a mode must keep in a perturbed solve to be matched.
+pub const MATCH_MAC: f64 = 0.9;
+
+/// A mode's own validity: repeated, at an exceptional point or nearly
+/// defective (condition number `kappa`), or valid.
+fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
+    let lam = modes.eigenvalues[k];
+    let repeated = modes
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .any(|(j, m)| j != k && (m - lam).norm() <= REPEATED_TOLERANCE * lam.norm())
+        || modes.real_roots.iter().any(|&r| (c64::new(r, 0.0) - lam).norm() <= REPEATED_TOLERANCE * lam.norm());
+    let exceptional = 2.0 * lam.im <= EXCEPTIONAL_TOLERANCE * lam.norm() || !(kappa <= CONDITION_LIMIT);
+    if exceptional {
+        Validity::Exceptional
+    } else if repeated {
+        Validity::Repeated
+    } else {
+        Validity::Valid
+    }
+}
+
+/// The frequency and damping-ratio rates from `dλ`, the warnings of the
+/// masked entries, and the result.
+fn finish(
+    params: &[&str],
+    values: Vec<f64>,
+    modes: &Modes,
+    d_eig: Vec<Vec<c64>>,
+    validity: Vec<Vec<Validity>>,
+    mut warnings: Vec<String>,
+    residual: f64,
+) -> Sensitivities {
+    let n_modes = modes.len();
+    let labels = modes.labels();
+    {
         let mut d_freq = vec![vec![f64::NAN; params.len()]; n_modes];
         let mut d_zeta = vec![vec![f64::NAN; params.len()]; n_modes];
         for k in 0..n_modes {
@@ -440,7 +554,7 @@ impl Rotor {
         if residual > crate::rotor::RESIDUAL_TOLERANCE {
             warnings.push(format!("eigenvector residual {residual:.2e}: the derivatives may be inaccurate"));
         }
-        Ok(Sensitivities {
+        Sensitivities {
             params: params.iter().map(|s| s.to_string()).collect(),
             values,
             kinds: labels,
@@ -451,7 +565,7 @@ impl Rotor {
             validity,
             warnings,
             residual,
-        })
+        }
     }
 }
 
