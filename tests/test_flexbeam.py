@@ -279,7 +279,8 @@ def test_flexbeam_with_mass_from_python():
     assert abs(e.predicted_damping_ratio[lag] / sm.damping_ratio[lag] - 1.0) < 1e-2
     # Sensitivities by differences of the solve (checked against the
     # analytic ones in tests/flexbeam_mass.rs), said in a warning.
-    sens = heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi", "pitch_link.k_c"])
+    with pytest.warns(UserWarning, match="central differences"):
+        sens = heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi", "pitch_link.k_c"])
     assert any("central differences" in w for w in sens.warnings)
     assert np.isfinite(sens.d_frequency[:6]).all()
 
