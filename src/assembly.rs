@@ -119,11 +119,25 @@ impl System {
 /// shows (docs/theory.md, "Solver edge cases").
 pub const STIFFNESS_SPREAD_LIMIT: f64 = 1e8;
 
-/// Warnings for finite root stiffnesses past [`STIFFNESS_SPREAD_LIMIT`].
-fn stiffness_spread_warnings(a: &Mat<f64>, c: &Mat<f64>, rows: &RootRows, idx: &[usize; 5]) -> Vec<String> {
-    let blade = (0..a.nrows()).filter(|j| !idx.contains(j) && a[(*j, *j)] > 0.0).map(|j| c[(j, j)] / a[(j, j)]);
-    let top = blade.fold(0.0f64, f64::max);
-    spread_warnings(top, idx.map(|i| a[(i, i)]), rows)
+/// Largest ratio of a retention coordinate's `ω² = K/M` (a flexbeam with
+/// mass's fixed-interface modes) to the blade's largest `C_jj/A_jj` that a
+/// solve keeps: frequencies 100 times the highest in the basis. Above it a
+/// coordinate adds nothing the solve resolves (its statics are in the static
+/// shapes; its dynamics move the lowest frequencies by `(ω/ω_η)²`, below 1e-8
+/// of the paper's) and would cost the lowest modes their accuracy (round-off
+/// `ε ω_η²` on the stiffness), so it is dropped with a warning
+/// ([`RootRows::keep_resolved`]; docs/theory.md §3, "Flexbeam with mass").
+pub const OWN_COORDINATE_LIMIT: f64 = 1e4;
+
+/// The blade's largest `C_jj/A_jj` at `omega` over its own coordinates (the
+/// root DOFs excluded): the scale of [`STIFFNESS_SPREAD_LIMIT`] and
+/// [`OWN_COORDINATE_LIMIT`].
+pub fn blade_top(bm: &BladeMatrices, omega: f64) -> f64 {
+    let idx = bm.layout.root();
+    (0..bm.a.nrows())
+        .filter(|j| !idx.contains(j) && bm.a[(*j, *j)] > 0.0)
+        .map(|j| (bm.k_e[(j, j)] + omega * omega * bm.k_omega[(j, j)]) / bm.a[(j, j)])
+        .fold(0.0f64, f64::max)
 }
 
 /// [`stiffness_spread_warnings`] from the blade's largest `C_jj/A_jj`
@@ -146,6 +160,16 @@ pub(crate) fn spread_warnings(top: f64, root_mass: [f64; 5], rows: &RootRows) ->
 /// Combines blade matrices and retention rows at rotor speed `omega` (rad/s).
 pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method) -> Result<System> {
     rows.check()?;
+    let top = blade_top(bm, omega);
+    let mut kept;
+    let mut dropped = 0;
+    let rows = if rows.attached.is_empty() {
+        rows
+    } else {
+        kept = rows.clone();
+        dropped = kept.keep_resolved(top);
+        &kept
+    };
     let lay: Layout = bm.layout;
     let nb = lay.n();
     // A flexbeam with mass adds its own coordinates after the blade's
@@ -185,7 +209,13 @@ pub fn assemble(bm: &BladeMatrices, rows: &RootRows, omega: f64, method: Method)
         }
         offset += m;
     }
-    let mut warnings = stiffness_spread_warnings(&a, &c, rows, &idx);
+    let mut warnings = spread_warnings(top, idx.map(|i| a[(i, i)]), rows);
+    if dropped > 0 {
+        warnings.push(format!(
+            "{dropped} fixed-interface modes of a flexbeam with mass dropped: more than {} times the blade's highest frequency",
+            OWN_COORDINATE_LIMIT.sqrt()
+        ));
+    }
     if method == Method::Pseudo && !rows.constraints.is_empty() {
         let mut src = rows.constraint_sources.clone();
         src.dedup();

@@ -24,6 +24,7 @@ use crate::assembly::Method;
 use crate::eigen;
 use crate::error::{finite, non_negative, Error, Result};
 use crate::modes::{fixed, Family};
+use crate::retention::point_row;
 use crate::retention::root;
 use crate::rotor::{Operating, Rotor};
 
@@ -187,22 +188,29 @@ impl BladeModel {
     /// §7, "Blade modes"), each a modal oscillator with the mode's exact
     /// roots and its best real shape, mass-normalized.
     pub fn modal(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<BladeModel> {
-        rotor.retention().without_own_coordinates("ground resonance")?;
         if n_modes == 0 {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
         }
         let m = rotor.modes(op, method)?;
-        let bm = rotor.blade_matrices(op.collective(), op.coning())?;
-        let (st_q, sr_q) = first_moment_rows(rotor, op);
-        let a = &bm.a;
+        let (_, sys) = rotor.system(op, method)?;
+        let (st_q, sr_q, moving_mass) = first_moment_rows(rotor, op)?;
+        // Over every coordinate: the blade's and the retention's own (a
+        // flexbeam with mass), the root hardware's mass included.
+        let a = &sys.a;
         let n = a.nrows();
-        let col = |v: &Mat<c64>, k: usize| -> Vec<c64> { v.col_as_slice(k).to_vec() };
+        let col = |v: &Mat<c64>, extra: &Mat<c64>, k: usize| -> Vec<c64> {
+            let mut x = v.col_as_slice(k).to_vec();
+            if extra.ncols() > k {
+                x.extend_from_slice(extra.col_as_slice(k));
+            }
+            x
+        };
         // Candidates: (natural frequency, roots, vector, name).
         let mut cand: Vec<Candidate> = vec![];
         for (k, kind) in m.kinds.iter().enumerate() {
             if kind.family == Family::Lag {
                 let l = m.eigenvalues[k];
-                cand.push((l.norm(), (l, l.conj()), col(&m.vectors, k), kind.to_string()));
+                cand.push((l.norm(), (l, l.conj()), col(&m.vectors, &m.attached_vectors, k), kind.to_string()));
             }
         }
         // Lag-dominated real roots with a vector (the second root of a zero
@@ -210,7 +218,7 @@ impl BladeModel {
         let lagish = |e: &[f64; 3]| e[0] > 0.0 && e[0] >= e[1] && e[0] >= e[2];
         let mut real: Vec<(f64, Vec<c64>)> = (0..m.real_roots.len())
             .filter(|&k| m.real_energy_fractions.get(k).is_some_and(lagish))
-            .map(|k| (m.real_roots[k], col(&m.real_vectors, k)))
+            .map(|k| (m.real_roots[k], col(&m.real_vectors, &m.attached_real_vectors, k)))
             .collect();
         real.sort_by(|x, y| x.0.abs().total_cmp(&y.0.abs()));
         let mut n_real = 0;
@@ -226,7 +234,6 @@ impl BladeModel {
                 // root, or the fast root of a very strong damper): the partner
                 // of the 1-DOF projection on this root's vector, whose roots
                 // are the exact one and `−uᵀBu/uᵀAu − λ₀` (Vieta).
-                let (_, sys) = rotor.system(op, method)?;
                 let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
                 let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
                 let partner = if mu > 0.0 { -c / mu - l0 } else { 0.0 };
@@ -270,7 +277,7 @@ impl BladeModel {
             roots: vec![],
             names: vec![],
             imag_fraction: vec![],
-            blade_mass: rotor.blade().total_mass(),
+            blade_mass: moving_mass,
         };
         for (j, (_, (l1, l2), u, name)) in cand.into_iter().enumerate() {
             let (phi, lost) = real_shape(&u, a);
@@ -301,10 +308,9 @@ impl BladeModel {
     /// The whole blade, every coordinate of the constrained blade model (no
     /// modal truncation): the reference the modal model converges to.
     pub fn full(rotor: &Rotor, op: &Operating, method: Method) -> Result<BladeModel> {
-        rotor.retention().without_own_coordinates("ground resonance")?;
         let (_, sys) = rotor.system(op, method)?;
         let (a, b, c) = sys.reduced();
-        let (st_q, sr_q) = first_moment_rows(rotor, op);
+        let (st_q, sr_q, moving_mass) = first_moment_rows(rotor, op)?;
         let z = &sys.z;
         let proj = |f: &[f64]| -> Vec<f64> {
             (0..z.ncols()).map(|j| (0..z.nrows()).map(|i| z[(i, j)] * f[i]).sum()).collect()
@@ -319,7 +325,7 @@ impl BladeModel {
             roots: vec![],
             names: vec![],
             imag_fraction: vec![],
-            blade_mass: rotor.blade().total_mass(),
+            blade_mass: moving_mass,
         })
     }
 }
@@ -327,19 +333,47 @@ impl BladeModel {
 /// A blade mode candidate: natural frequency, roots, vector, name.
 type Candidate = (f64, (c64, c64), Vec<c64>, String);
 
-/// First-moment rows over `q`: lead `∫ m v ds` and radial `−sin β_c ∫ m w ds`.
-fn first_moment_rows(rotor: &Rotor, op: &Operating) -> (Vec<f64>, Vec<f64>) {
+/// First-moment rows over every coordinate of the assembled system (the
+/// blade's, then the retention's own): lead `∫ m v ds` and radial
+/// `−sin β_c ∫ m w ds` of the blade, the root hardware (its point's lead and
+/// vertical displacement) and a flexbeam with mass (docs/theory.md §7);
+/// with the mass they move, the blade's plus the hardware's and flexbeams'.
+fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64>, f64)> {
     let lay = rotor.blade().layout();
     let (fv, fw) = rotor.blade().first_moments();
     let sb = op.coning().sin();
-    let n = lay.n();
+    let bm = rotor.blade_matrices(op.collective(), op.coning())?;
+    let mut rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
+    rows.check()?;
+    rows.keep_resolved(crate::assembly::blade_top(&bm, op.omega()));
+    let n = lay.n() + rows.attached_len();
     let mut st = vec![0.0; n];
-    let mut sr = vec![0.0; n];
+    let mut sw = vec![0.0; n];
     st[..lay.nv].copy_from_slice(&fv);
-    for (k, x) in fw.iter().enumerate() {
-        sr[lay.nv + k] = -sb * x;
+    sw[lay.nv..lay.nv + fw.len()].copy_from_slice(&fw);
+    let idx = lay.root();
+    let mut mass = rotor.blade().total_mass();
+    for p in rotor.retention().parts() {
+        if let crate::PartKind::Mass(h) = &p.kind {
+            let (gv, gw) = (point_row(h.at, [0.0, 1.0, 0.0]), point_row(h.at, [0.0, 0.0, 1.0]));
+            for t in 0..5 {
+                st[idx[t]] += h.mass * gv[t];
+                sw[idx[t]] += h.mass * gw[t];
+            }
+            mass += h.mass;
+        }
     }
-    (st, sr)
+    let mut offset = lay.n();
+    for at in &rows.attached {
+        for k in 0..5 + at.len() {
+            let i = if k < 5 { idx[k] } else { offset + k - 5 };
+            st[i] += at.first_moments[0][k];
+            sw[i] += at.first_moments[1][k];
+        }
+        offset += at.len();
+        mass += at.total_mass;
+    }
+    Ok((st, sw.into_iter().map(|x| -sb * x).collect(), mass))
 }
 
 fn quad_form(x: &[f64], a: &Mat<f64>) -> f64 {
@@ -638,7 +672,6 @@ impl GroundResonance {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
         }
         hub.check()?;
-        rotor.retention().without_own_coordinates("ground resonance")?;
         let op = rotor.default_operating();
         Ok(GroundResonance {
             rotor,

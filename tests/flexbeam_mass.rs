@@ -12,7 +12,7 @@ use common::{rel, FeBeam};
 use rotormodes::blade::Basis;
 use rotormodes::ground_resonance::{GroundResonance, Hub};
 use rotormodes::retention::{Flexbeam, Load, Profile, RootFrame};
-use rotormodes::{paper, Blade, Error, Family, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
+use rotormodes::{paper, Blade, Family, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
 use std::f64::consts::PI;
 
 const EA: f64 = 0.5;
@@ -210,12 +210,26 @@ fn negligible_mass_is_the_massless_flexbeam() {
 }
 
 #[test]
-fn ground_resonance_does_not_take_a_flexbeam_with_mass_and_says_so() {
+fn ground_resonance_and_energy_take_a_flexbeam_with_mass() {
     let rotor = rotor_on(flexbeam(true), ModeCounts::new(4, 4, 2));
     let op = Operating::rpm(300.0);
+    // Ground resonance: the flexbeam's mass moves with the hub and its first
+    // moments couple; with a negligible mass it is the massless flexbeam's.
     let hub = Hub::new(100.0, 100.0, 1e6, 1e6, 1e3, 1e3).unwrap();
-    let e = GroundResonance::new(rotor.with_operating(op), 4, hub, 4).err().unwrap();
-    assert!(matches!(&e, Error::Unsupported(s) if s.contains("flexbeam with mass")), "{e}");
+    let gr = |beam: Flexbeam| {
+        GroundResonance::new(rotor_on(beam, ModeCounts::new(4, 4, 2)).with_operating(op), 4, hub, 2)
+            .unwrap()
+            .blade_model(op.rpm)
+            .unwrap()
+    };
+    let mut light = flexbeam(false);
+    light.mass = Profile::Uniform(1e-9);
+    let (a, b, heavy) = (gr(light), gr(flexbeam(false)), gr(flexbeam(true)));
+    for j in 0..2 {
+        assert!(rel(a.s_t[j].abs(), b.s_t[j].abs()) < 1e-6 && rel(a.stiffness[(j, j)], b.stiffness[(j, j)]) < 1e-6);
+    }
+    assert!(rel(heavy.blade_mass, b.blade_mass + 6.0) < 1e-9, "{} vs {}", heavy.blade_mass, b.blade_mass);
+    assert!(rel(heavy.s_t[0], b.s_t[0]) > 1e-4);
     // Energy by part counts the beam's modal strain energy with its part.
     let m = rotor.modes(&op, Method::Lagrange).unwrap();
     let e = m.energy_by_part().unwrap();
@@ -314,5 +328,101 @@ fn flexbeam_with_mass_sensitivities_by_difference_match_the_analytic_ones() {
     for k in 0..6 {
         let e = (a.d_eigenvalue[k][0] - b.d_eigenvalue[k][0]).norm() / b.eigenvalues[k].norm();
         assert!(e < 1e-6, "{}: {e:.2e}", a.kinds[k]);
+    }
+}
+
+#[test]
+fn flexbeam_first_moments_match_the_cubic_static_shapes() {
+    // Uniform, no tension, at rest: a unit end displacement with no slope is
+    // 3σ² − 2σ³ (σ = s/L), a unit end slope L(σ³ − σ²) (the cantilever
+    // statics of any strength-of-materials text), so ∫ m ψ ds is m L/2 and
+    // −m L²/12; the beam's mass is m L.
+    let (m, l) = (7.0, EA);
+    let mut beam = Flexbeam::new(vec![0.0, l], BEAM_EI_LAG, BEAM_EI_FLAP, BEAM_GJ);
+    beam.mass = Profile::Uniform(m);
+    let mut r = Retention::free();
+    r.add(Some("fb"), PartKind::Flexbeam(beam)).unwrap();
+    let rows =
+        r.rows_at(&Load { t0: 0.0, omega: 0.0, collective: 0.0, frame: RootFrame { attachment: l, coning: 0.0 } });
+    let at = &rows.attached[0];
+    let [lead, vertical] = &at.first_moments;
+    for (row, (d, s)) in [(lead, (0, 1)), (vertical, (2, 3))] {
+        assert!(rel(row[d], m * l / 2.0) < 1e-10, "{}", row[d]);
+        assert!(rel(row[s], -m * l * l / 12.0) < 1e-10, "{}", row[s]);
+    }
+    assert_eq!((lead[2], lead[3], lead[4], vertical[0], vertical[1]), (0.0, 0.0, 0.0, 0.0, 0.0));
+    assert!(rel(at.total_mass, m * l) < 1e-12);
+}
+
+/// A vanishing inertia leaves fixed-interface modes far above every blade
+/// frequency: they are dropped (with a warning) rather than let their
+/// `ω² ≈ 1e20` cost the lowest modes their accuracy, so the result tends
+/// to the massless flexbeam's on every path (undamped, coned, descriptor).
+#[test]
+fn vanishing_flexbeam_inertia_tends_to_the_massless_flexbeam() {
+    let beam = |mass: f64, i_zz: f64| {
+        let mut b = Flexbeam::new(vec![0.0, 0.6], 4e5, 5e4, 2e4);
+        (b.mass, b.i_zz) = (Profile::Uniform(mass), Profile::Uniform(i_zz));
+        let mut r = Retention::free();
+        r.add(Some("fb"), PartKind::Flexbeam(b)).unwrap();
+        Rotor::new(
+            Blade::uniform(6.0, 0.6, 9.0, 0.01, 0.1, 1.8e5, 2e6, 4e4, vec![], ModeCounts::new(4, 4, 2)).unwrap(),
+            r,
+        )
+    };
+    for op in [Operating::rpm(300.0), Operating { rpm: 300.0, collective_deg: 0.0, coning_deg: 2.0 }] {
+        let reference = beam(0.0, 0.0).modes(&op, Method::Lagrange).unwrap().frequency();
+        for (mass, i_zz) in [(1e-9, 0.0), (1e-12, 0.0), (1e-30, 0.0), (0.0, 1e-15)] {
+            for method in [Method::Lagrange, Method::Descriptor] {
+                let m = beam(mass, i_zz).modes(&op, method).unwrap();
+                for k in 0..6 {
+                    let e = rel(m.frequency()[k], reference[k]);
+                    assert!(e < 1e-6, "mass {mass:e}, i_zz {i_zz:e}, {method:?}, {op:?}: mode {k} off by {e:.1e}");
+                }
+                assert!(m.warnings.iter().any(|w| w.contains("dropped")), "{:?}", m.warnings);
+            }
+        }
+    }
+}
+
+/// The divergence search takes a flexbeam with mass through its static
+/// condensation: a negligible mass gives the massless result, a real one
+/// the same kind of answer, confirmed by the eigen-solve.
+#[test]
+fn divergence_takes_a_flexbeam_with_mass() {
+    let text = include_str!("../python/rotormodes/examples/bearingless.toml");
+    let base = Rotor::from_toml(text).unwrap();
+    let with = |mass: f64| {
+        base.with_retention(
+            base.retention().with_params(&[("flexbeam.mass", mass), ("flexbeam.i_zz", mass * 1e-3)]).unwrap(),
+        )
+    };
+    let d0 = rotormodes::analysis::divergence(&base, 0.0, 0.0).unwrap();
+    let d1 = rotormodes::analysis::divergence(&with(1e-9), 0.0, 0.0).unwrap();
+    assert_eq!(d0.rpm, d1.rpm);
+    assert!(rel(d0.searched_to_rpm.unwrap(), d1.searched_to_rpm.unwrap()) < 1e-6, "{d0:?} {d1:?}");
+    let heavy = with(3.0);
+    let d = rotormodes::analysis::divergence(&heavy, 0.0, 0.0).unwrap();
+    assert_eq!(d.rpm, None, "{d:?}");
+    let m = heavy.modes(&Operating::rpm(0.9 * d.searched_to_rpm.unwrap()), Method::Lagrange).unwrap();
+    assert!(m.divergent_roots().is_empty(), "{:?}", m.real_roots);
+}
+
+/// A table of many stations is meshed uniformly (at most the element cap),
+/// not two elements per interval: a uniform beam given at 301 stations
+/// gives the 2-station beam's frequencies.
+#[test]
+fn a_finely_tabulated_flexbeam_is_meshed_within_the_cap() {
+    let stations = |n: usize| {
+        let span: Vec<f64> = (0..n).map(|i| EA * i as f64 / (n - 1) as f64).collect();
+        let mut b = Flexbeam::new(span, vec![BEAM_EI_LAG; n], vec![BEAM_EI_FLAP; n], vec![BEAM_GJ; n]);
+        b.mass = Profile::Stations(vec![12.0; n]);
+        b
+    };
+    let op = Operating::rpm(300.0);
+    let a = rotor_on(stations(2), ModeCounts::new(4, 4, 2)).modes(&op, Method::Lagrange).unwrap();
+    let b = rotor_on(stations(301), ModeCounts::new(4, 4, 2)).modes(&op, Method::Lagrange).unwrap();
+    for k in 0..8 {
+        assert!(rel(a.frequency()[k], b.frequency()[k]) < 1e-7, "mode {k}");
     }
 }

@@ -84,6 +84,35 @@ fn stiff_blade_modal_model_is_the_rigid_lagging_blade() {
 }
 
 #[test]
+fn root_hardware_joins_the_rigid_lagging_blade_and_the_hub() {
+    // Coleman & Feingold (NACA Report 1351) with a point mass M on the root
+    // body at x from the lag hinge (at the attachment e): it lags with the
+    // blade, so S = S_b + M x, I = I_b + M x² + I_zz (its own inertia), the
+    // centrifugal hinge moment Ω² e S gives ν² = e S / I, the hub coupling
+    // is S (s_t² = S²/I, mass-normalized) and the mass moves with the hub.
+    let (e, m, len) = (0.3, 10.0, 5.7f64);
+    let (mh, x, izz) = (6.0, 0.25, 0.04);
+    let (sb, ib) = (m * len * len / 2.0 + mh * x, m * len.powi(3) / 3.0 + mh * x * x + izz);
+    let c = 900.0;
+    let mut rotor = hinged(1e12, ModeCounts::new(3, 1, 1), c);
+    let mut r = rotor.retention().clone();
+    r.add(
+        Some("bracket"),
+        PartKind::Mass(rotormodes::retention::HardwareMass { at: [x, 0.0, 0.0], mass: mh, inertia: [0.0, 0.0, izz] }),
+    )
+    .unwrap();
+    rotor = rotor.with_retention(r);
+    let gr = GroundResonance::new(rotor, 4, Hub::new(500.0, 400.0, 2e5, 1e5, 0.0, 0.0).unwrap(), 1).unwrap();
+    let rpm = 300.0;
+    let om = rpm * PI / 30.0;
+    let b = gr.blade_model(rpm).unwrap();
+    assert_relative_eq!(b.stiffness[(0, 0)] / (om * om), e * sb / ib, max_relative = 1e-6);
+    assert_relative_eq!(b.s_t[0] * b.s_t[0], sb * sb / ib, max_relative = 1e-6);
+    assert_relative_eq!(b.damping[(0, 0)], c / ib, max_relative = 1e-6);
+    assert_relative_eq!(b.blade_mass, m * len + mh, max_relative = 1e-12);
+}
+
+#[test]
 fn decoupled_groups_keep_the_isolated_blades_roots() {
     // Multiblade coordinates (Coleman & Feingold; Johnson, Helicopter
     // Theory, "Mechanical instability"): the collective and differential

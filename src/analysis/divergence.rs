@@ -59,7 +59,13 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let mut strap = crate::retention::Retention::free();
     for p in ret.parts() {
         let target = if p.kind.element().speed_dependent() { &mut strap } else { &mut plain };
-        target.add(Some(&p.name), p.kind.clone())?;
+        let mut kind = p.kind.clone();
+        // Statics only: a flexbeam with mass by its condensation K_c, without
+        // its fixed-interface modes.
+        if let crate::PartKind::Flexbeam(f) = &mut kind {
+            f.modes = [0; 3];
+        }
+        target.add(Some(&p.name), kind)?;
     }
     let r0 = plain.rows(0.0);
     let r1 = plain.rows(tau);
@@ -69,7 +75,11 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
             lin[i][j] = r1.stiffness[i][j] - r0.stiffness[i][j] + hw.centrifugal[i][j];
         }
     }
-    let sys = crate::assembly::assemble(&bm, &ret.rows(0.0), 0.0, Method::Lagrange)?;
+    // The null space of the constraints over the blade's coordinates (a
+    // flexbeam with mass enters statically, through its condensation K_c).
+    let mut r_static = ret.rows(0.0);
+    r_static.attached.clear();
+    let sys = crate::assembly::assemble(&bm, &r_static, 0.0, Method::Lagrange)?;
     let z = &sys.z;
     let zt = z.transpose();
     let k2 = zt * (&bm.k_omega + embed(&lin, idx, n)) * z;

@@ -107,7 +107,12 @@ impl Modes {
             Error::Unsupported("energy_by_part needs the eigenvectors: solve with vectors (Rotor::modes)".into())
         })?;
         let parts = ctx.retention.parts();
-        let rows: Vec<RootRows> = ctx.retention.part_rows(ctx.blade_tension, ctx.omega, ctx.collective, &ctx.frame);
+        let mut rows: Vec<RootRows> = ctx.retention.part_rows(ctx.blade_tension, ctx.omega, ctx.collective, &ctx.frame);
+        // The own coordinates the solve kept (docs/theory.md §3).
+        let top = crate::assembly::blade_top(&ctx.bm, ctx.omega);
+        for r in &mut rows {
+            r.keep_resolved(top);
+        }
         let own: usize = rows.iter().map(RootRows::attached_len).sum();
         if self.attached_vectors.nrows() != own {
             return Err(Error::Unsupported(

@@ -25,6 +25,12 @@ pub(crate) fn array(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         return Err(type_err(field, "a 1-D array of real numbers", obj));
     }
     let np = obj.py().import("numpy")?;
+    // Booleans are not numbers here (numpy would read them as 0 and 1).
+    if let Ok(raw) = np.call_method1("asarray", (obj,)) {
+        if raw.getattr("dtype")?.getattr("kind")?.extract::<String>()? == "b" {
+            return Err(type_err(field, "a 1-D array of real numbers", obj));
+        }
+    }
     let arr = np
         .call_method1("asarray", (obj, "float64"))
         .map_err(|_| type_err(field, "a 1-D array of real numbers", obj))?;
@@ -43,24 +49,30 @@ pub(crate) fn triple(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> 
 }
 
 pub(crate) fn mode_counts(obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
+    mode_counts_of("modes", "at least 1 cantilever mode", obj)
+}
+
+/// `(lag, flap, torsion)` counts of `field`; a negative count is an error
+/// saying `least` (what the owner accepts).
+pub(crate) fn mode_counts_of(field: &str, least: &str, obj: &Bound<'_, PyAny>) -> PyResult<ModeCounts> {
     let t: Vec<Bound<'_, PyAny>> = obj
         .try_iter()
-        .map_err(|_| type_err("modes", "a (lag, flap, torsion) tuple of integers", obj))?
+        .map_err(|_| type_err(field, "a (lag, flap, torsion) tuple of integers", obj))?
         .collect::<PyResult<_>>()?;
     if t.len() != 3 {
         return Err(InputError::new_err(format!("`modes`: expected (lag, flap, torsion), got {} entries", t.len())));
     }
     let mut n = [0usize; 3];
     for (i, x) in t.iter().enumerate() {
-        let field = ["modes.lag", "modes.flap", "modes.torsion"][i];
+        let field = format!("{field}.{}", ["lag", "flap", "torsion"][i]);
+        let field = field.as_str();
         if x.is_instance_of::<pyo3::types::PyBool>() {
             return Err(type_err(field, "an integer", x));
         }
         let v: i64 = x.extract().map_err(|_| type_err(field, "an integer", x))?;
         // Counts below 1 are the blade's to refuse (naming the family).
-        n[i] = usize::try_from(v).map_err(|_| {
-            InputError::new_err(format!("invalid value for `{field}`: {v} (at least 1 cantilever mode)"))
-        })?;
+        n[i] = usize::try_from(v)
+            .map_err(|_| InputError::new_err(format!("invalid value for `{field}`: {v} ({least})")))?;
     }
     Ok(ModeCounts::new(n[0], n[1], n[2]))
 }

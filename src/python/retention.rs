@@ -3,7 +3,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{array, dict_params, mode_counts, num, opt_num, triple, type_err};
+use super::convert::{array, dict_params, mode_counts_of, num, opt_num, triple, type_err};
 use super::InputError;
 use crate::retention::{
     Angular, FlapSnubber, Flexbeam, Flexstrap, HardwareMass, Hinge, LagDamper, LagSnubber, PitchLink, Point,
@@ -17,7 +17,9 @@ fn profile(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Profile> {
         None => Ok(Profile::Uniform(0.0)),
         Some(o) if o.is_none() => Ok(Profile::Uniform(0.0)),
         Some(o) => {
-            if o.extract::<f64>().is_ok() && !o.is_instance_of::<pyo3::types::PyBool>() {
+            if o.is_instance_of::<pyo3::types::PyBool>() {
+                Err(type_err(field, "a number or one value per station", o))
+            } else if o.extract::<f64>().is_ok() {
                 Ok(Profile::Uniform(num(field, o)?))
             } else {
                 Ok(Profile::Stations(array(field, o)?))
@@ -36,7 +38,8 @@ fn push<'py>(
     Ok(slf)
 }
 
-/// A root retention system: named parts on the rigid, massless root body.
+/// A root retention system: named parts on the rigid root body (massless
+/// unless it carries root hardware, `mass(...)`).
 /// Positions are metres relative to the attachment point; any stiffness may
 /// be `inf` (a constraint). Builder methods return the retention itself.
 /// Each builder's `name` names its part (default its type, e.g.
@@ -252,7 +255,8 @@ impl Retention {
     ) -> PyResult<Bound<'py, Self>> {
         let modes = match modes {
             Some(m) if !m.is_none() => {
-                let c = mode_counts(m)?;
+                let field = format!("{}.modes", name.unwrap_or("flexbeam"));
+                let c = mode_counts_of(&field, "a count of 0 or more", m)?;
                 [c.lag, c.flap, c.torsion]
             }
             _ => [4, 4, 2],

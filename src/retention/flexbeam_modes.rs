@@ -33,6 +33,18 @@ struct Section {
     gj: f64,
 }
 
+/// The finite-element model at one load: `M`, `G` per `Ω` and `K` over the
+/// DOFs `[interior …, root 5]` (`ni` interior), the first-moment vectors
+/// `∫ m N_i ds` on the v and w DOFs, and the mass `∫ m ds`.
+struct Fe {
+    m: Mat<f64>,
+    g: Mat<f64>,
+    k: Mat<f64>,
+    ni: usize,
+    first_moments: [Vec<f64>; 2],
+    mass: f64,
+}
+
 /// The reduction at one load: the static (constraint) stiffness on the root
 /// DOFs and the attached coordinates.
 pub(super) struct Reduction {
@@ -67,17 +79,34 @@ impl Flexbeam {
         cb * cb * t
     }
 
-    /// Number of finite elements on each table interval: about
-    /// `ELEMENTS · refine` over the span, at least two per interval, and
-    /// steps of at most `0.5/√(T/EI_min)` under the tension `t_max` (N), up
-    /// to `MAX_ELEMENTS · refine`.
-    fn elements(&self, t_max: f64, refine: usize) -> Vec<usize> {
+    /// The element nodes: about `ELEMENTS · refine` elements over the span,
+    /// more under the tension `t_max` (N) for steps of at most
+    /// `0.5/√(T/EI_min)`, up to `MAX_ELEMENTS · refine`. With few table
+    /// intervals every station is a node (at least two elements each);
+    /// with more than half as many intervals as elements the mesh is
+    /// uniform and the sections are interpolated inside the elements.
+    fn nodes(&self, t_max: f64, refine: usize) -> Vec<f64> {
         let len = self.length();
         let kappa = (t_max.max(0.0) / self.ei_min()).sqrt();
-        let total = ((ELEMENTS * refine) as f64).max((2.0 * kappa * len).min(MAX_ELEMENTS as f64) * refine as f64);
-        (0..self.span.len() - 1)
-            .map(|i| (((self.span[i + 1] - self.span[i]) / len * total).ceil() as usize).max(2))
-            .collect()
+        let total = (ELEMENTS as f64).max((2.0 * kappa * len).min(MAX_ELEMENTS as f64)) * refine as f64;
+        let intervals = self.span.len() - 1;
+        if (2 * intervals) as f64 <= total {
+            let mut out = vec![0.0];
+            for i in 0..intervals {
+                let (a, b) = (self.span[i], self.span[i + 1]);
+                let ne = (((b - a) / len * total).ceil() as usize).max(2);
+                out.extend((1..=ne).map(|k| a + (b - a) * k as f64 / ne as f64));
+            }
+            out
+        } else {
+            let ne = total.ceil() as usize;
+            (0..=ne).map(|k| len * k as f64 / ne as f64).collect()
+        }
+    }
+
+    /// The table interval holding station `s`.
+    fn interval(&self, s: f64) -> usize {
+        self.span.partition_point(|&x| x <= s).clamp(1, self.span.len() - 1) - 1
     }
 
     fn section(&self, i: usize, x: f64, g: &[f64], theta0: f64, cb: f64) -> Section {
@@ -105,12 +134,12 @@ impl Flexbeam {
     /// `[interior …, v₀, ξ, w₀, β, φ₀]`: cubic Hermite elements in lag and
     /// flap (`v, v', w, w'` at each node), quadratic ones in torsion (a
     /// mid-node `φ`), 6-point Gauss on each element; the hub node is clamped.
-    fn fe_matrices(&self, load: &Load, refine: usize) -> (Mat<f64>, Mat<f64>, Mat<f64>, usize) {
+    fn fe_matrices(&self, load: &Load, refine: usize) -> Fe {
         let (sb, cb) = load.frame.coning.sin_cos();
         let w2 = load.omega * load.omega;
         let t_tip = load.t0.max(0.0);
-        let counts = self.elements(t_tip + w2 * self.own_tension(0.0, cb), refine);
-        let n_el: usize = counts.iter().sum();
+        let nodes = self.nodes(t_tip + w2 * self.own_tension(0.0, cb), refine);
+        let n_el = nodes.len() - 1;
         let ndof = 6 * n_el;
         let n_int = ndof - 5;
         // Global index of node j's DOF d (node 0 clamped: None).
@@ -128,84 +157,84 @@ impl Flexbeam {
         let mut m = Mat::<f64>::zeros(ndof, ndof);
         let mut gy = Mat::<f64>::zeros(ndof, ndof);
         let mut k = Mat::<f64>::zeros(ndof, ndof);
-        let mut e = 0;
-        for (i, &ne) in counts.iter().enumerate() {
-            let h_int = self.span[i + 1] - self.span[i];
-            let h = h_int / ne as f64;
-            for sub in 0..ne {
-                let x0 = sub as f64 * h;
-                // Local DOFs: v_a, v'_a, v_b, v'_b | w_a, w'_a, w_b, w'_b | φ_a, φ_mid, φ_b.
-                let mut dofs = [None; 11];
-                for (l, (nd, d)) in
-                    [(e, 0), (e, 1), (e + 1, 0), (e + 1, 1), (e, 2), (e, 3), (e + 1, 2), (e + 1, 3), (e, 4)]
-                        .into_iter()
-                        .enumerate()
-                {
-                    dofs[l] = node(nd, d);
-                }
-                dofs[9] = Some(5 * (n_el - 1) + e);
-                dofs[10] = node(e + 1, 4);
-                for q in 0..6 {
-                    let xi = gx[q];
-                    let x = x0 + xi * h;
-                    let s = self.span[i] + x;
-                    let wq = gw[q] * h;
-                    let sec = self.section(i, x, &g, load.collective, cb);
-                    let tens = t_tip + w2 * self.own_tension(s, cb);
-                    let hm = [
-                        1.0 - 3.0 * xi * xi + 2.0 * xi.powi(3),
-                        h * (xi - 2.0 * xi * xi + xi.powi(3)),
-                        3.0 * xi * xi - 2.0 * xi.powi(3),
-                        h * (-xi * xi + xi.powi(3)),
-                    ];
-                    let h1 = [
-                        (-6.0 * xi + 6.0 * xi * xi) / h,
-                        1.0 - 4.0 * xi + 3.0 * xi * xi,
-                        (6.0 * xi - 6.0 * xi * xi) / h,
-                        -2.0 * xi + 3.0 * xi * xi,
-                    ];
-                    let h2 = [
-                        (-6.0 + 12.0 * xi) / (h * h),
-                        (-4.0 + 6.0 * xi) / h,
-                        (6.0 - 12.0 * xi) / (h * h),
-                        (-2.0 + 6.0 * xi) / h,
-                    ];
-                    let lq = [2.0 * (xi - 0.5) * (xi - 1.0), -4.0 * xi * (xi - 1.0), 2.0 * xi * (xi - 0.5)];
-                    let l1 = [(4.0 * xi - 3.0) / h, (4.0 - 8.0 * xi) / h, (4.0 * xi - 1.0) / h];
-                    let add = |mat: &mut Mat<f64>, a: Option<usize>, b: Option<usize>, x: f64| {
-                        if let (Some(a), Some(b)) = (a, b) {
-                            mat[(a, b)] += x;
-                        }
-                    };
-                    for a in 0..4 {
-                        for b in 0..4 {
-                            let (va, vb, wa, wb) = (dofs[a], dofs[b], dofs[4 + a], dofs[4 + b]);
-                            let nn = wq * hm[a] * hm[b];
-                            let d1 = wq * h1[a] * h1[b];
-                            let d2 = wq * h2[a] * h2[b];
-                            add(&mut m, va, vb, sec.mass * nn);
-                            add(&mut m, wa, wb, sec.mass * nn);
-                            // Coriolis of a coned beam, as the blade's (§2).
-                            add(&mut gy, va, wb, -2.0 * sb * sec.mass * nn);
-                            add(&mut gy, wb, va, 2.0 * sb * sec.mass * nn);
-                            add(&mut k, va, vb, sec.e[0] * d2 + tens * d1 - w2 * sec.mass * nn);
-                            add(&mut k, wa, wb, sec.e[2] * d2 + tens * d1 - w2 * sb * sb * sec.mass * nn);
-                            add(&mut k, va, wb, sec.e[1] * d2);
-                            add(&mut k, wb, va, sec.e[1] * d2);
-                        }
+        // ∫ m N_i ds on the v and w DOFs (first moments), and ∫ m ds.
+        let (mut fv, mut fw, mut total) = (vec![0.0; ndof], vec![0.0; ndof], 0.0);
+        for e in 0..n_el {
+            let (x0, h) = (nodes[e], nodes[e + 1] - nodes[e]);
+            // Local DOFs: v_a, v'_a, v_b, v'_b | w_a, w'_a, w_b, w'_b | φ_a, φ_mid, φ_b.
+            let mut dofs = [None; 11];
+            for (l, (nd, d)) in [(e, 0), (e, 1), (e + 1, 0), (e + 1, 1), (e, 2), (e, 3), (e + 1, 2), (e + 1, 3), (e, 4)]
+                .into_iter()
+                .enumerate()
+            {
+                dofs[l] = node(nd, d);
+            }
+            dofs[9] = Some(5 * (n_el - 1) + e);
+            dofs[10] = node(e + 1, 4);
+            for q in 0..6 {
+                let xi = gx[q];
+                let s = x0 + xi * h;
+                let i = self.interval(s);
+                let wq = gw[q] * h;
+                let sec = self.section(i, s - self.span[i], &g, load.collective, cb);
+                let tens = t_tip + w2 * self.own_tension(s, cb);
+                let hm = [
+                    1.0 - 3.0 * xi * xi + 2.0 * xi.powi(3),
+                    h * (xi - 2.0 * xi * xi + xi.powi(3)),
+                    3.0 * xi * xi - 2.0 * xi.powi(3),
+                    h * (-xi * xi + xi.powi(3)),
+                ];
+                let h1 = [
+                    (-6.0 * xi + 6.0 * xi * xi) / h,
+                    1.0 - 4.0 * xi + 3.0 * xi * xi,
+                    (6.0 * xi - 6.0 * xi * xi) / h,
+                    -2.0 * xi + 3.0 * xi * xi,
+                ];
+                let h2 = [
+                    (-6.0 + 12.0 * xi) / (h * h),
+                    (-4.0 + 6.0 * xi) / h,
+                    (6.0 - 12.0 * xi) / (h * h),
+                    (-2.0 + 6.0 * xi) / h,
+                ];
+                let lq = [2.0 * (xi - 0.5) * (xi - 1.0), -4.0 * xi * (xi - 1.0), 2.0 * xi * (xi - 0.5)];
+                let l1 = [(4.0 * xi - 3.0) / h, (4.0 - 8.0 * xi) / h, (4.0 * xi - 1.0) / h];
+                let add = |mat: &mut Mat<f64>, a: Option<usize>, b: Option<usize>, x: f64| {
+                    if let (Some(a), Some(b)) = (a, b) {
+                        mat[(a, b)] += x;
                     }
-                    for a in 0..3 {
-                        for b in 0..3 {
-                            let (pa, pb) = (dofs[8 + a], dofs[8 + b]);
-                            add(&mut m, pa, pb, wq * sec.ip * lq[a] * lq[b]);
-                            add(&mut k, pa, pb, wq * (sec.gj * l1[a] * l1[b] + w2 * sec.prop * lq[a] * lq[b]));
-                        }
+                };
+                total += wq * sec.mass;
+                for a in 0..4 {
+                    if let (Some(va), Some(wa)) = (dofs[a], dofs[4 + a]) {
+                        fv[va] += wq * sec.mass * hm[a];
+                        fw[wa] += wq * sec.mass * hm[a];
+                    }
+                    for b in 0..4 {
+                        let (va, vb, wa, wb) = (dofs[a], dofs[b], dofs[4 + a], dofs[4 + b]);
+                        let nn = wq * hm[a] * hm[b];
+                        let d1 = wq * h1[a] * h1[b];
+                        let d2 = wq * h2[a] * h2[b];
+                        add(&mut m, va, vb, sec.mass * nn);
+                        add(&mut m, wa, wb, sec.mass * nn);
+                        // Coriolis of a coned beam, as the blade's (§2).
+                        add(&mut gy, va, wb, -2.0 * sb * sec.mass * nn);
+                        add(&mut gy, wb, va, 2.0 * sb * sec.mass * nn);
+                        add(&mut k, va, vb, sec.e[0] * d2 + tens * d1 - w2 * sec.mass * nn);
+                        add(&mut k, wa, wb, sec.e[2] * d2 + tens * d1 - w2 * sb * sb * sec.mass * nn);
+                        add(&mut k, va, wb, sec.e[1] * d2);
+                        add(&mut k, wb, va, sec.e[1] * d2);
                     }
                 }
-                e += 1;
+                for a in 0..3 {
+                    for b in 0..3 {
+                        let (pa, pb) = (dofs[8 + a], dofs[8 + b]);
+                        add(&mut m, pa, pb, wq * sec.ip * lq[a] * lq[b]);
+                        add(&mut k, pa, pb, wq * (sec.gj * l1[a] * l1[b] + w2 * sec.prop * lq[a] * lq[b]));
+                    }
+                }
             }
         }
-        (m, gy, k, n_int)
+        Fe { m, g: gy, k, ni: n_int, first_moments: [fv, fw], mass: total }
     }
 
     /// The static condensation on `(v₀, ξ, w₀, β, φ₀)` of the beam with
@@ -223,7 +252,7 @@ impl Flexbeam {
     /// The reduction at `load` (`refine` multiplies the element count: the
     /// convergence study of the tests).
     pub(super) fn reduce(&self, part: &str, load: &Load, refine: usize) -> Reduction {
-        let (m, g, k, ni) = self.fe_matrices(load, refine);
+        let Fe { m, g, k, ni, first_moments: [fv, fw], mass: total_mass } = self.fe_matrices(load, refine);
         let fail = |why: String| Reduction {
             static_stiffness: [[0.0; 5]; 5],
             attached: Attached {
@@ -232,6 +261,8 @@ impl Flexbeam {
                 mass: Mat::zeros(5, 5),
                 damping: Mat::zeros(5, 5),
                 stiffness: Mat::zeros(5, 5),
+                first_moments: [vec![0.0; 5], vec![0.0; 5]],
+                total_mass: 0.0,
                 error: Some(Error::Numerical(format!("{part}: {why}"))),
             },
         };
@@ -341,9 +372,21 @@ impl Flexbeam {
         // shapes vanishes: K_II Ψ + K_IB = 0).
         let stiffness = Mat::<f64>::from_fn(5 + nm, 5 + nm, |i, j| if i >= 5 && j >= 5 { kr[(i, j)] } else { 0.0 });
         let damping = Mat::<f64>::from_fn(5 + nm, 5 + nm, |i, j| load.omega * gr[(i, j)]);
+        // First moments: Tᵀ f, f_i = ∫ m N_i ds on the v and w DOFs.
+        let first = |f: &[f64]| -> Vec<f64> { (0..5 + nm).map(|c| (0..n).map(|r| t[(r, c)] * f[r]).sum()).collect() };
+        let first_moments = [first(&fv), first(&fw)];
         Reduction {
             static_stiffness,
-            attached: Attached { source: part.into(), names, mass: mr, damping, stiffness, error: None },
+            attached: Attached {
+                source: part.into(),
+                names,
+                mass: mr,
+                damping,
+                stiffness,
+                first_moments,
+                total_mass,
+                error: None,
+            },
         }
     }
 }

@@ -373,6 +373,12 @@ pub struct Attached {
     pub damping: faer::Mat<f64>,
     /// Stiffness of its own coordinates (zero on the root rows and columns).
     pub stiffness: faer::Mat<f64>,
+    /// First moments of its mass per coordinate, in-plane `∫ m v ds` and
+    /// out-of-plane `∫ m w ds` (kg·m, or kg·m² per rad), for the
+    /// ground-resonance hub coupling (docs/theory.md §7).
+    pub first_moments: [Vec<f64>; 2],
+    /// Its mass (kg).
+    pub total_mass: f64,
     /// Why the part could not be reduced at this load (then the solve is an
     /// error naming it).
     pub error: Option<Error>,
@@ -479,6 +485,37 @@ impl RootRows {
             Some(e) => Err(e),
             None => Ok(()),
         }
+    }
+
+    /// Keeps the parts' own coordinates whose `ω² = K/M` is at most
+    /// [`crate::assembly::OWN_COORDINATE_LIMIT`] times `top` (the blade's
+    /// largest `C_jj/A_jj`, [`crate::assembly::blade_top`]) and drops the
+    /// others; returns how many it dropped.
+    pub fn keep_resolved(&mut self, top: f64) -> usize {
+        let mut dropped = 0;
+        for at in &mut self.attached {
+            let m = at.len();
+            let keep: Vec<usize> =
+                (0..5)
+                    .chain((5..5 + m).filter(|&i| {
+                        at.stiffness[(i, i)] <= crate::assembly::OWN_COORDINATE_LIMIT * top * at.mass[(i, i)]
+                    }))
+                    .collect();
+            if keep.len() == 5 + m {
+                continue;
+            }
+            dropped += 5 + m - keep.len();
+            let sub =
+                |x: &faer::Mat<f64>| faer::Mat::<f64>::from_fn(keep.len(), keep.len(), |i, j| x[(keep[i], keep[j])]);
+            at.mass = sub(&at.mass);
+            at.damping = sub(&at.damping);
+            at.stiffness = sub(&at.stiffness);
+            at.names = keep[5..].iter().map(|&i| at.names[i - 5].clone()).collect();
+            for f in &mut at.first_moments {
+                *f = keep.iter().map(|&i| f[i]).collect();
+            }
+        }
+        dropped
     }
 
     /// How many generalized coordinates the parts add (`Σ m`).
@@ -709,17 +746,6 @@ impl Retention {
     /// mass, docs/theory.md §3).
     pub fn has_own_coordinates(&self) -> bool {
         self.parts.iter().any(|p| matches!(&p.kind, PartKind::Flexbeam(f) if f.has_mass()))
-    }
-
-    /// An `Unsupported` error for an analysis (`what`) that does not take a
-    /// flexbeam with mass.
-    pub(crate) fn without_own_coordinates(&self, what: &str) -> Result<()> {
-        if self.has_own_coordinates() {
-            return Err(Error::Unsupported(format!(
-                "{what} does not take a flexbeam with mass (its fixed-interface coordinates); give its mass as root hardware and a massless flexbeam"
-            )));
-        }
-        Ok(())
     }
 
     /// The root hardware's blocks (every `mass` part) for a blade attached
