@@ -306,3 +306,20 @@ def test_bearingless_divergence_stops_at_the_string_limit(tmp_path):
         check=True,
     ).stdout
     assert "none up to" in out and "string" in out
+
+
+def test_ground_resonance_takes_a_flexbeam_with_mass():
+    """The flexbeam's mass moves with the hub and couples through its first
+    moments (docs/theory.md §7; tested in tests/flexbeam_mass.rs): a
+    negligible mass gives the massless result, a real one changes it."""
+    base = rm.load(rm.io.example_path("bearingless"))
+    hub = dict(m_x=800.0, m_y=800.0, k_x=2.0e6, k_y=2.0e6, c_x=5e3, c_y=5e3)
+
+    def regressing(mass):
+        rotor = base.with_retention(base.retention.with_params(**{"flexbeam.mass": mass}))
+        m = rm.GroundResonance(rotor, blades=4, hub=hub, blade_modes=1).modes(rpm=300)
+        return m.frequency[m.kind.index("regressing lag")]
+
+    bare, light, heavy = regressing(0.0), regressing(1e-9), regressing(4.0)
+    assert abs(light / bare - 1.0) < 1e-6
+    assert abs(heavy / bare - 1.0) > 1e-4
