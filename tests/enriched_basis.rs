@@ -241,3 +241,25 @@ fn bad_basis_inputs_are_typed_errors() {
     assert!(matches!(Basis::parse("cantilever", Some(300.0)), Err(Error::InvalidValue { .. })));
     assert_eq!(Basis::parse("enriched", None).unwrap(), Basis::enriched());
 }
+
+#[test]
+fn one_torsion_shape_is_the_first_cantilever_mode() {
+    // With one torsion shape the enriched basis keeps the first cantilever
+    // torsion mode (the static twist alone misses torsion 1 among the first
+    // six modes: 2.4e-3 at rest, damping off by 1e-1 on the tapered blade).
+    // Case I, enriched (5, 7, 1), against the converged (30, 30, 20)
+    // cantilever solve; measured 3.8e-4 over 0-400 rpm.
+    let conv = paper::case("I", ModeCounts::new(30, 30, 20), &[]).unwrap();
+    let rotor = paper::case("I", ModeCounts::new(5, 7, 1), &[]).unwrap();
+    let blade = rotor.blade().with_basis(Basis::enriched()).unwrap();
+    let rotor = Rotor::new(blade, rotor.retention().clone());
+    for rpm in [0.0, 286.0] {
+        let op = Operating::rpm(rpm);
+        let (m, r) = (rotor.modes(&op, Method::Lagrange).unwrap(), conv.modes(&op, Method::Lagrange).unwrap());
+        for i in 0..6 {
+            let (f, fr) = (m.frequency()[i], r.frequency()[i]);
+            assert!(rel(f, fr) < 1e-3, "{rpm} rpm, mode {}: {f} vs {fr}", i + 1);
+            assert!((m.damping_ratio()[i] - r.damping_ratio()[i]).abs() < 1e-4, "{rpm} rpm, mode {}", i + 1);
+        }
+    }
+}

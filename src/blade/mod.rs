@@ -81,7 +81,8 @@ pub enum Basis {
     /// Per bending family the cantilever modes `1 … n−2` and the first two
     /// rotating clamped-blade modes at `reference_rpm`; for torsion the
     /// cantilever modes `1 … n−1` and the static twist under the torque
-    /// `I_p(s)` of a unit root pitch; mass-orthonormal Ritz vectors.
+    /// `I_p(s)` of a unit root pitch (one torsion shape: the first
+    /// cantilever mode); mass-orthonormal Ritz vectors.
     Enriched {
         /// Rotor speed of the rotating clamped-blade modes (rpm, > 0).
         reference_rpm: f64,

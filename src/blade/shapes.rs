@@ -222,9 +222,11 @@ impl ShapeFamily {
             Basis::Cantilever => (Mat::from_fn(nf, n, |i, j| vecs[(i, j)]), fam.cantilever.clone()),
             Basis::Enriched { reference_rpm } => {
                 let mut cols: Vec<Vec<f64>> = Vec::new();
+                // One torsion shape is the first cantilever mode: the static
+                // twist alone misses the torsion mode (docs/theory.md §2).
                 let n_new = match inp.kind {
                     ShapeKind::Bending => n.min(2),
-                    ShapeKind::Torsion => 1,
+                    ShapeKind::Torsion => usize::from(n >= 2),
                 };
                 for j in 0..n - n_new {
                     cols.push((0..nf).map(|i| vecs[(i, j)]).collect());
@@ -251,7 +253,7 @@ impl ShapeFamily {
                             cols.push((0..nf).map(|i| rv[(i, j)]).collect());
                         }
                     }
-                    ShapeKind::Torsion => {
+                    ShapeKind::Torsion if n_new == 1 => {
                         // Static twist under the torque I_p(s) of a uniform
                         // unit root pitch: K⁻¹ b = V Λ⁻¹ Vᵀ b (VᵀMV = I).
                         let mut x = vec![0.0; nf];
@@ -263,6 +265,7 @@ impl ShapeFamily {
                         }
                         cols.push(x);
                     }
+                    ShapeKind::Torsion => {}
                 }
                 ritz(&cols, &mm, &kk)?
             }
