@@ -328,14 +328,14 @@ type Candidate = (f64, (c64, c64), Vec<c64>, String);
 /// First-moment rows over `q`: lead `∫ m v ds` and radial `−sin β_c ∫ m w ds`.
 fn first_moment_rows(rotor: &Rotor, op: &Operating) -> (Vec<f64>, Vec<f64>) {
     let lay = rotor.blade().layout();
-    let (fv, fw) = rotor.blade().first_moments();
+    let (fv, fw) = rotor.blade().first_moment_rows();
     let sb = op.coning().sin();
     let n = lay.n();
     let mut st = vec![0.0; n];
     let mut sr = vec![0.0; n];
-    st[..lay.nv].copy_from_slice(&fv);
+    st[..fv.len()].copy_from_slice(&fv);
     for (k, x) in fw.iter().enumerate() {
-        sr[lay.nv + k] = -sb * x;
+        sr[k] = -sb * x;
     }
     (st, sr)
 }

@@ -400,9 +400,11 @@ fn tip_values(q: &[c64], b: &crate::blade::BasisValues, nv: usize, nw: usize) ->
     let mut p = c64::new(0.0, 0.0);
     for j in 0..nv {
         v += q[j] * b.v[0][j];
+        w += q[j] * b.w_of_v[0][j];
     }
     for j in 0..nw {
         w += q[nv + j] * b.w[0][j];
+        v += q[nv + j] * b.v_of_w[0][j];
     }
     for j in 0..b.phi[0].len() {
         p += q[nv + nw + j] * b.phi[0][j];

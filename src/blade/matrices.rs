@@ -82,6 +82,31 @@ impl Blade {
         (fv, fw)
     }
 
+    /// [`Blade::first_moments`] as rows over all bending coordinates
+    /// `(q_v, q_w)` (length `nv + nw` each): `∫ m v ds` and `∫ m w ds` of a
+    /// deflection are the rows times `(q_v, q_w)`, also when the enriched
+    /// shapes of a twisted blade move both `v` and `w`.
+    pub fn first_moment_rows(&self) -> (Vec<f64>, Vec<f64>) {
+        let lay = self.layout();
+        let nb = lay.nv + lay.nw;
+        let (mut fv, mut fw) = (vec![0.0; nb], vec![0.0; nb]);
+        let q = &self.quad;
+        let mut add = |m: f64, b: &BasisValues| {
+            let (v, w) = bending_rows(b);
+            for k in 0..nb {
+                fv[k] += m * v[0][k];
+                fw[k] += m * w[0][k];
+            }
+        };
+        for iq in 0..q.s.len() {
+            add(q.w[iq] * q.mass[iq], &q.basis[iq]);
+        }
+        for &(s, mk) in &self.point_masses {
+            add(mk, &self.basis_at(s));
+        }
+        (fv, fw)
+    }
+
     /// Modal matrices of paper Eq. 1 for a collective `theta0` (rad) and a
     /// coning angle `beta_c` (rad), split by powers of the rotor speed.
     pub fn matrices(&self, theta0: f64, beta_c: f64) -> Result<BladeMatrices> {
@@ -91,6 +116,8 @@ impl Blade {
         let n = lay.n();
         let (nv, nw, np) = (lay.nv, lay.nw, lay.nphi);
         let (o_w, o_p) = (lay.w0(), lay.phi0());
+        let coupled = self.coupled_shapes();
+        let nb = nv + nw;
         let (sb, cb) = beta_c.sin_cos();
         let ea = self.attachment;
         let q = &self.quad;
@@ -115,6 +142,34 @@ impl Blade {
             let ip = q.i_yy[iq] + q.i_zz[iq];
             let prop = (q.i_zz[iq] - q.i_yy[iq]) * (2.0 * th).cos() * cb * cb;
             let bv = &q.basis[iq];
+            if coupled {
+                // Every bending coordinate moves both v and w.
+                let (v, w) = bending_rows(bv);
+                for k in 0..nb {
+                    for l in 0..nb {
+                        a[(k, l)] += wq * m * (v[0][k] * v[0][l] + w[0][k] * w[0][l]);
+                        ke[(k, l)] += wq
+                            * (ei_vv * v[2][k] * v[2][l]
+                                + ei_vw * (v[2][k] * w[2][l] + w[2][k] * v[2][l])
+                                + ei_ww * w[2][k] * w[2][l]);
+                        ko[(k, l)] += wq
+                            * (tau * (v[1][k] * v[1][l] + w[1][k] * w[1][l])
+                                - m * v[0][k] * v[0][l]
+                                - sb * sb * m * w[0][k] * w[0][l]);
+                        // Coriolis: G_kl = 2 sin β_c (P_lk − P_kl), P_kl = ∫ m V_k W_l.
+                        g[(k, l)] += 2.0 * sb * wq * m * (v[0][l] * w[0][k] - v[0][k] * w[0][l]);
+                    }
+                }
+                let (p, p1) = (&bv.phi[0], &bv.phi[1]);
+                for i in 0..np {
+                    for j in 0..np {
+                        a[(o_p + i, o_p + j)] += wq * ip * p[i] * p[j];
+                        ke[(o_p + i, o_p + j)] += wq * q.gj[iq] * p1[i] * p1[j];
+                        ko[(o_p + i, o_p + j)] += wq * prop * p[i] * p[j];
+                    }
+                }
+                continue;
+            }
             let (v, v1, v2) = (&bv.v[0], &bv.v[1], &bv.v[2]);
             let (w, w1, w2) = (&bv.w[0], &bv.w[1], &bv.w[2]);
             let (p, p1) = (&bv.phi[0], &bv.phi[1]);
@@ -150,6 +205,17 @@ impl Blade {
         }
         for &(s, mk) in &self.point_masses {
             let bv = self.basis_at(s);
+            if coupled {
+                let (v, w) = bending_rows(&bv);
+                for k in 0..nb {
+                    for l in 0..nb {
+                        a[(k, l)] += mk * (v[0][k] * v[0][l] + w[0][k] * w[0][l]);
+                        ko[(k, l)] -= mk * (v[0][k] * v[0][l] + sb * sb * w[0][k] * w[0][l]);
+                        g[(k, l)] += 2.0 * sb * mk * (v[0][l] * w[0][k] - v[0][k] * w[0][l]);
+                    }
+                }
+                continue;
+            }
             let (v, w) = (&bv.v[0], &bv.w[0]);
             for i in 0..nv {
                 for j in 0..nv {
@@ -172,6 +238,16 @@ impl Blade {
         let tension_root = cb * (ea * self.root_m0() + cb * self.root_m1()) + point_tension(-1.0);
         Ok(BladeMatrices { layout: lay, a, g, k_e: ke, k_omega: ko, tension_root, theta0, beta_c })
     }
+}
+
+/// `v`, `v'`, `v''` and `w`, `w'`, `w''` of every bending coordinate
+/// `(q_v, q_w)` at one station, cross content included.
+fn bending_rows(b: &BasisValues) -> ([Vec<f64>; 3], [Vec<f64>; 3]) {
+    let join = |x: &Vec<f64>, y: &Vec<f64>| x.iter().chain(y).copied().collect::<Vec<f64>>();
+    (
+        [join(&b.v[0], &b.v_of_w[0]), join(&b.v[1], &b.v_of_w[1]), join(&b.v[2], &b.v_of_w[2])],
+        [join(&b.w_of_v[0], &b.w[0]), join(&b.w_of_v[1], &b.w[1]), join(&b.w_of_v[2], &b.w[2])],
+    )
 }
 
 /// Modal matrices of one blade at one `(θ₀, β_c)`, split by powers of `Ω`:

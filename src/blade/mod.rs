@@ -184,6 +184,12 @@ pub struct BasisValues {
     pub w: [Vec<f64>; 3],
     /// `Fφ_l, Fφ_l'` (length `nphi` each).
     pub phi: [Vec<f64>; 2],
+    /// The flap content `w, w', w''` of the lag coordinates (length `nv`
+    /// each): zero but for the coupled enriched shapes of a twisted blade
+    /// (docs/theory.md §2, "The enriched basis").
+    pub w_of_v: [Vec<f64>; 3],
+    /// The lag content `v, v', v''` of the flap coordinates (length `nw`).
+    pub v_of_w: [Vec<f64>; 3],
 }
 
 /// A blade outboard of its attachment point, with its generalized
@@ -253,8 +259,15 @@ impl Blade {
         let uni_lag = is_constant(&sections.mass) && is_constant(&sections.ei_lag);
         let uni_flap = is_constant(&sections.mass) && is_constant(&sections.ei_flap);
         let uni_tor = is_constant(&sections.i_p()) && is_constant(&sections.gj);
-        let nf_lag = shapes::n_functions(modes.lag, uni_lag, basis);
-        let nf_flap = shapes::n_functions(modes.flap, uni_flap, basis);
+        let mut nf_lag = shapes::n_functions(modes.lag, uni_lag, basis);
+        let mut nf_flap = shapes::n_functions(modes.flap, uni_flap, basis);
+        // A twisted blade's enriched bending shapes are coupled modes, on
+        // the same functions in both families.
+        let coupled = matches!(basis, Basis::Enriched { .. }) && sections.twist_deg.iter().any(|&t| t != 0.0);
+        if coupled {
+            nf_lag = nf_lag.max(nf_flap);
+            nf_flap = nf_lag;
+        }
         let nf_tor = shapes::n_functions(modes.torsion, uni_tor, basis);
         let nb = nf_lag.max(nf_flap);
         let roots = clamped_free_roots(nb);
@@ -287,11 +300,45 @@ impl Blade {
             };
             ShapeFamily::build(&inp, basis)
         };
-        let lag = family(ShapeKind::Bending, modes.lag, nf_lag, &quad.ei_lag, true)?;
-        let flap = family(ShapeKind::Bending, modes.flap, nf_flap, &quad.ei_flap, false)?;
+        let mut lag = family(ShapeKind::Bending, modes.lag, nf_lag, &quad.ei_lag, true)?;
+        let mut flap = family(ShapeKind::Bending, modes.flap, nf_flap, &quad.ei_flap, false)?;
+        if let (true, Basis::Enriched { reference_rpm }) = (coupled, basis) {
+            let nq = quad.s.len();
+            let (mut ei_vv, mut ei_vw, mut ei_ww) = (vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]);
+            for i in 0..nq {
+                let (st, ct) = quad.twist[i].sin_cos();
+                let (l, f) = (quad.ei_lag[i], quad.ei_flap[i]);
+                ei_vv[i] = l * ct * ct + f * st * st;
+                ei_ww[i] = l * st * st + f * ct * ct;
+                ei_vw[i] = (l - f) * st * ct;
+            }
+            let inp = shapes::CoupledInput {
+                n_lag: modes.lag,
+                n_flap: modes.flap,
+                n_fun: nf_lag,
+                len: length,
+                roots: &roots,
+                s: &quad.s,
+                w: &quad.w,
+                mass: &quad.mass,
+                ei_vv: &ei_vv,
+                ei_vw: &ei_vw,
+                ei_ww: &ei_ww,
+                tension: &tension,
+                point_masses: &point_masses,
+                reference_rpm,
+            };
+            shapes::couple(&inp, &mut lag, &mut flap)?;
+        }
         let torsion = family(ShapeKind::Torsion, modes.torsion, nf_tor, &quad.gj, false)?;
 
-        let empty = BasisValues { v: Default::default(), w: Default::default(), phi: Default::default() };
+        let empty = BasisValues {
+            v: Default::default(),
+            w: Default::default(),
+            phi: Default::default(),
+            w_of_v: Default::default(),
+            v_of_w: Default::default(),
+        };
         let mut blade =
             Blade { radius, attachment, sections, point_masses, modes, basis, lag, flap, torsion, quad, tip: empty };
         blade.tip = blade.eval_basis(length);
@@ -406,6 +453,12 @@ impl Blade {
         (self.lag.cantilever.clone(), self.flap.cantilever.clone(), self.torsion.cantilever.clone())
     }
 
+    /// Whether the bending shapes are coupled (each lag or flap coordinate
+    /// moves both `v` and `w`): the enriched basis of a twisted blade.
+    pub fn coupled_shapes(&self) -> bool {
+        self.lag.is_coupled() || self.flap.is_coupled()
+    }
+
     /// Highest nonrotating frequency the retained shapes resolve (rad/s):
     /// the highest retained cantilever frequency for the cantilever basis,
     /// the highest Ritz value of each family's shapes for the enriched one.
@@ -437,7 +490,23 @@ impl Blade {
             phi[0].push(m.0);
             phi[1].push(m.1);
         }
-        BasisValues { v: bend(self.lag.eval(len, s)), w: bend(self.flap.eval(len, s)), phi }
+        // Cross content: zero for the rigid root modes and uncoupled shapes.
+        let cross = |fam: &ShapeFamily, n: usize| {
+            let mut out = [vec![0.0, 0.0], vec![0.0, 0.0], vec![0.0, 0.0]];
+            for m in fam.eval_cross(len, s, n) {
+                out[0].push(m.0);
+                out[1].push(m.1);
+                out[2].push(m.2);
+            }
+            out
+        };
+        BasisValues {
+            v: bend(self.lag.eval(len, s)),
+            w: bend(self.flap.eval(len, s)),
+            phi,
+            w_of_v: cross(&self.lag, self.modes.lag),
+            v_of_w: cross(&self.flap, self.modes.flap),
+        }
     }
 
     fn root_m0(&self) -> f64 {

@@ -117,6 +117,9 @@ pub(super) struct ShapeFamily {
     n_fun: usize,
     /// `None`: the closed-form functions themselves. `Some(c)`: shape j = Σ_k c[(k, j)] ψ_k.
     coeffs: Option<Mat<f64>>,
+    /// Coupled shapes of a twisted blade (enriched basis): the shapes'
+    /// content in the other bending family, shape j = Σ_k x[(k, j)] ψ_k there.
+    cross: Option<Mat<f64>>,
     /// Nonrotating cantilever frequencies of the family's first `n` modes (rad/s).
     pub cantilever: Vec<f64>,
     /// Nonrotating frequencies of the retained shapes (Ritz values; rad/s):
@@ -144,19 +147,26 @@ impl ShapeFamily {
         self.functions(len, s, &mut fun);
         match &self.coeffs {
             None => fun,
-            Some(c) => (0..c.ncols())
-                .map(|j| {
-                    let mut acc = (0.0, 0.0, 0.0);
-                    for (k, f) in fun.iter().enumerate() {
-                        let ck = c[(k, j)];
-                        acc.0 += ck * f.0;
-                        acc.1 += ck * f.1;
-                        acc.2 += ck * f.2;
-                    }
-                    acc
-                })
-                .collect(),
+            Some(c) => combine(c, &fun),
         }
+    }
+
+    /// Values `(φ, φ', φ'')` at `s` of the shapes' content in the other
+    /// bending family (zero unless the shapes are coupled).
+    pub fn eval_cross(&self, len: f64, s: f64, n: usize) -> Vec<(f64, f64, f64)> {
+        match &self.cross {
+            None => vec![(0.0, 0.0, 0.0); n],
+            Some(x) => {
+                let mut fun = vec![(0.0, 0.0, 0.0); self.n_fun];
+                self.functions(len, s, &mut fun);
+                combine(x, &fun)
+            }
+        }
+    }
+
+    /// Whether the shapes have content in the other bending family.
+    pub fn is_coupled(&self) -> bool {
+        self.cross.is_some()
     }
 
     /// Builds a family's shapes for `basis` (docs/theory.md §2).
@@ -168,6 +178,7 @@ impl ShapeFamily {
             roots,
             n_fun: nf,
             coeffs: None,
+            cross: None,
             cantilever: Vec::new(),
             retained: Vec::new(),
         };
@@ -285,6 +296,157 @@ impl ShapeFamily {
         fam.coeffs = Some(c);
         Ok(fam)
     }
+}
+
+/// `Σ_k c[(k, j)] f_k` for every column `j`.
+fn combine(c: &Mat<f64>, fun: &[(f64, f64, f64)]) -> Vec<(f64, f64, f64)> {
+    (0..c.ncols())
+        .map(|j| {
+            let mut acc = (0.0, 0.0, 0.0);
+            for (k, f) in fun.iter().enumerate() {
+                let ck = c[(k, j)];
+                acc.0 += ck * f.0;
+                acc.1 += ck * f.1;
+                acc.2 += ck * f.2;
+            }
+            acc
+        })
+        .collect()
+}
+
+/// What the coupled bending shapes of a twisted blade are built from
+/// (docs/theory.md §2, "The enriched basis"): both families on the same
+/// expansion functions, at the blade's quadrature points.
+pub(super) struct CoupledInput<'a> {
+    /// Lag and flap shapes requested.
+    pub n_lag: usize,
+    pub n_flap: usize,
+    /// Expansion functions per family (the same for both).
+    pub n_fun: usize,
+    pub len: f64,
+    pub roots: &'a [f64],
+    pub s: &'a [f64],
+    pub w: &'a [f64],
+    /// Mass per length.
+    pub mass: &'a [f64],
+    /// `EI_vv`, `EI_vw`, `EI_ww` at zero collective (built-in twist only).
+    pub ei_vv: &'a [f64],
+    pub ei_vw: &'a [f64],
+    pub ei_ww: &'a [f64],
+    /// Unconed tension per `Ω²`.
+    pub tension: &'a [f64],
+    pub point_masses: &'a [(f64, f64)],
+    /// Reference speed of the rotating modes (rpm).
+    pub reference_rpm: f64,
+}
+
+/// Coupled enriched bending shapes of a twisted blade: per family the
+/// first `n − 2` coupled clamped-blade modes at rest and the first two at
+/// the reference speed that the family dominates (kinetic energy), each
+/// set replaced by its Ritz vectors for the coupled nonrotating stiffness,
+/// normalized `∫m(v² + w²) = ∫m` with a positive tip value of the family's
+/// own component. Replaces the `coeffs` of `lag` and `flap` (built before
+/// on the same functions) and sets their `cross` content.
+pub(super) fn couple(inp: &CoupledInput, lag: &mut ShapeFamily, flap: &mut ShapeFamily) -> Result<()> {
+    let nf = inp.n_fun;
+    let n2 = 2 * nf;
+    let mut mm = Mat::<f64>::zeros(n2, n2);
+    let mut kk = Mat::<f64>::zeros(n2, n2);
+    let mut kt = Mat::<f64>::zeros(n2, n2);
+    let mut fun = vec![(0.0, 0.0, 0.0); nf];
+    let funs = |s: f64, out: &mut [(f64, f64, f64)]| {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = bending_closed(inp.roots[k], inp.len, s);
+        }
+    };
+    for iq in 0..inp.s.len() {
+        funs(inp.s[iq], &mut fun);
+        let wq = inp.w[iq];
+        for i in 0..nf {
+            for j in 0..nf {
+                let m = wq * inp.mass[iq] * fun[i].0 * fun[j].0;
+                let t = wq * inp.tension[iq] * fun[i].1 * fun[j].1;
+                let c = fun[i].2 * fun[j].2 * wq;
+                mm[(i, j)] += m;
+                mm[(nf + i, nf + j)] += m;
+                kt[(i, j)] += t;
+                kt[(nf + i, nf + j)] += t;
+                kk[(i, j)] += inp.ei_vv[iq] * c;
+                kk[(nf + i, nf + j)] += inp.ei_ww[iq] * c;
+                kk[(i, nf + j)] += inp.ei_vw[iq] * c;
+                kk[(nf + j, i)] += inp.ei_vw[iq] * c;
+            }
+        }
+    }
+    // The modes with the point masses; the Ritz vectors and their
+    // normalization on the distributed mass, as for one family.
+    let mut mp = mm.clone();
+    for &(sk, mk) in inp.point_masses {
+        funs(sk, &mut fun);
+        for i in 0..nf {
+            for j in 0..nf {
+                let m = mk * fun[i].0 * fun[j].0;
+                mp[(i, j)] += m;
+                mp[(nf + i, nf + j)] += m;
+            }
+        }
+    }
+    let om2 = (inp.reference_rpm * PI / 30.0).powi(2);
+    // Lag: tension and the −Ω² m v² softening; flap: tension.
+    let kr = Mat::<f64>::from_fn(n2, n2, |i, j| {
+        let soft = if i < nf && j < nf { mp[(i, j)] } else { 0.0 };
+        kk[(i, j)] + om2 * (kt[(i, j)] - soft)
+    });
+    let (_, v0) = crate::eigen::symmetric_definite(&kk, &mp)?;
+    let (_, v1) = crate::eigen::symmetric_definite(&kr, &mp)?;
+    // Kinetic energy of the lag part of a mass-normalized column.
+    let lag_share = |v: &Mat<f64>, j: usize| -> f64 {
+        let mut e = 0.0;
+        for a in 0..nf {
+            for b in 0..nf {
+                e += v[(a, j)] * mp[(a, b)] * v[(b, j)];
+            }
+        }
+        e
+    };
+    let pick = |v: &Mat<f64>, lag_family: bool, count: usize| -> Vec<Vec<f64>> {
+        (0..n2)
+            .filter(|&j| (lag_share(v, j) > 0.5) == lag_family)
+            .take(count)
+            .map(|j| (0..n2).map(|i| v[(i, j)]).collect())
+            .collect()
+    };
+    let total: f64 = inp.w.iter().zip(inp.mass).map(|(w, m)| w * m).sum();
+    let mut tip = vec![(0.0, 0.0, 0.0); nf];
+    funs(inp.len, &mut tip);
+    for (fam, n, is_lag) in [(lag, inp.n_lag, true), (flap, inp.n_flap, false)] {
+        let n_new = n.min(2);
+        let mut cols = pick(&v0, is_lag, n - n_new);
+        cols.extend(pick(&v1, is_lag, n_new));
+        if cols.len() < n {
+            return Err(Error::Numerical(format!(
+                "enriched basis: {} of {n} coupled shapes found for the {} family",
+                cols.len(),
+                if is_lag { "lag" } else { "flap" }
+            )));
+        }
+        let (q, retained) = ritz(&cols, &mm, &kk)?;
+        let (own, other) = if is_lag { (0, nf) } else { (nf, 0) };
+        let mut c = Mat::<f64>::zeros(nf, n);
+        let mut x = Mat::<f64>::zeros(nf, n);
+        for j in 0..n {
+            let t: f64 = (0..nf).map(|k| q[(own + k, j)] * tip[k].0).sum();
+            let scale = if t < 0.0 { -total.sqrt() } else { total.sqrt() };
+            for k in 0..nf {
+                c[(k, j)] = scale * q[(own + k, j)];
+                x[(k, j)] = scale * q[(other + k, j)];
+            }
+        }
+        fam.coeffs = Some(c);
+        fam.cross = Some(x);
+        fam.retained = retained;
+    }
+    Ok(())
 }
 
 /// Mass-orthonormal Ritz vectors (nonrotating stiffness `kk`) of the span

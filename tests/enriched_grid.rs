@@ -1,0 +1,163 @@
+//! The enriched basis on the speed grid of docs/theory.md §2 ("Accuracy of
+//! the basis"): paper Cases I-III, Case I's blade clamped, and a tapered,
+//! twisted blade on those roots, at 0, 100, 200, 286 and 400 rpm, first six
+//! frequencies (relative) and damping ratios (absolute), against the
+//! converged cantilever basis (30, 30, 20) — an independent discretization.
+
+mod common;
+
+/// A blade of the grid as a function of its mode counts.
+type BladeOf = Box<dyn Fn(ModeCounts) -> Blade>;
+
+use common::rel;
+use rotormodes::blade::Basis;
+use rotormodes::{paper, Blade, Method, ModeCounts, Operating, Retention, Rotor, Sections};
+
+/// docs/theory.md §2: Case I's blade with mass and inertias falling
+/// linearly from 1.25 to 0.75 times Table 2's, rigidities from 1.5 to 0.5
+/// times (GJ 1.4 to 0.6), and −12° of linear twist.
+fn tapered(modes: ModeCounts, twist_deg: f64) -> Blade {
+    let b = paper::blade(false, modes).unwrap();
+    let s0 = b.sections().clone();
+    let l = b.length();
+    let span: Vec<f64> = (0..=10).map(|i| l * i as f64 / 10.0).collect();
+    let f = |v: f64, a: f64, c: f64| span.iter().map(|&s| v * (a + c * s / l)).collect::<Vec<f64>>();
+    let sec = Sections {
+        mass: f(s0.mass[0], 1.25, -0.5),
+        i_yy: f(s0.i_yy[0], 1.25, -0.5),
+        i_zz: f(s0.i_zz[0], 1.25, -0.5),
+        ei_flap: f(s0.ei_flap[0], 1.5, -1.0),
+        ei_lag: f(s0.ei_lag[0], 1.5, -1.0),
+        gj: f(s0.gj[0], 1.4, -0.8),
+        twist_deg: span.iter().map(|&s| twist_deg * s / l).collect(),
+        span: span.clone(),
+    };
+    Blade::new(b.radius(), b.attachment(), sec, vec![], modes).unwrap()
+}
+
+/// The basis the targets are met with: the enriched one at a reference
+/// speed of 350 rpm (docs/theory.md §2; the default 400 rpm gives 1.02e-4 at
+/// (4, 7, 2) on the tapered blade on Case II's root at rest).
+fn target_basis() -> Basis {
+    Basis::Enriched { reference_rpm: 350.0 }
+}
+
+/// Worst relative frequency and absolute damping-ratio error of the first
+/// six modes of `blade(m)` in `basis`, for every `m` of `splits`, on `ret`
+/// over `rpms`, against `blade(reference)` in the cantilever basis.
+fn worst(
+    blade: &dyn Fn(ModeCounts) -> Blade,
+    ret: &Retention,
+    reference: ModeCounts,
+    splits: &[ModeCounts],
+    basis: Basis,
+    rpms: &[f64],
+) -> Vec<(f64, f64)> {
+    let conv = Rotor::new(blade(reference), ret.clone());
+    let refs: Vec<_> = rpms.iter().map(|&r| conv.solve(&Operating::rpm(r), Method::Lagrange, false).unwrap()).collect();
+    splits
+        .iter()
+        .map(|&m| {
+            let rotor = Rotor::new(blade(m).with_basis(basis).unwrap(), ret.clone());
+            let (mut wf, mut wz) = (0.0f64, 0.0f64);
+            for (&rpm, r) in rpms.iter().zip(&refs) {
+                let m = rotor.solve(&Operating::rpm(rpm), Method::Lagrange, false).unwrap();
+                for i in 0..6 {
+                    wf = wf.max(rel(m.frequency()[i], r.frequency()[i]));
+                    wz = wz.max((m.damping_ratio()[i] - r.damping_ratio()[i]).abs());
+                }
+            }
+            (wf, wz)
+        })
+        .collect()
+}
+
+#[test]
+fn twisted_blade_shapes_are_coupled_and_untwisted_ones_are_not() {
+    let m = ModeCounts::new(4, 7, 2);
+    assert!(tapered(m, -12.0).with_basis(Basis::enriched()).unwrap().coupled_shapes());
+    assert!(!tapered(m, 0.0).with_basis(Basis::enriched()).unwrap().coupled_shapes());
+    assert!(!tapered(m, -12.0).coupled_shapes());
+    // The coupled shapes vanish with their slope at the attachment (root
+    // DOFs keep their meaning) in both components.
+    let b = tapered(m, -12.0).with_basis(Basis::enriched()).unwrap();
+    let root = b.basis_at(0.0);
+    for x in root.w_of_v[0].iter().chain(&root.v_of_w[0]).chain(&root.w_of_v[1]).chain(&root.v_of_w[1]) {
+        assert!(x.abs() < 1e-9, "{x}");
+    }
+    // A twisted blade's flap shapes carry lag content.
+    assert!(b.basis_at(b.length()).v_of_w[0][2..].iter().any(|x| x.abs() > 1e-3));
+}
+
+#[test]
+fn coupled_shapes_at_rest_on_the_hinged_root() {
+    // The worst rotor of the grid at its worst speed: the tapered, twisted
+    // blade on Case II's hinged root at rest, where the cantilever basis
+    // converges fast enough for a (16, 16, 8) reference (its own error there
+    // about 1e-6). Measured: (4, 7, 2) 8.7e-5 with coupled shapes (2.5e-2
+    // with per-family enriched shapes at 400 rpm); (3, 6, 1) 4.9e-4.
+    let blade = |m: ModeCounts| tapered(m, -12.0);
+    let ret = paper::retention("II").unwrap();
+    let splits = [ModeCounts::new(4, 7, 2), ModeCounts::new(3, 6, 1)];
+    let e = worst(&blade, &ret, ModeCounts::new(16, 16, 8), &splits, target_basis(), &[0.0]);
+    eprintln!("(4, 7, 2) {:.2e} / {:.1e}, (3, 6, 1) {:.2e} / {:.1e}", e[0].0, e[0].1, e[1].0, e[1].1);
+    assert!(e[0].0 < 1e-4 && e[0].1 < 1e-4, "(4, 7, 2): {:?}", e[0]);
+    assert!(e[1].0 < 1e-3 && e[1].1 < 1e-3, "(3, 6, 1): {:?}", e[1]);
+}
+
+#[test]
+#[ignore = "the whole grid: several minutes in debug (run with --ignored)"]
+fn enriched_meets_both_targets_on_the_grid() {
+    // Targets (docs/theory.md §2): 1e-4 at (4, 7, 2), N = 18; 1e-3 at
+    // (3, 6, 1), N = 15; every rotor, every speed.
+    let rpms = [0.0, 100.0, 200.0, 286.0, 400.0];
+    let uniform = |ii: bool| move |m: ModeCounts| paper::blade(ii, m).unwrap();
+    let tap = |m: ModeCounts| tapered(m, -12.0);
+    let rotors: Vec<(&str, BladeOf, Retention)> = vec![
+        ("I", Box::new(uniform(false)), paper::retention("I").unwrap()),
+        ("II", Box::new(uniform(true)), paper::retention("II").unwrap()),
+        ("III", Box::new(uniform(false)), paper::retention("III").unwrap()),
+        ("I, clamped", Box::new(uniform(false)), Retention::clamped()),
+        ("tapered, I", Box::new(tap), paper::retention("I").unwrap()),
+        ("tapered, II", Box::new(tap), paper::retention("II").unwrap()),
+        ("tapered, III", Box::new(tap), paper::retention("III").unwrap()),
+        ("tapered, clamped", Box::new(tap), Retention::clamped()),
+    ];
+    let splits = [ModeCounts::new(4, 7, 2), ModeCounts::new(3, 6, 1)];
+    for (name, blade, ret) in &rotors {
+        let e = worst(blade.as_ref(), ret, ModeCounts::new(30, 30, 20), &splits, target_basis(), &rpms);
+        eprintln!("{name}: (4, 7, 2) {:.2e} / {:.1e}, (3, 6, 1) {:.2e} / {:.1e}", e[0].0, e[0].1, e[1].0, e[1].1);
+        assert!(e[0].0 < 1e-4 && e[0].1 < 1e-4, "{name}: (4, 7, 2) {:?}", e[0]);
+        assert!(e[1].0 < 1e-3 && e[1].1 < 1e-3, "{name}: (3, 6, 1) {:?}", e[1]);
+    }
+}
+
+#[test]
+fn coupled_mode_shapes_carry_both_components() {
+    // Mode shapes along the span (the cross content of the coordinates
+    // included) of the tapered, twisted blade, clamped, at 286 rpm: the
+    // coupled enriched (4, 7, 2) against the cantilever (16, 16, 8), first
+    // three modes, v and w at five stations, each mode scaled to its
+    // largest tip component. Without the cross content a flap mode's lag
+    // deflection comes out wrong.
+    let op = Operating::rpm(286.0);
+    let e =
+        Rotor::new(tapered(ModeCounts::new(4, 7, 2), -12.0).with_basis(target_basis()).unwrap(), Retention::clamped());
+    let c = Rotor::new(tapered(ModeCounts::new(16, 16, 8), -12.0), Retention::clamped());
+    let (me, mc) = (e.modes(&op, Method::Lagrange).unwrap(), c.modes(&op, Method::Lagrange).unwrap());
+    let l = e.blade().length();
+    let s: Vec<f64> = (1..=5).map(|i| l * i as f64 / 5.0).collect();
+    let (se, sc) = (me.shape(&s), mc.shape(&s));
+    for k in 0..3 {
+        let scale = sc.v[k][4].norm().max(sc.w[k][4].norm());
+        let mut lag_share = 0.0f64;
+        for (i, si) in s.iter().enumerate() {
+            for (a, b) in [(se.v[k][i], sc.v[k][i]), (se.w[k][i], sc.w[k][i])] {
+                assert!((a - b).norm() < 1e-3 * scale, "mode {}, s = {si}: {a} vs {b}", k + 1);
+            }
+            lag_share = lag_share.max(sc.v[k][i].norm().min(sc.w[k][i].norm()) / scale);
+        }
+        // Each of these modes moves both v and w by more than the tolerance.
+        assert!(lag_share > 1e-2, "mode {}: {lag_share}", k + 1);
+    }
+}
