@@ -35,11 +35,12 @@ fn tapered(modes: ModeCounts, twist_deg: f64) -> Blade {
     Blade::new(b.radius(), b.attachment(), sec, vec![], modes).unwrap()
 }
 
-/// The basis the targets are met with: the enriched one at a reference
-/// speed of 350 rpm (docs/theory.md §2; the default 400 rpm gives 1.02e-4 at
+/// The basis the targets are met with: the enriched one at its default
+/// reference speed, 350 rpm (docs/theory.md §2; 400 rpm gives 1.02e-4 at
 /// (4, 7, 2) on the tapered blade on Case II's root at rest).
 fn target_basis() -> Basis {
-    Basis::Enriched { reference_rpm: 350.0 }
+    assert_eq!(Basis::enriched(), Basis::Enriched { reference_rpm: 350.0 });
+    Basis::enriched()
 }
 
 /// Worst relative frequency and absolute damping-ratio error of the first

@@ -15,11 +15,11 @@ DOC = {  # docs/theory.md, Case I, II, III
     (10, 10, 5): (1.2e-4, 2.6e-6, 1.1e-4),
     (14, 14, 7): (2.8e-5, 9.4e-7, 2.5e-5),
 }
-ENRICHED = {  # docs/theory.md, enriched basis at reference_rpm 400
-    (4, 4, 2): (2.9e-3, 3.1e-3, 2.7e-3),
-    (4, 5, 2): (8.3e-5, 9.0e-6, 6.6e-5),
-    (5, 6, 2): (2.6e-5, 4.8e-6, 2.5e-5),
-    (6, 7, 2): (5.0e-6, 2.1e-7, 4.2e-6),
+ENRICHED = {  # docs/theory.md, enriched basis at its default reference_rpm 350
+    (4, 4, 2): (1.1e-3, 1.7e-3, 1.1e-3),
+    (4, 5, 2): (5.2e-5, 4.5e-6, 4.0e-5),
+    (5, 6, 2): (6.5e-6, 2.3e-6, 6.7e-6),
+    (6, 7, 2): (1.7e-6, 1.6e-7, 1.5e-6),
 }
 
 

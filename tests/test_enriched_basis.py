@@ -42,17 +42,17 @@ def test_every_constructor_takes_the_basis():
         gj=f.sections["gj"][0],
         modes=(5, 6, 2),
         basis="enriched",
-        reference_rpm=400,
+        reference_rpm=350,
     )
     t = rm.Blade(
         **{k: v for k, v in f.sections.items()},
         radius=6.096,
         attachment=1.6383,
         modes=(5, 6, 2),
-        reference_rpm=400.0,
+        reference_rpm=350.0,
     )
     for b in (f, u, t):
-        assert (b.basis, b.reference_rpm, b.n_dof) == ("enriched", 400.0, 18)
+        assert (b.basis, b.reference_rpm, b.n_dof) == ("enriched", 350.0, 18)
     np.testing.assert_allclose(frequencies(u), frequencies(f), rtol=1e-10)
     np.testing.assert_allclose(frequencies(t), frequencies(f), rtol=1e-10)
     assert rm.Blade.from_frequencies(**CASE_I).basis == "cantilever"

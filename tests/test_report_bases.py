@@ -42,6 +42,6 @@ def test_the_reference_is_converged_and_the_bases_differ_as_stated(table):
         ref = [r[2] for r in table if r[0] == name]
         assert np.max(np.abs(rich.frequency[:6] / ref - 1)) < 1e-5
     # Theory §2's table at 286 rpm: the paper's basis within 5.4e-3, the
-    # enriched (5, 6, 2) within 2.6e-5 on these cases.
+    # enriched (5, 6, 2) within 6.7e-6 on these cases.
     assert max(abs(r[4]) for r in table) < 6e-3
-    assert max(abs(r[6]) for r in table) < 3e-5
+    assert max(abs(r[6]) for r in table) < 1e-5

@@ -66,9 +66,10 @@ impl ModeCounts {
     }
 }
 
-/// Default reference speed of the enriched basis (rpm): the top of the
-/// speed range the paper's cases are studied over.
-pub const DEFAULT_REFERENCE_RPM: f64 = 400.0;
+/// Default reference speed of the enriched basis (rpm): measured best over
+/// the 0-400 rpm range the paper's cases are studied over (docs/theory.md
+/// §2, "The enriched basis").
+pub const DEFAULT_REFERENCE_RPM: f64 = 350.0;
 
 /// The shape functions of each family (docs/theory.md §2). They depend on
 /// the blade only, never on the retention or operating point.

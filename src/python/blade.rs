@@ -45,7 +45,7 @@ fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, 
 ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
 ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
 ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
-///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
+///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
 #[pyclass(frozen, module = "rotormodes._core")]
 pub struct Blade {
     pub(crate) inner: CoreBlade,
@@ -114,7 +114,7 @@ impl Blade {
     ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
     ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
     ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
-    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
+    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
     #[staticmethod]
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
@@ -169,7 +169,7 @@ impl Blade {
     ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
     ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
     ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
-    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 400).
+    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
     #[staticmethod]
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
