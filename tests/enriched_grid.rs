@@ -162,3 +162,32 @@ fn coupled_mode_shapes_carry_both_components() {
         assert!(lag_share > 1e-2, "mode {}: {lag_share}", k + 1);
     }
 }
+
+#[test]
+fn equal_rigidities_with_twist_keep_both_families() {
+    // EI_lag = EI_flap: twist couples nothing (EI_vw = 0, EI_vv = EI_ww), so
+    // the twisted blade is the untwisted one, and its coupled shapes (every
+    // lag mode with a flap mode of the same frequency) must span what the
+    // untwisted blade's per-family shapes span, at a split that takes more
+    // flap than lag modes. First six modes to 1e-7: the coupled shapes are expanded in the
+    // flap family's 47 functions, the per-family lag shapes in 44 (measured
+    // 3.3e-9).
+    let sec = |twist: f64| {
+        let mut s = Sections::uniform(5.0, 10.0, 0.01, 0.1, 1e5, 1e5, 1e5);
+        s.twist_deg = vec![0.0, twist];
+        Blade::new(6.0, 1.0, s, vec![], ModeCounts::new(4, 7, 2)).unwrap().with_basis(target_basis()).unwrap()
+    };
+    let (twisted, straight) = (sec(10.0), sec(0.0));
+    assert!(twisted.coupled_shapes() && !straight.coupled_shapes());
+    let (rt, rs) = (Rotor::new(twisted, Retention::clamped()), Rotor::new(straight, Retention::clamped()));
+    for rpm in [0.0, 300.0] {
+        let op = Operating::rpm(rpm);
+        let (ft, fs) = (
+            rt.solve(&op, Method::Lagrange, false).unwrap().frequency(),
+            rs.solve(&op, Method::Lagrange, false).unwrap().frequency(),
+        );
+        for i in 0..6 {
+            assert!(rel(ft[i], fs[i]) < 1e-7, "{rpm} rpm, mode {}: {} vs {}", i + 1, ft[i], fs[i]);
+        }
+    }
+}
