@@ -191,3 +191,26 @@ fn equal_rigidities_with_twist_keep_both_families() {
         }
     }
 }
+
+#[test]
+fn ground_resonance_with_coupled_shapes() {
+    // Fixed-frame roots (docs/theory.md §7) of four tapered, twisted blades
+    // on Case I's root with a soft hub at 250 rpm: the coupled enriched
+    // (4, 7, 2) against the cantilever (20, 20, 10), two blade modes each;
+    // the first moments take the lag content of the flap coordinates.
+    use rotormodes::ground_resonance::{GroundResonance, Hub};
+    let hub = Hub::new(500.0, 500.0, 2e5, 2e5, 1e3, 1e3).unwrap();
+    let ret = paper::retention("I").unwrap();
+    let roots = |b: Blade| {
+        let gr = GroundResonance::new(Rotor::new(b, ret.clone()), 4, hub, 2).unwrap();
+        let mut l: Vec<_> = gr.modes(250.0).unwrap().modes.iter().map(|m| m.eigenvalue).collect();
+        l.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        l
+    };
+    let e = roots(tapered(ModeCounts::new(4, 7, 2), -12.0).with_basis(target_basis()).unwrap());
+    let c = roots(tapered(ModeCounts::new(20, 20, 10), -12.0));
+    assert_eq!(e.len(), c.len());
+    for (a, b) in e.iter().zip(&c) {
+        assert!((a - b).norm() < 1e-4 * b.norm(), "{a} vs {b}");
+    }
+}
