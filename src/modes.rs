@@ -414,7 +414,9 @@ fn tip_values(q: &[c64], b: &crate::blade::BasisValues, nv: usize, nw: usize) ->
 
 /// Kinetic-energy fractions `(lag, flap, torsion)` of each column of `q`:
 /// `A` is block diagonal (v, w, φ), so Σ over a block of
-/// `(Re q ∘ A Re q + Im q ∘ A Im q)` is that block's share of `qᴴ A q`.
+/// `(Re q ∘ A Re q + Im q ∘ A Im q)` is that block's share of `qᴴ A q` (the
+/// coupled enriched shapes of a twisted blade couple the v and w blocks:
+/// each block then also takes half of their cross term).
 fn kinetic_fractions(q: &Mat<c64>, a: &Mat<f64>, lay: crate::blade::Layout) -> Vec<[f64; 3]> {
     let (n, m) = (q.nrows(), q.ncols());
     let re = Mat::<f64>::from_fn(n, m, |r, k| q[(r, k)].re);
