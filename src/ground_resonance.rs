@@ -340,7 +340,7 @@ type Candidate = (f64, (c64, c64), Vec<c64>, String);
 /// with the mass they move, the blade's plus the hardware's and flexbeams'.
 fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64>, f64)> {
     let lay = rotor.blade().layout();
-    let (fv, fw) = rotor.blade().first_moments();
+    let (fv, fw) = rotor.blade().first_moment_rows();
     let sb = op.coning().sin();
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let mut rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
@@ -349,8 +349,10 @@ fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64
     let n = lay.n() + rows.attached_len();
     let mut st = vec![0.0; n];
     let mut sw = vec![0.0; n];
-    st[..lay.nv].copy_from_slice(&fv);
-    sw[lay.nv..lay.nv + fw.len()].copy_from_slice(&fw);
+    // Over the bending coordinates (lag and flap; a twisted blade's coupled
+    // shapes move both).
+    st[..fv.len()].copy_from_slice(&fv);
+    sw[..fw.len()].copy_from_slice(&fw);
     let idx = lay.root();
     let mut mass = rotor.blade().total_mass();
     for p in rotor.retention().parts() {

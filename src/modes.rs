@@ -430,9 +430,11 @@ fn tip_values(q: &[c64], b: &crate::blade::BasisValues, nv: usize, nw: usize) ->
     let mut p = c64::new(0.0, 0.0);
     for j in 0..nv {
         v += q[j] * b.v[0][j];
+        w += q[j] * b.w_of_v[0][j];
     }
     for j in 0..nw {
         w += q[nv + j] * b.w[0][j];
+        v += q[nv + j] * b.v_of_w[0][j];
     }
     for j in 0..b.phi[0].len() {
         p += q[nv + nw + j] * b.phi[0][j];
@@ -442,7 +444,9 @@ fn tip_values(q: &[c64], b: &crate::blade::BasisValues, nv: usize, nw: usize) ->
 
 /// Kinetic-energy fractions `(lag, flap, torsion)` of each column of `q`:
 /// `A` is block diagonal (v, w, φ), so Σ over a block of
-/// `(Re q ∘ A Re q + Im q ∘ A Im q)` is that block's share of `qᴴ A q`.
+/// `(Re q ∘ A Re q + Im q ∘ A Im q)` is that block's share of `qᴴ A q` (the
+/// coupled enriched shapes of a twisted blade couple the v and w blocks:
+/// each block then also takes half of their cross term).
 fn kinetic_fractions(q: &Mat<c64>, a: &Mat<f64>, lay: crate::blade::Layout) -> Vec<[f64; 3]> {
     let (n, m) = (q.nrows(), q.ncols());
     let re = Mat::<f64>::from_fn(n, m, |r, k| q[(r, k)].re);
