@@ -107,7 +107,7 @@ fn coupled_shapes_at_rest_on_the_hinged_root() {
 }
 
 #[test]
-#[ignore = "the whole grid: several minutes in debug (run with --ignored)"]
+#[ignore = "the whole grid: several minutes in debug; CI runs it in release as tests/test_enriched_grid.py"]
 fn enriched_meets_both_targets_on_the_grid() {
     // Targets (docs/theory.md §2): 1e-4 at (4, 7, 2), N = 18; 1e-3 at
     // (3, 6, 1), N = 15; every rotor, every speed.
