@@ -10,8 +10,9 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::{c64, Mat, Par};
 use rotormodes::batch::{self, Designs};
+use rotormodes::blade::Basis;
 use rotormodes::eigen::{quadratic, state_form, symmetric_quadratic};
-use rotormodes::{paper, Method, ModeCounts, Operating, Rotor};
+use rotormodes::{paper, Method, ModeCounts, Operating, Retention, Rotor};
 
 fn op() -> Operating {
     Operating::rpm(286.0)
@@ -177,6 +178,51 @@ fn campbell(c: &mut Criterion) {
     g.finish();
 }
 
+/// The Campbell diagram of benches/compare.py, part 4: the paper's Case I
+/// blade cantilevered, enriched basis (4, 6, 2) (N = 17, 12 coordinates on
+/// the null space of the clamped root), 100 speeds 0-400 rpm, six tracked
+/// modes, one thread; beside 100 bare faer `eigen()` of its state matrices
+/// and 100 bare symmetric eigen-decompositions of its mass-reduced stiffness.
+fn campbell_cantilever(c: &mut Criterion) {
+    let blade = paper::blade(false, ModeCounts::new(4, 6, 2)).unwrap().with_basis(Basis::enriched()).unwrap();
+    let rotor = Rotor::new(blade, Retention::clamped());
+    let rpms: Vec<f64> = (0..100).map(|i| 400.0 * i as f64 / 99.0).collect();
+    let reduced: Vec<(Mat<f64>, Mat<f64>)> = rpms
+        .iter()
+        .map(|&r| {
+            let (_, sys) = rotor.system(&Operating::rpm(r), Method::Lagrange).unwrap();
+            let (a, _, cc) = sys.reduced();
+            (a, cc)
+        })
+        .collect();
+    let states: Vec<Mat<f64>> =
+        reduced.iter().map(|(a, cc)| state_form(a, &Mat::zeros(a.nrows(), a.nrows()), cc).unwrap().matrix).collect();
+    let kts: Vec<Mat<f64>> = reduced
+        .iter()
+        .map(|(a, cc)| {
+            let li = rotormodes::eigen::mass_factor(a).unwrap();
+            &li * cc * li.transpose()
+        })
+        .collect();
+    let mut g = c.benchmark_group("campbell_cantilever_enriched_100_speeds");
+    g.sample_size(30);
+    g.bench_function("ours_tracked_1_thread", |b| {
+        b.iter(|| {
+            batch::with_threads(Some(1), || {
+                black_box(
+                    rotormodes::analysis::campbell(&rotor, &rpms, 6, &Operating::default(), Method::Lagrange).unwrap(),
+                )
+            })
+            .unwrap()
+        })
+    });
+    g.bench_function("faer_bare_eigen_x100_serial", |b| b.iter(|| states.iter().for_each(bare)));
+    g.bench_function("faer_bare_self_adjoint_eigen_x100_serial", |b| {
+        b.iter(|| kts.iter().for_each(|k| drop(black_box(k.self_adjoint_eigen(faer::Side::Lower).unwrap()))))
+    });
+    g.finish();
+}
+
 fn sweep(c: &mut Criterion) {
     let rotor = paper::case("I", ModeCounts::default(), &[]).unwrap();
     let n = 10_000;
@@ -250,6 +296,7 @@ criterion_group!(
     rotor_solve,
     eigenvalues_only_qr,
     campbell,
+    campbell_cantilever,
     sweep,
     sensitivities
 );

@@ -55,7 +55,7 @@ pub fn symmetric_definite(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f
     Ok((vals, vecs))
 }
 
-fn symmetrize(c: &mut Mat<f64>) {
+pub(crate) fn symmetrize(c: &mut Mat<f64>) {
     let n = c.nrows();
     for i in 0..n {
         for j in (i + 1)..n {
@@ -164,11 +164,20 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
 /// per-thread workspace, sequential: eigenvalues (faer's order, ascending)
 /// and orthonormal eigenvectors.
 fn self_adjoint_evd(m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
+    let n = m.nrows();
+    let mut s = vec![0.0; n];
+    let mut u = Mat::<f64>::zeros(n, n);
+    self_adjoint_evd_into(m.as_ref(), &mut s, u.as_mut())?;
+    Ok((s, u))
+}
+
+/// [`self_adjoint_evd`] into caller-owned outputs: the eigenvalues
+/// (ascending) into `s` (length `n`), orthonormal eigenvectors into `u`
+/// (`n × n`). No allocation once the thread's workspace has grown.
+pub(crate) fn self_adjoint_evd_into(m: faer::MatRef<'_, f64>, s: &mut [f64], u: faer::MatMut<'_, f64>) -> Result<()> {
     use faer::linalg::evd::{self, ComputeEigenvectors};
     let n = m.nrows();
     let req = evd::self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, faer::Par::Seq, Default::default());
-    let mut s = faer::diag::Diag::<f64>::zeros(n);
-    let mut u = Mat::<f64>::zeros(n, n);
     WORKSPACE
         .with(|ws| {
             let mut ws = ws.borrow_mut();
@@ -176,10 +185,16 @@ fn self_adjoint_evd(m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
                 *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
             }
             let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-            evd::self_adjoint_evd(m.as_ref(), s.as_mut(), Some(u.as_mut()), faer::Par::Seq, stack, Default::default())
+            evd::self_adjoint_evd(
+                m,
+                faer::diag::DiagMut::from_slice_mut(s),
+                Some(u),
+                faer::Par::Seq,
+                stack,
+                Default::default(),
+            )
         })
-        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))?;
-    Ok(((0..n).map(|i| s.column_vector()[i]).collect(), u))
+        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
 }
 
 /// Solves `A q̈ + B q̇ + C q = 0` through its [`state_form`]. `A` must be

@@ -438,7 +438,7 @@ fn kinetic_fractions(q: &Mat<c64>, a: &Mat<f64>, lay: crate::blade::Layout) -> V
 }
 
 /// The family with the largest kinetic-energy fraction.
-fn dominant(e: [f64; 3]) -> Family {
+pub(crate) fn dominant(e: [f64; 3]) -> Family {
     if e[0] >= e[1] && e[0] >= e[2] {
         Family::Lag
     } else if e[1] >= e[2] {

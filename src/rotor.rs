@@ -71,7 +71,7 @@ struct Cache {
 /// `K_e + Ω²K_Ω`, the `k × k` root block of the finite elements and the
 /// eigen-solve (docs/performance.md).
 #[derive(Debug)]
-struct Reduced {
+pub(crate) struct Reduced {
     z: Mat<f64>,
     null5: Mat<f64>,
     a: Mat<f64>,
@@ -79,6 +79,14 @@ struct Reduced {
     k_e: Mat<f64>,
     k_omega: Mat<f64>,
     l_inv: Mat<f64>,
+    /// `L⁻¹ZᵀK_eZL⁻ᵀ` and `L⁻¹ZᵀK_ΩZL⁻ᵀ`: the stiffness in the
+    /// mass-orthonormal coordinates `y = LᵀZᵀq` of [`Light`].
+    kt_e: Mat<f64>,
+    kt_omega: Mat<f64>,
+    /// Per family (lag, flap, torsion) the kinetic energy `Σ_{i∈family}
+    /// qᵢ(Aq)ᵢ` as a quadratic form in `y`: `L⁻¹Zᵀ ½(P A + A P) ZL⁻ᵀ` with
+    /// `P` the family's coordinates (as [`Modes`] counts them).
+    energy: [Mat<f64>; 3],
     /// `ZᵀGZ ≠ 0` (a coned blade).
     gyroscopic: bool,
     /// Notes from the constraint reduction (redundant rows).
@@ -101,12 +109,32 @@ impl Reduced {
         let l_inv = eigen::mass_factor(&a)?;
         let idx = bm.layout.root();
         let g = sys.project(&bm.g);
+        let (k_e, k_omega) = (sys.project(&bm.k_e), sys.project(&bm.k_omega));
+        let tilde = |m: &Mat<f64>| {
+            let mut t = &l_inv * m * l_inv.transpose();
+            eigen::symmetrize(&mut t);
+            t
+        };
+        let lay = bm.layout;
+        let n = lay.n();
+        let family = |lo: usize, hi: usize| {
+            // ½(P A + A P): rows (and columns) of the family's coordinates.
+            let s = Mat::<f64>::from_fn(n, n, |i, j| {
+                0.5 * (f64::from(u8::from((lo..hi).contains(&i))) + f64::from(u8::from((lo..hi).contains(&j))))
+                    * bm.a[(i, j)]
+            });
+            tilde(&sys.project(&s))
+        };
+        let energy = [family(0, lay.nv), family(lay.nv, lay.nv + lay.nw), family(lay.nv + lay.nw, n)];
         Ok(Reduced {
             null5: sys.root_null_space().clone(),
             gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
             g,
-            k_e: sys.project(&bm.k_e),
-            k_omega: sys.project(&bm.k_omega),
+            kt_e: tilde(&k_e),
+            kt_omega: tilde(&k_omega),
+            energy,
+            k_e,
+            k_omega,
             root_mass: idx.map(|i| bm.a[(i, i)]),
             warnings: sys.warnings.clone(),
             z: sys.z,
@@ -152,6 +180,194 @@ impl Reduced {
         }
     }
 }
+
+impl Reduced {
+    /// The symmetric-definite solve `C x = ω²A x` at rotor speed `omega`
+    /// with the retention's root stiffness `k5`: `K̃ = L⁻¹CL⁻ᵀ` from the
+    /// cached `K̃_e + Ω²K̃_Ω` and the `k × k` root block, its
+    /// eigen-decomposition `K̃ y = μ y`, and for each mode (ascending `μ`)
+    /// `ω²` by the Rayleigh quotient `xᵀCx / yᵀy` with `x = L⁻ᵀy`
+    /// (`xᵀAx = yᵀy`), as [`eigen::symmetric_quadratic_factored`] refines
+    /// it, and the kinetic-energy fractions `yᵀE_b y / yᵀy`. Returns
+    /// `(ω², y, fractions)`.
+    fn symmetric_light(&self, omega: f64, k5: &[[f64; 5]; 5]) -> Result<LightParts> {
+        let m = self.a.nrows();
+        let k = self.null5.ncols();
+        let w2 = omega * omega;
+        let li = &self.l_inv;
+        let mut c = Mat::<f64>::zeros(m, m);
+        let mut kt = Mat::<f64>::zeros(m, m);
+        for j in 0..m {
+            let (ce, co) = (self.k_e.col_as_slice(j), self.k_omega.col_as_slice(j));
+            for (o, (x, y)) in c.col_as_slice_mut(j).iter_mut().zip(ce.iter().zip(co)) {
+                *o = x + w2 * y;
+            }
+            let (te, to) = (self.kt_e.col_as_slice(j), self.kt_omega.col_as_slice(j));
+            for (o, (x, y)) in kt.col_as_slice_mut(j).iter_mut().zip(te.iter().zip(to)) {
+                *o = x + w2 * y;
+            }
+        }
+        if k > 0 {
+            // C's root block N₅ᵀK₅N₅ (k × k, top left), and L⁻¹ of it: only
+            // the first k columns of L⁻¹ meet it.
+            let mut r = Mat::<f64>::zeros(k, k);
+            self.add_root_block(k5, &mut r);
+            let lr = Mat::<f64>::from_fn(m, k, |i, b| (0..k).map(|a| li[(i, a)] * r[(a, b)]).sum());
+            for j in 0..m {
+                for i in j..m {
+                    kt[(i, j)] += (0..k).map(|b| lr[(i, b)] * li[(j, b)]).sum::<f64>();
+                }
+            }
+            for j in 0..k {
+                for i in 0..k {
+                    c[(i, j)] += r[(i, j)];
+                }
+            }
+        }
+        let mut mu = vec![0.0; m];
+        let mut y = Mat::<f64>::zeros(m, m);
+        eigen::self_adjoint_evd_into(kt.as_ref(), &mut mu, y.as_mut())?;
+        let mut w2s = Vec::with_capacity(m);
+        let mut energy = Vec::with_capacity(m);
+        let (mut x, mut cx) = (vec![0.0; m], vec![0.0; m]);
+        for col in 0..m {
+            let yk = y.col_as_slice(col);
+            // x = L⁻ᵀ y (L⁻¹ lower triangular).
+            for (i, xi) in x.iter_mut().enumerate() {
+                *xi = (i..m).map(|j| li[(j, i)] * yk[j]).sum();
+            }
+            cx.fill(0.0);
+            for (j, &xj) in x.iter().enumerate() {
+                for (o, cij) in cx.iter_mut().zip(c.col_as_slice(j)) {
+                    *o += cij * xj;
+                }
+            }
+            let num: f64 = x.iter().zip(&cx).map(|(a, b)| a * b).sum();
+            let den: f64 = yk.iter().map(|a| a * a).sum();
+            w2s.push(num / den);
+            let mut e = [0.0; 3];
+            for (b, eb) in self.energy.iter().enumerate() {
+                let mut acc = 0.0;
+                for (j, &yj) in yk.iter().enumerate() {
+                    acc += yj * eb.col_as_slice(j).iter().zip(yk).map(|(p, q)| p * q).sum::<f64>();
+                }
+                e[b] = acc;
+            }
+            let tot: f64 = e.iter().sum();
+            energy.push(if tot > 0.0 { e.map(|v| v / tot) } else { e });
+        }
+        Ok((w2s, y, energy))
+    }
+
+    /// `q = Z L⁻ᵀ y` of a vector in the mass-orthonormal coordinates of
+    /// [`Light`] (`root`: the root DOFs' rows in `q`).
+    pub(crate) fn full(&self, root: [usize; 5], y: &[f64], q: &mut [f64]) {
+        let (m, k) = (self.a.nrows(), self.null5.ncols());
+        let li = &self.l_inv;
+        let p: Vec<f64> = (0..m).map(|i| (i..m).map(|j| li[(j, i)] * y[j]).sum()).collect();
+        let mut j = k;
+        for (r, o) in q.iter_mut().enumerate() {
+            if let Some(s) = root.iter().position(|&x| x == r) {
+                *o = (0..k).map(|c| p[c] * self.null5[(s, c)]).sum();
+            } else {
+                *o = p[j];
+                j += 1;
+            }
+        }
+    }
+}
+
+/// One undamped, non-gyroscopic solve on a cached reduction, in its
+/// mass-orthonormal coordinates `y = LᵀZᵀq` (`ZᵀAZ = LLᵀ`, so `qᵀAq =
+/// yᵀy` and the mass-weighted MAC of two solves on the same reduction is a
+/// plain dot product of their `y`): what tracking needs of a solve
+/// ([`Rotor::solve_light`]).
+#[derive(Debug)]
+pub(crate) struct Light {
+    /// Rotor speed (rad/s).
+    pub(crate) omega: f64,
+    /// The reference frequency of [`eigen::classify`] (rad/s), as
+    /// [`Rotor::solve`] takes it.
+    pub(crate) omega_ref: f64,
+    /// `ω²` of each mode (Rayleigh quotients; negative for a divergence),
+    /// in the eigen-solver's order.
+    pub(crate) w2: Vec<f64>,
+    /// Each mode's `y` (orthonormal columns, same order).
+    pub(crate) y: Mat<f64>,
+    /// Kinetic-energy fractions `(lag, flap, torsion)` of each mode.
+    pub(crate) energy: Vec<[f64; 3]>,
+    /// The reduction the coordinates belong to.
+    pub(crate) reduced: Arc<Reduced>,
+    /// The blade's matrices of the solve.
+    pub(crate) bm: Arc<BladeMatrices>,
+}
+
+impl Light {
+    /// The spectrum as [`eigen::symmetric_quadratic`] gives it (`±iω` for
+    /// `ω² ≥ 0`, `±√(−ω²)` otherwise), each root with the mode it belongs
+    /// to, or `None` where that function leaves the vector zero (the
+    /// conjugate of an oscillatory root).
+    pub(crate) fn roots(&self) -> impl Iterator<Item = (faer::c64, Option<usize>)> + '_ {
+        self.w2.iter().enumerate().flat_map(|(k, &w2)| {
+            if w2 >= 0.0 {
+                let w = w2.sqrt();
+                [(faer::c64::new(0.0, w), Some(k)), (faer::c64::new(0.0, -w), None)]
+            } else {
+                let r = (-w2).sqrt();
+                [(faer::c64::new(r, 0.0), Some(k)), (faer::c64::new(-r, 0.0), Some(k))]
+            }
+        })
+    }
+
+    /// Debug builds: the same oscillatory eigenvalues and energy fractions
+    /// as the solve through [`Modes`]: frequencies to 1e-9 (apart from the
+    /// near-zero roots, whose classification is round-off), fractions to
+    /// 1e-8 plus the round-off a neighbour at `ω²`-distance `g` mixes in,
+    /// `10 ε max|ω²| / g`.
+    fn check_against(&self, modes: &Modes) -> Result<()> {
+        let lambda: Vec<faer::c64> = self.roots().map(|r| r.0).collect();
+        let kinds = eigen::classify(&lambda, self.omega_ref);
+        let floor = 1e-6 * self.omega_ref;
+        let mut osc: Vec<(f64, usize)> = (0..lambda.len())
+            .filter(|&i| kinds[i] == eigen::RootKind::Oscillatory && lambda[i].norm() > floor)
+            .map(|i| (lambda[i].norm(), i / 2))
+            .collect();
+        osc.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let theirs: Vec<(f64, [f64; 3])> = modes
+            .eigenvalues
+            .iter()
+            .zip(&modes.energy_fractions)
+            .filter(|(l, _)| l.norm() > floor)
+            .map(|(l, e)| (l.norm(), *e))
+            .collect();
+        let top = self.w2.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+        let tol = |k: usize| {
+            let gap = (0..self.w2.len())
+                .filter(|&j| j != k)
+                .map(|j| (self.w2[j] - self.w2[k]).abs())
+                .fold(f64::INFINITY, f64::min);
+            1e-8 + 10.0 * f64::EPSILON * top / gap
+        };
+        let ok = osc.len() == theirs.len()
+            && osc.iter().zip(&theirs).all(|(&(f, k), (g, e))| {
+                (f - g).abs() <= 1e-9 * g && (0..3).all(|b| (self.energy[k][b] - e[b]).abs() <= tol(k))
+            });
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::Numerical(format!(
+                "light symmetric solve differs from the full one at {} rad/s: {osc:?} {:?} vs {theirs:?}",
+                self.omega, self.energy
+            )))
+        }
+    }
+}
+
+/// `(ω², y, kinetic-energy fractions)` of [`Reduced::symmetric_light`].
+type LightParts = (Vec<f64>, Mat<f64>, Vec<[f64; 3]>);
+
+/// The blade's matrices, the retention's rows and their cached reduction.
+type OnReduction = (Arc<BladeMatrices>, RootRows, Arc<Reduced>);
 
 fn constraint_key(collective: f64, coning: f64, rows: &RootRows) -> Vec<u64> {
     let mut key = vec![collective.to_bits(), coning.to_bits()];
@@ -292,26 +508,8 @@ impl Rotor {
     /// apply. Undamped, non-gyroscopic systems (`ZᵀBZ = 0`) take the
     /// symmetric half-size path.
     fn solve_reduced(&self, op: &Operating, method: Method, vectors: bool) -> Result<Option<Modes>> {
-        if method == Method::Descriptor {
-            return Ok(None);
-        }
-        op.check()?;
-        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let Some((bm, rows, red)) = self.on_reduction(op, method)? else { return Ok(None) };
         let omega = op.omega();
-        self.retention.check_attachment(self.blade.attachment())?;
-        self.retention
-            .check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&self.root_frame(op)).tension))?;
-        let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
-        let structural = rows.structural.iter().flatten().any(|&x| x != 0.0);
-        // Root hardware puts mass, Coriolis and centrifugal blocks on the
-        // root DOFs: the full assembly (the reduction caches A without them).
-        if structural
-            || rows.inertia != RootInertia::default()
-            || (method == Method::Pseudo && !rows.constraints.is_empty())
-        {
-            return Ok(None);
-        }
-        let red = self.reduced(&bm, &rows)?;
         let w2 = omega * omega;
         let m = red.a.nrows();
         let mut c = Mat::<f64>::from_fn(m, m, |i, j| red.k_e[(i, j)] + w2 * red.k_omega[(i, j)]);
@@ -343,6 +541,72 @@ impl Rotor {
             modes.energy_context = Some(self.energy_context(op, &bm));
         }
         Ok(Some(modes))
+    }
+
+    /// What a solve on the cached reduction starts from (the operating
+    /// point and the retention checked): the blade's matrices, the
+    /// retention's rows and their reduction. `None` for the descriptor
+    /// method, complex stiffness, root hardware (mass, Coriolis and
+    /// centrifugal blocks on the root DOFs: the reduction caches `A`
+    /// without them) and the pseudo-forcing method with constraints.
+    fn on_reduction(&self, op: &Operating, method: Method) -> Result<Option<OnReduction>> {
+        if method == Method::Descriptor {
+            return Ok(None);
+        }
+        op.check()?;
+        let bm = self.blade_matrices(op.collective(), op.coning())?;
+        let omega = op.omega();
+        self.retention.check_attachment(self.blade.attachment())?;
+        let frame = self.root_frame(op);
+        self.retention.check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&frame).tension))?;
+        let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &frame);
+        let structural = rows.structural.iter().flatten().any(|&x| x != 0.0);
+        if structural
+            || rows.inertia != RootInertia::default()
+            || (method == Method::Pseudo && !rows.constraints.is_empty())
+        {
+            return Ok(None);
+        }
+        let red = self.reduced(&bm, &rows)?;
+        Ok(Some((bm, rows, red)))
+    }
+
+    /// The undamped, non-gyroscopic solve on the cached reduction in its
+    /// mass-orthonormal coordinates ([`Light`]): what tracking needs of a
+    /// solve, without forming, naming or normalizing the modes in `q`.
+    /// `None` where [`Rotor::solve`] would not take the symmetric path on
+    /// the cached reduction. Same eigenvalues and energy fractions as
+    /// [`Rotor::solve`] (checked in debug builds).
+    pub(crate) fn solve_light(&self, op: &Operating, method: Method) -> Result<Option<Light>> {
+        let Some((bm, rows, red)) = self.on_reduction(op, method)? else { return Ok(None) };
+        let omega = op.omega();
+        // As in `solve_reduced`: the symmetric path when `ZᵀBZ` is zero.
+        let damped = red.gyroscopic || rows.damping.iter().flatten().any(|&x| x != 0.0);
+        if damped {
+            let m = red.a.nrows();
+            let mut b = Mat::<f64>::from_fn(m, m, |i, j| omega * red.g[(i, j)]);
+            red.add_root_block(&rows.damping, &mut b);
+            if (0..m).any(|j| b.col_as_slice(j).iter().any(|&x| x != 0.0)) {
+                return Ok(None);
+            }
+        }
+        if let Ok(mut c) = self.cache.lock() {
+            c.symmetric += 1;
+        }
+        let (w2, y, energy) = red.symmetric_light(omega, &rows.stiffness)?;
+        let light = Light {
+            omega,
+            omega_ref: self.blade.highest_retained_frequency().max(omega),
+            w2,
+            y,
+            energy,
+            reduced: red,
+            bm,
+        };
+        if cfg!(debug_assertions) {
+            light.check_against(&self.solve(op, method, true)?)?;
+        }
+        Ok(Some(light))
     }
 
     /// Builds what every solve at `op`'s `(θ₀, β_c)` on this retention

@@ -2,12 +2,17 @@
 //! sweeps): mass-weighted MAC and a Hungarian assignment
 //! (docs/theory.md, "Tracking").
 
+use std::borrow::Cow;
+use std::sync::Arc;
+
 use faer::{c64, Mat};
 
 use crate::assembly::Method;
+use crate::blade::BladeMatrices;
+use crate::eigen::{classify, RootKind};
 use crate::error::{Error, Result};
-use crate::modes::Modes;
-use crate::rotor::{Operating, Rotor};
+use crate::modes::{dominant, ModeKind, Modes};
+use crate::rotor::{Light, Operating, Reduced, Rotor};
 
 /// Mass-weighted modal assurance criterion of two complex vectors:
 /// `|aᴴ A b|² / ((aᴴ A a)(bᴴ A b))`.
@@ -155,9 +160,38 @@ struct Candidate {
     abs: f64,
     /// `vectorᴴ A vector`.
     norm: f64,
-    kind: String,
+    /// The mode's name; `None` on a real root.
+    kind: Option<ModeKind>,
     energy: [f64; 3],
     real: bool,
+}
+
+impl Candidate {
+    /// The name tracking reports ("real" on a real root).
+    fn name(&self) -> String {
+        self.kind.map_or_else(|| "real".to_string(), |k| k.to_string())
+    }
+}
+
+/// Candidates' vectors in the full coordinates `q` (columns): real and
+/// imaginary parts and `A` times them.
+#[derive(Clone)]
+struct Full {
+    re: Mat<f64>,
+    im: Mat<f64>,
+    are: Mat<f64>,
+    aim: Mat<f64>,
+}
+
+/// The candidates' vectors of a step.
+enum Vectors {
+    /// In `q` ([`Full`]).
+    Full(Full),
+    /// Real, in the mass-orthonormal coordinates `y` of one cached
+    /// reduction ([`Light`]): on the same reduction `qᴴAq' = yᵀy'`, so the
+    /// MAC of two such steps is a plain dot product. `bm` and `reduced`
+    /// map them to `q` against a step on another reduction.
+    Light { y: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
 }
 
 /// One solved point of the path.
@@ -165,12 +199,7 @@ struct Step {
     x: Vec<f64>,
     omega: f64,
     cands: Vec<Candidate>,
-    /// The candidates' vectors (columns), real and imaginary parts.
-    re: Mat<f64>,
-    im: Mat<f64>,
-    /// `A` times them.
-    are: Mat<f64>,
-    aim: Mat<f64>,
+    vectors: Vectors,
 }
 
 impl Step {
@@ -195,28 +224,111 @@ impl Step {
                 let norm = d(&re, &are) + d(&im, &aim);
                 let real = k >= n_osc;
                 let (lambda, kind, energy) = if real {
-                    (c64::new(m.real_roots[c], 0.0), "real".to_string(), m.real_energy_fractions[c])
+                    (c64::new(m.real_roots[c], 0.0), None, m.real_energy_fractions[c])
                 } else {
-                    (m.eigenvalues[c], m.kinds[c].to_string(), m.energy_fractions[c])
+                    (m.eigenvalues[c], Some(m.kinds[c]), m.energy_fractions[c])
                 };
                 Candidate { lambda, abs: lambda.norm(), norm, kind, energy, real }
             })
             .collect();
-        Step { x, omega: m.omega, cands, re, im, are, aim }
+        Step { x, omega: m.omega, cands, vectors: Vectors::Full(Full { re, im, are, aim }) }
     }
 
-    /// Every candidate's MAC with every candidate of `other`, by four real
-    /// matrix products: `[i][j]`.
-    fn macs(&self, other: &Step) -> Mat<f64> {
-        let re = self.re.transpose() * &other.are + self.im.transpose() * &other.aim;
-        let im = self.re.transpose() * &other.aim - self.im.transpose() * &other.are;
-        Mat::from_fn(self.cands.len(), other.cands.len(), |i, j| {
-            let (a, b) = (self.cands[i].norm, other.cands[j].norm);
-            if a <= 0.0 || b <= 0.0 {
-                0.0
-            } else {
-                (re[(i, j)].powi(2) + im[(i, j)].powi(2)) / (a * b)
+    /// The candidates of a symmetric solve on a cached reduction, sorted,
+    /// classified and named exactly as [`Modes`] sorts, classifies and
+    /// names the spectrum [`crate::eigen::symmetric_quadratic`] gives
+    /// (oscillatory modes by `|λ|`, named by their dominant kinetic-energy
+    /// family and counted per family; real and static roots ascending),
+    /// without forming the modes in `q`.
+    fn from_light(x: Vec<f64>, light: Light, keep: usize) -> Step {
+        let roots: Vec<(c64, Option<usize>)> = light.roots().collect();
+        let lambda: Vec<c64> = roots.iter().map(|r| r.0).collect();
+        let kinds = classify(&lambda, light.omega_ref);
+        let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        osc.sort_by(|&i, &j| lambda[i].norm().total_cmp(&lambda[j].norm()));
+        let mut real: Vec<(f64, usize)> = Vec::new();
+        for (i, k) in kinds.iter().enumerate() {
+            match k {
+                RootKind::Real => real.push((lambda[i].re, i)),
+                RootKind::Zero => real.push((0.0, i)),
+                _ => {}
             }
+        }
+        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let energy = |v: Option<usize>| v.map_or([0.0; 3], |k| light.energy[k]);
+        let mut count = [0usize; 3];
+        let names: Vec<ModeKind> = osc
+            .iter()
+            .map(|&i| {
+                let family = dominant(energy(roots[i].1));
+                let c = &mut count[family as usize];
+                *c += 1;
+                ModeKind { family, index: *c }
+            })
+            .collect();
+        let n_osc = osc.len().min(keep);
+        let picked: Vec<(usize, Option<ModeKind>, c64)> = (0..n_osc)
+            .map(|t| (osc[t], Some(names[t]), lambda[osc[t]]))
+            .chain(real.iter().map(|&(v, i)| (i, None, c64::new(v, 0.0))))
+            .collect();
+        let m = light.y.nrows();
+        let mut y = Mat::<f64>::zeros(m, picked.len());
+        let cands = picked
+            .iter()
+            .enumerate()
+            .map(|(c, &(i, kind, lam))| {
+                let v = roots[i].1;
+                let mut norm = 0.0;
+                if let Some(k) = v {
+                    let (src, dst) = (light.y.col_as_slice(k), y.col_as_slice_mut(c));
+                    dst.copy_from_slice(src);
+                    norm = src.iter().map(|a| a * a).sum();
+                }
+                Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: energy(v), real: kind.is_none() }
+            })
+            .collect();
+        let root = light.bm.layout.root();
+        Step { x, omega: light.omega, cands, vectors: Vectors::Light { y, bm: light.bm, reduced: light.reduced, root } }
+    }
+
+    /// The candidates' vectors in `q`.
+    fn full(&self) -> Cow<'_, Full> {
+        match &self.vectors {
+            Vectors::Full(f) => Cow::Borrowed(f),
+            Vectors::Light { y, bm, reduced, root } => {
+                let mut re = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
+                for c in 0..y.ncols() {
+                    reduced.full(*root, y.col_as_slice(c), re.col_as_slice_mut(c));
+                }
+                let im = Mat::<f64>::zeros(re.nrows(), re.ncols());
+                let are = &bm.a * &re;
+                let aim = im.clone();
+                Cow::Owned(Full { re, im, are, aim })
+            }
+        }
+    }
+
+    /// Every candidate's MAC with every candidate of `other`: `[i][j]`. On
+    /// the same reduction one real product of the `y`; otherwise four real
+    /// matrix products in `q`.
+    fn macs(&self, other: &Step) -> Mat<f64> {
+        let (na, nb) = (self.cands.len(), other.cands.len());
+        let mac = |x: f64, a: f64, b: f64| if a <= 0.0 || b <= 0.0 { 0.0 } else { x / (a * b) };
+        if let (Vectors::Light { y: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
+            (&self.vectors, &other.vectors)
+        {
+            if Arc::ptr_eq(ra, rb) {
+                return Mat::from_fn(na, nb, |i, j| {
+                    let d: f64 = ya.col_as_slice(i).iter().zip(yb.col_as_slice(j)).map(|(p, q)| p * q).sum();
+                    mac(d * d, self.cands[i].norm, other.cands[j].norm)
+                });
+            }
+        }
+        let (a, b) = (self.full(), other.full());
+        let re = a.re.transpose() * &b.are + a.im.transpose() * &b.aim;
+        let im = a.re.transpose() * &b.aim - a.im.transpose() * &b.are;
+        Mat::from_fn(na, nb, |i, j| {
+            mac(re[(i, j)].powi(2) + im[(i, j)].powi(2), self.cands[i].norm, other.cands[j].norm)
         })
     }
 
@@ -430,7 +542,7 @@ where
                     f.push(if x.real { 0.0 } else { l.norm() });
                     z.push(if l.norm() > 0.0 { -l.re / l.norm() } else { 0.0 });
                     re.push(l.re);
-                    kd.push(x.kind.clone());
+                    kd.push(x.name());
                     en.push(x.energy);
                 }
                 None => {
@@ -454,22 +566,23 @@ where
             .filter_map(|k| cand(k, c).filter(|x| !x.real).map(|x| (k.abs_diff(reference), x)))
             .min_by_key(|(d, _)| *d)
             .map(|(_, x)| x);
-        let (name, energy) = named.map_or(("real".to_string(), [0.0; 3]), |x| (x.kind.clone(), x.energy));
+        let (name, energy) = named.map_or(("real".to_string(), [0.0; 3]), |x| (x.name(), x.energy));
         let mut label = crate::modes::label(&name, energy);
         if let Some(x) = cand(reference, c).filter(|x| x.real) {
             label.push_str(if x.lambda.re > 0.0 { " (divergent)" } else { " (real root)" });
         }
         out.labels.push(label);
-        let mut seen: Vec<&str> = vec![];
+        let mut seen: Vec<ModeKind> = vec![];
         for k in 0..ns {
-            if let Some(x) = cand(k, c).filter(|x| !x.real) {
-                if !seen.contains(&x.kind.as_str()) {
-                    seen.push(x.kind.as_str());
+            if let Some(kind) = cand(k, c).filter(|x| !x.real).and_then(|x| x.kind) {
+                if !seen.contains(&kind) {
+                    seen.push(kind);
                 }
             }
         }
         if seen.len() > 1 {
-            out.warnings.push(format!("curve {} ('{name}') changes name along the path: {}", j + 1, seen.join(" → ")));
+            let path: Vec<String> = seen.iter().map(|k| k.to_string()).collect();
+            out.warnings.push(format!("curve {} ('{name}') changes name along the path: {}", j + 1, path.join(" → ")));
         }
         if let Some(k) = (0..ns).find(|&k| cand(k, c).is_none()) {
             out.warnings.push(format!("curve {} ('{name}') could not be followed to step {k}", j + 1));
@@ -487,6 +600,11 @@ fn kept(n_modes: usize) -> usize {
 }
 
 fn solve_point(rotor: &Rotor, op: &Operating, method: Method, x: Vec<f64>, n_modes: usize) -> Result<Step> {
+    // Undamped and non-gyroscopic on a cached reduction: the symmetric
+    // solve in its mass-orthonormal coordinates, no modes formed in `q`.
+    if let Some(light) = rotor.solve_light(op, method)? {
+        return Ok(Step::from_light(x, light, kept(n_modes)));
+    }
     let m = rotor.modes(op, method)?;
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     Ok(Step::new(x, &m, &bm.a, kept(n_modes)))
