@@ -83,10 +83,13 @@ pub(crate) struct Reduced {
     /// mass-orthonormal coordinates `y = LᵀZᵀq` of [`Light`].
     kt_e: Mat<f64>,
     kt_omega: Mat<f64>,
+    /// `L⁻ᵀ` (upper triangular).
+    l_inv_t: Mat<f64>,
     /// Per family (lag, flap, torsion) the kinetic energy `Σ_{i∈family}
     /// qᵢ(Aq)ᵢ` as a quadratic form in `y`: `L⁻¹Zᵀ ½(P A + A P) ZL⁻ᵀ` with
     /// `P` the family's coordinates (as [`Modes`] counts them).
-    energy: [Mat<f64>; 3],
+    /// The three stacked (`3m × m`), so one product gives all three.
+    energy: Mat<f64>,
     /// `ZᵀGZ ≠ 0` (a coned blade).
     gyroscopic: bool,
     /// Notes from the constraint reduction (redundant rows).
@@ -125,11 +128,14 @@ impl Reduced {
             });
             tilde(&sys.project(&s))
         };
-        let energy = [family(0, lay.nv), family(lay.nv, lay.nv + lay.nw), family(lay.nv + lay.nw, n)];
+        let parts = [family(0, lay.nv), family(lay.nv, lay.nv + lay.nw), family(lay.nv + lay.nw, n)];
+        let m = a.nrows();
+        let energy = Mat::<f64>::from_fn(3 * m, m, |i, j| parts[i / m][(i % m, j)]);
         Ok(Reduced {
             null5: sys.root_null_space().clone(),
             gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
             g,
+            l_inv_t: l_inv.transpose().to_owned(),
             kt_e: tilde(&k_e),
             kt_omega: tilde(&k_omega),
             energy,
@@ -227,32 +233,19 @@ impl Reduced {
         let mut mu = vec![0.0; m];
         let mut y = Mat::<f64>::zeros(m, m);
         eigen::self_adjoint_evd_into(kt.as_ref(), &mut mu, y.as_mut())?;
+        // X = L⁻ᵀY, (CX), (E Y): products in column (axpy) form, which
+        // vectorizes at this size.
+        let x = product(&self.l_inv_t, &y);
+        let cx = product(&c, &x);
+        let ey = product(&self.energy, &y);
+        let dot = |p: &[f64], q: &[f64]| p.iter().zip(q).map(|(a, b)| a * b).sum::<f64>();
         let mut w2s = Vec::with_capacity(m);
         let mut energy = Vec::with_capacity(m);
-        let (mut x, mut cx) = (vec![0.0; m], vec![0.0; m]);
         for col in 0..m {
             let yk = y.col_as_slice(col);
-            // x = L⁻ᵀ y (L⁻¹ lower triangular).
-            for (i, xi) in x.iter_mut().enumerate() {
-                *xi = (i..m).map(|j| li[(j, i)] * yk[j]).sum();
-            }
-            cx.fill(0.0);
-            for (j, &xj) in x.iter().enumerate() {
-                for (o, cij) in cx.iter_mut().zip(c.col_as_slice(j)) {
-                    *o += cij * xj;
-                }
-            }
-            let num: f64 = x.iter().zip(&cx).map(|(a, b)| a * b).sum();
-            let den: f64 = yk.iter().map(|a| a * a).sum();
-            w2s.push(num / den);
-            let mut e = [0.0; 3];
-            for (b, eb) in self.energy.iter().enumerate() {
-                let mut acc = 0.0;
-                for (j, &yj) in yk.iter().enumerate() {
-                    acc += yj * eb.col_as_slice(j).iter().zip(yk).map(|(p, q)| p * q).sum::<f64>();
-                }
-                e[b] = acc;
-            }
+            w2s.push(dot(x.col_as_slice(col), cx.col_as_slice(col)) / dot(yk, yk));
+            let eyk = ey.col_as_slice(col);
+            let e = [0, 1, 2].map(|b| dot(yk, &eyk[b * m..(b + 1) * m]));
             let tot: f64 = e.iter().sum();
             energy.push(if tot > 0.0 { e.map(|v| v / tot) } else { e });
         }
@@ -361,6 +354,23 @@ impl Light {
             )))
         }
     }
+}
+
+/// `a b` of small dense matrices, column by column as sums of `a`'s
+/// columns (independent lanes, so the inner loop vectorizes).
+pub(crate) fn product(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
+    let mut out = Mat::<f64>::zeros(a.nrows(), b.ncols());
+    for k in 0..b.ncols() {
+        let o = out.col_as_slice_mut(k);
+        for (j, &s) in b.col_as_slice(k).iter().enumerate() {
+            if s != 0.0 {
+                for (x, y) in o.iter_mut().zip(a.col_as_slice(j)) {
+                    *x += y * s;
+                }
+            }
+        }
+    }
+    out
 }
 
 /// `(ω², y, kinetic-energy fractions)` of [`Reduced::symmetric_light`].

@@ -53,11 +53,16 @@ fn mac_weighted(a: &[c64], ma: &[c64], b: &[c64], mb: &[c64]) -> f64 {
 /// Minimum-cost assignment of each row to a distinct column (rows ≤
 /// columns), Hungarian algorithm (Kuhn-Munkres with potentials).
 pub fn assign(cost: &[Vec<f64>]) -> Vec<usize> {
-    let n = cost.len();
+    let m = cost.first().map_or(0, |r| r.len());
+    let flat: Vec<f64> = cost.iter().flat_map(|r| r.iter().copied()).collect();
+    assign_flat(&flat, cost.len(), m)
+}
+
+/// [`assign`] of an `n × m` cost matrix stored row by row.
+fn assign_flat(cost: &[f64], n: usize, m: usize) -> Vec<usize> {
     if n == 0 {
         return vec![];
     }
-    let m = cost[0].len();
     let inf = f64::INFINITY;
     let (mut u, mut v) = (vec![0.0; n + 1], vec![0.0; m + 1]);
     let (mut p, mut way) = (vec![0usize; m + 1], vec![0usize; m + 1]);
@@ -74,7 +79,7 @@ pub fn assign(cost: &[Vec<f64>]) -> Vec<usize> {
             let mut j1 = 0;
             for j in 1..=m {
                 if !used[j] {
-                    let cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
+                    let cur = cost[(i0 - 1) * m + j - 1] - u[i0] - v[j];
                     if cur < minv[j] {
                         minv[j] = cur;
                         way[j] = j0;
@@ -191,7 +196,7 @@ enum Vectors {
     /// reduction ([`Light`]): on the same reduction `qᴴAq' = yᵀy'`, so the
     /// MAC of two such steps is a plain dot product. `bm` and `reduced`
     /// map them to `q` against a step on another reduction.
-    Light { y: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
+    Light { y: Mat<f64>, yt: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
 }
 
 /// One solved point of the path.
@@ -288,14 +293,20 @@ impl Step {
             })
             .collect();
         let root = light.bm.layout.root();
-        Step { x, omega: light.omega, cands, vectors: Vectors::Light { y, bm: light.bm, reduced: light.reduced, root } }
+        let yt = y.transpose().to_owned();
+        Step {
+            x,
+            omega: light.omega,
+            cands,
+            vectors: Vectors::Light { y, yt, bm: light.bm, reduced: light.reduced, root },
+        }
     }
 
     /// The candidates' vectors in `q`.
     fn full(&self) -> Cow<'_, Full> {
         match &self.vectors {
             Vectors::Full(f) => Cow::Borrowed(f),
-            Vectors::Light { y, bm, reduced, root } => {
+            Vectors::Light { y, bm, reduced, root, .. } => {
                 let mut re = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
                 for c in 0..y.ncols() {
                     reduced.full(*root, y.col_as_slice(c), re.col_as_slice_mut(c));
@@ -314,14 +325,18 @@ impl Step {
     fn macs(&self, other: &Step) -> Mat<f64> {
         let (na, nb) = (self.cands.len(), other.cands.len());
         let mac = |x: f64, a: f64, b: f64| if a <= 0.0 || b <= 0.0 { 0.0 } else { x / (a * b) };
-        if let (Vectors::Light { y: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
+        if let (Vectors::Light { yt: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
             (&self.vectors, &other.vectors)
         {
             if Arc::ptr_eq(ra, rb) {
-                return Mat::from_fn(na, nb, |i, j| {
-                    let d: f64 = ya.col_as_slice(i).iter().zip(yb.col_as_slice(j)).map(|(p, q)| p * q).sum();
-                    mac(d * d, self.cands[i].norm, other.cands[j].norm)
-                });
+                // Gᵢⱼ = yᵢ·yⱼ as Yₐᵀ Y_b.
+                let mut g = crate::rotor::product(ya, yb);
+                for j in 0..nb {
+                    for (i, x) in g.col_as_slice_mut(j).iter_mut().enumerate() {
+                        *x = mac(*x * *x, self.cands[i].norm, other.cands[j].norm);
+                    }
+                }
+                return g;
             }
         }
         let (a, b) = (self.full(), other.full());
@@ -365,28 +380,29 @@ fn link(
     // Chains near the tracked range: below 1.25× the n-th lowest frequency.
     let cut = 1.25 * a.nth_frequency(n_modes).max(b.nth_frequency(n_modes));
     let all = a.macs(b);
-    let macs: Vec<Vec<f64>> = rows.iter().map(|&(_, i)| (0..m).map(|j| all[(i, j)]).collect()).collect();
-    let cost: Vec<Vec<f64>> = rows
-        .iter()
-        .zip(&macs)
-        .map(|(&(_, i), row)| {
-            let (la, na) = (a.cands[i].lambda, a.cands[i].abs);
-            let mut c: Vec<f64> = (0..m)
-                .map(|j| {
-                    let (lb, nb) = (b.cands[j].lambda, b.cands[j].abs);
-                    // The eigenvalue's distance breaks ties between nearly
-                    // parallel shapes (repeated or zero roots).
-                    let gap = (la - lb).norm() / (na + nb + f64::MIN_POSITIVE);
-                    1.0 - row[j] + 1e-3 * gap
-                })
-                .collect();
-            c.extend(std::iter::repeat_n(LOST, rows.len()));
-            c
-        })
-        .collect();
-    let p = assign(&cost);
+    let mac = |r: usize, j: usize| all[(rows[r].1, j)];
+    // |x − y| (no overflow at rotor frequencies: no need for hypot).
+    let dist = |x: c64, y: c64| {
+        let d = x - y;
+        (d.re * d.re + d.im * d.im).sqrt()
+    };
+    let width = m + rows.len();
+    let mut cost = vec![LOST; rows.len() * width];
+    for (r, &(_, i)) in rows.iter().enumerate() {
+        let (la, na) = (a.cands[i].lambda, a.cands[i].abs);
+        for (j, cb) in b.cands.iter().enumerate() {
+            // The eigenvalue's distance breaks ties between nearly
+            // parallel shapes (repeated or zero roots).
+            let gap = dist(la, cb.lambda) / (na + cb.abs + f64::MIN_POSITIVE);
+            cost[r * width + j] = 1.0 - all[(i, j)] + 1e-3 * gap;
+        }
+    }
+    let p = assign_flat(&cost, rows.len(), width);
     let relevant = |i: usize| a.cands[i].abs <= cut;
-    let same = |x: c64, y: c64| (x - y).norm() <= 1e-6 * x.norm().max(y.norm());
+    let same = |k: usize, j: usize| {
+        let (x, y) = (&b.cands[k], &b.cands[j]);
+        dist(x.lambda, y.lambda) <= 1e-6 * x.abs.max(y.abs)
+    };
     let mut ambiguous = false;
     for (r, &(_, i)) in rows.iter().enumerate() {
         if !relevant(i) {
@@ -396,11 +412,8 @@ fn link(
             ambiguous = true;
             continue;
         };
-        let best = macs[r][j];
-        let second = (0..m)
-            .filter(|&k| k != j && !same(b.cands[k].lambda, b.cands[j].lambda))
-            .map(|k| macs[r][k])
-            .fold(0.0f64, f64::max);
+        let best = mac(r, j);
+        let second = (0..m).filter(|&k| k != j && !same(k, j)).map(|k| mac(r, k)).fold(0.0f64, f64::max);
         if best < 0.8 || second > 0.25 {
             ambiguous = true;
         }
@@ -420,7 +433,7 @@ fn link(
             }
             let before = ca1.abs - ca2.abs;
             let after = cb1.abs - cb2.abs;
-            let coupled = macs[r1][j2].max(macs[r2][j1]) > 1e-8;
+            let coupled = mac(r1, j2).max(mac(r2, j1)) > 1e-8;
             if before * after < 0.0 && coupled {
                 ambiguous = true;
             }
