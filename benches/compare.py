@@ -20,8 +20,8 @@ default, and the faster is used; the script prints both and the choice. Ours
 is reported on one and two threads (``threads=``: rayon over the speeds or
 variants; faer itself runs sequentially, ``Par::Seq``).
 
-Run: ``python benches/compare.py`` (about two minutes). Needs scipy,
-pybmodes and threadpoolctl.
+Run: ``python benches/compare.py`` (about two minutes; ``--campbell`` runs
+part 4 only). Needs scipy, pybmodes and threadpoolctl.
 """
 
 from __future__ import annotations
@@ -67,6 +67,12 @@ def cpu(f, repeat=5):
         f()
         times.append(time.process_time() - t)
     return min(times)
+
+
+def load() -> str:
+    """The machine's load average (1, 5, 15 min): timings on a shared
+    machine are only comparable at similar load."""
+    return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 def blas_setting() -> str:
@@ -140,8 +146,11 @@ def oscillatory(lam, k):
 def main():
     print(
         f"rotormodes {rm.__version__}; numpy {np.__version__}, scipy {scipy.__version__}; "
-        f"{os.cpu_count()} cores; BLAS: {blas_setting()}"
+        f"{os.cpu_count()} cores; BLAS: {blas_setting()}; {load()}"
     )
+    if "--campbell" in sys.argv[1:]:
+        campbell_vs_pybmodes()
+        return
     rotor = rm.paper.case("I")
     rotor.modes(rpm=RPM)
 
@@ -358,6 +367,7 @@ def campbell_vs_pybmodes():
                 c_pyb = cpu(run, repeat=3)
         print(f"  pybmodes {_version('pybmodes')} at {nel} elements: worst error {e_pyb:.1e}")
         rows.insert(0, (f"pybmodes campbell_sweep, {nel} elem.", t_pyb, setting, c_pyb))
+    print(f"  ({load()})")
     for label, t, setting, c in rows:
         print(f"  {label} ({setting}): {t * 1e3:.1f} ms")
         row(f"rotormodes campbell {n}, 1 thread", t1, t, label)

@@ -197,12 +197,16 @@ impl Reduced {
     /// it, and the kinetic-energy fractions `yᵀE_b y / yᵀy`. Returns
     /// `(ω², y, fractions)`.
     fn symmetric_light(&self, omega: f64, k5: &[[f64; 5]; 5]) -> Result<LightParts> {
+        LIGHT_SCRATCH.with(|ws| self.symmetric_light_in(omega, k5, &mut ws.borrow_mut()))
+    }
+
+    fn symmetric_light_in(&self, omega: f64, k5: &[[f64; 5]; 5], ws: &mut LightScratch) -> Result<LightParts> {
         let m = self.a.nrows();
         let k = self.null5.ncols();
         let w2 = omega * omega;
         let li = &self.l_inv;
-        let mut c = Mat::<f64>::zeros(m, m);
-        let mut kt = Mat::<f64>::zeros(m, m);
+        ws.size(m);
+        let LightScratch { c, kt, x, cx, ey, mu } = ws;
         for j in 0..m {
             let (ce, co) = (self.k_e.col_as_slice(j), self.k_omega.col_as_slice(j));
             for (o, (x, y)) in c.col_as_slice_mut(j).iter_mut().zip(ce.iter().zip(co)) {
@@ -230,14 +234,13 @@ impl Reduced {
                 }
             }
         }
-        let mut mu = vec![0.0; m];
         let mut y = Mat::<f64>::zeros(m, m);
-        eigen::self_adjoint_evd_into(kt.as_ref(), &mut mu, y.as_mut())?;
+        eigen::self_adjoint_evd_into(kt.as_ref(), mu, y.as_mut())?;
         // X = L⁻ᵀY, (CX), (E Y): products in column (axpy) form, which
         // vectorizes at this size.
-        let x = product(&self.l_inv_t, &y);
-        let cx = product(&c, &x);
-        let ey = product(&self.energy, &y);
+        product_into(&self.l_inv_t, &y, x, true);
+        product_into(c, x, cx, false);
+        product_into(&self.energy, &y, ey, false);
         let dot = |p: &[f64], q: &[f64]| p.iter().zip(q).map(|(a, b)| a * b).sum::<f64>();
         let mut w2s = Vec::with_capacity(m);
         let mut energy = Vec::with_capacity(m);
@@ -360,17 +363,57 @@ impl Light {
 /// columns (independent lanes, so the inner loop vectorizes).
 pub(crate) fn product(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
     let mut out = Mat::<f64>::zeros(a.nrows(), b.ncols());
+    product_into(a, b, &mut out, false);
+    out
+}
+
+/// [`product`] into `out` (of the right size); `upper`: `a` is upper
+/// triangular (its column `j` is read down to row `j` only).
+fn product_into(a: &Mat<f64>, b: &Mat<f64>, out: &mut Mat<f64>, upper: bool) {
     for k in 0..b.ncols() {
         let o = out.col_as_slice_mut(k);
+        o.fill(0.0);
         for (j, &s) in b.col_as_slice(k).iter().enumerate() {
-            if s != 0.0 {
-                for (x, y) in o.iter_mut().zip(a.col_as_slice(j)) {
-                    *x += y * s;
-                }
+            let col = a.col_as_slice(j);
+            let col = if upper { &col[..=j] } else { col };
+            for (x, y) in o.iter_mut().zip(col) {
+                *x += y * s;
             }
         }
     }
-    out
+}
+
+/// Per-thread scratch of [`Reduced::symmetric_light`], reused across the
+/// speeds of a diagram: `C`, `K̃`, `X = L⁻ᵀY`, `CX`, `EY` and the
+/// eigenvalues of `K̃`.
+struct LightScratch {
+    c: Mat<f64>,
+    kt: Mat<f64>,
+    x: Mat<f64>,
+    cx: Mat<f64>,
+    ey: Mat<f64>,
+    mu: Vec<f64>,
+}
+
+impl LightScratch {
+    /// Sized for `m` coordinates.
+    fn size(&mut self, m: usize) {
+        if self.c.nrows() != m {
+            let sq = || Mat::<f64>::zeros(m, m);
+            *self = LightScratch { c: sq(), kt: sq(), x: sq(), cx: sq(), ey: Mat::zeros(3 * m, m), mu: vec![0.0; m] };
+        }
+    }
+}
+
+thread_local! {
+    static LIGHT_SCRATCH: std::cell::RefCell<LightScratch> = std::cell::RefCell::new(LightScratch {
+        c: Mat::zeros(0, 0),
+        kt: Mat::zeros(0, 0),
+        x: Mat::zeros(0, 0),
+        cx: Mat::zeros(0, 0),
+        ey: Mat::zeros(0, 0),
+        mu: vec![],
+    });
 }
 
 /// `(ω², y, kinetic-energy fractions)` of [`Reduced::symmetric_light`].

@@ -64,9 +64,14 @@ fn assign_flat(cost: &[f64], n: usize, m: usize) -> Vec<usize> {
         return vec![];
     }
     let inf = f64::INFINITY;
-    let (mut u, mut v) = (vec![0.0; n + 1], vec![0.0; m + 1]);
-    let (mut p, mut way) = (vec![0usize; m + 1], vec![0usize; m + 1]);
-    let (mut minv, mut used) = (vec![inf; m + 1], vec![false; m + 1]);
+    // Potentials u (rows), v (columns) and the column minima in one buffer;
+    // the matching and the path in another.
+    let mut reals = vec![0.0; n + 1 + 2 * (m + 1)];
+    let (u, rest) = reals.split_at_mut(n + 1);
+    let (v, minv) = rest.split_at_mut(m + 1);
+    let mut ints = vec![0usize; 2 * (m + 1)];
+    let (p, way) = ints.split_at_mut(m + 1);
+    let mut used = vec![false; m + 1];
     for i in 1..=n {
         p[0] = i;
         let mut j0 = 0;
@@ -246,8 +251,10 @@ impl Step {
     /// family and counted per family; real and static roots ascending),
     /// without forming the modes in `q`.
     fn from_light(x: Vec<f64>, light: Light, keep: usize) -> Step {
-        let roots: Vec<(c64, Option<usize>)> = light.roots().collect();
-        let lambda: Vec<c64> = roots.iter().map(|r| r.0).collect();
+        let lambda: Vec<c64> = light.roots().map(|r| r.0).collect();
+        // Root i belongs to mode i / 2; the conjugate of an oscillatory
+        // root has no vector.
+        let vector = |i: usize| (i % 2 == 0 || light.w2[i / 2] < 0.0).then_some(i / 2);
         let kinds = classify(&lambda, light.omega_ref);
         let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
         osc.sort_by(|&i, &j| lambda[i].norm().total_cmp(&lambda[j].norm()));
@@ -261,37 +268,32 @@ impl Step {
         }
         real.sort_by(|a, b| a.0.total_cmp(&b.0));
         let energy = |v: Option<usize>| v.map_or([0.0; 3], |k| light.energy[k]);
-        let mut count = [0usize; 3];
-        let names: Vec<ModeKind> = osc
-            .iter()
-            .map(|&i| {
-                let family = dominant(energy(roots[i].1));
-                let c = &mut count[family as usize];
-                *c += 1;
-                ModeKind { family, index: *c }
-            })
-            .collect();
         let n_osc = osc.len().min(keep);
-        let picked: Vec<(usize, Option<ModeKind>, c64)> = (0..n_osc)
-            .map(|t| (osc[t], Some(names[t]), lambda[osc[t]]))
-            .chain(real.iter().map(|&(v, i)| (i, None, c64::new(v, 0.0))))
-            .collect();
         let m = light.y.nrows();
-        let mut y = Mat::<f64>::zeros(m, picked.len());
-        let cands = picked
-            .iter()
-            .enumerate()
-            .map(|(c, &(i, kind, lam))| {
-                let v = roots[i].1;
-                let mut norm = 0.0;
-                if let Some(k) = v {
-                    let (src, dst) = (light.y.col_as_slice(k), y.col_as_slice_mut(c));
-                    dst.copy_from_slice(src);
-                    norm = src.iter().map(|a| a * a).sum();
-                }
-                Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: energy(v), real: kind.is_none() }
-            })
-            .collect();
+        let mut y = Mat::<f64>::zeros(m, n_osc + real.len());
+        let mut cands = Vec::with_capacity(n_osc + real.len());
+        // Names counted per family in the order of |λ|, as Modes counts
+        // them (the kept modes are the lowest, so the count over them is
+        // the count over all).
+        let mut count = [0usize; 3];
+        let picked =
+            osc[..n_osc].iter().map(|&i| (i, lambda[i])).chain(real.iter().map(|&(v, i)| (i, c64::new(v, 0.0))));
+        for (c, (i, lam)) in picked.enumerate() {
+            let v = vector(i);
+            let mut norm = 0.0;
+            if let Some(k) = v {
+                let (src, dst) = (light.y.col_as_slice(k), y.col_as_slice_mut(c));
+                dst.copy_from_slice(src);
+                norm = src.iter().map(|a| a * a).sum();
+            }
+            let kind = (c < n_osc).then(|| {
+                let family = dominant(energy(v));
+                let n = &mut count[family as usize];
+                *n += 1;
+                ModeKind { family, index: *n }
+            });
+            cands.push(Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: energy(v), real: c >= n_osc });
+        }
         let root = light.bm.layout.root();
         let yt = y.transpose().to_owned();
         Step {
@@ -347,11 +349,14 @@ impl Step {
         })
     }
 
-    /// The `n`-th lowest oscillatory natural frequency (or the highest).
+    /// The `n`-th lowest oscillatory natural frequency (or the highest):
+    /// the oscillatory candidates come first, ascending in `|λ|`.
     fn nth_frequency(&self, n: usize) -> f64 {
-        let mut f: Vec<f64> = self.cands.iter().filter(|c| !c.real).map(|c| c.abs).collect();
-        f.sort_by(f64::total_cmp);
-        f.get(n.saturating_sub(1)).or(f.last()).copied().unwrap_or(0.0)
+        let n_osc = self.cands.iter().take_while(|c| !c.real).count();
+        match n_osc {
+            0 => 0.0,
+            _ => self.cands[n.saturating_sub(1).min(n_osc - 1)].abs,
+        }
     }
 }
 
@@ -546,16 +551,27 @@ where
         warnings: vec![],
         refinements,
     };
+    // Names formatted once each (a curve keeps its name over most steps).
+    let mut names: Vec<(Option<ModeKind>, String)> = vec![];
+    let mut name_of = |x: &Candidate| match names.iter().find(|(k, _)| *k == x.kind) {
+        Some((_, n)) => n.clone(),
+        None => {
+            names.push((x.kind, x.name()));
+            x.name()
+        }
+    };
+    let nc = curves.len();
     for k in 0..ns {
-        let (mut f, mut z, mut re, mut kd, mut en) = (vec![], vec![], vec![], vec![], vec![]);
+        let (mut f, mut z, mut re) = (Vec::with_capacity(nc), Vec::with_capacity(nc), Vec::with_capacity(nc));
+        let (mut kd, mut en) = (Vec::with_capacity(nc), Vec::with_capacity(nc));
         for &c in &curves {
             match cand(k, c) {
                 Some(x) => {
-                    let l = x.lambda;
-                    f.push(if x.real { 0.0 } else { l.norm() });
-                    z.push(if l.norm() > 0.0 { -l.re / l.norm() } else { 0.0 });
+                    let (l, a) = (x.lambda, x.abs);
+                    f.push(if x.real { 0.0 } else { a });
+                    z.push(if a > 0.0 { -l.re / a } else { 0.0 });
                     re.push(l.re);
-                    kd.push(x.name());
+                    kd.push(name_of(x));
                     en.push(x.energy);
                 }
                 None => {

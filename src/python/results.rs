@@ -4,7 +4,7 @@
 use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList, PyString};
 
 /// A tracked result as plain data (arrays, lists) for the Python result
 /// classes to wrap.
@@ -20,7 +20,25 @@ pub(crate) fn tracked<'py>(py: Python<'py>, t: &crate::analysis::Tracked) -> PyR
     kw.set_item("damping_ratio", grid(&t.damping_ratio))?;
     kw.set_item("real_part", grid(&t.real_part))?;
     kw.set_item("energy_fractions", energy)?;
-    kw.set_item("kind_at", t.kind.clone())?;
+    // Each distinct name becomes one Python string, shared by the lists.
+    let mut strings: Vec<(&str, Bound<'py, PyString>)> = vec![];
+    let mut rows = Vec::with_capacity(t.kind.len());
+    for row in &t.kind {
+        let mut out = Vec::with_capacity(row.len());
+        for name in row {
+            let s = match strings.iter().find(|(k, _)| *k == name.as_str()) {
+                Some((_, s)) => s.clone(),
+                None => {
+                    let s = PyString::new(py, name);
+                    strings.push((name.as_str(), s.clone()));
+                    s
+                }
+            };
+            out.push(s);
+        }
+        rows.push(PyList::new(py, out)?);
+    }
+    kw.set_item("kind_at", PyList::new(py, rows)?)?;
     kw.set_item("kind", t.names.clone())?;
     kw.set_item("labels", t.labels.clone())?;
     kw.set_item("reference", t.reference)?;
