@@ -85,6 +85,12 @@ pub(crate) struct Reduced {
     kt_omega: Mat<f64>,
     /// `L⁻ᵀ` (upper triangular).
     l_inv_t: Mat<f64>,
+    /// The coordinates of `y` split into sets that `K̃` never couples at
+    /// any speed (no entry of `K̃_e`, `K̃_Ω` or of the root block's image
+    /// between two sets: families an untwisted, unpitched blade on a
+    /// retention without cross-family terms keeps apart). Each is solved
+    /// on its own; one set when everything couples.
+    blocks: Vec<Vec<usize>>,
     /// Per family (lag, flap, torsion) the kinetic energy `Σ_{i∈family}
     /// qᵢ(Aq)ᵢ` as a quadratic form in `y`: `L⁻¹Zᵀ ½(P A + A P) ZL⁻ᵀ` with
     /// `P` the family's coordinates (as [`Modes`] counts them).
@@ -131,13 +137,15 @@ impl Reduced {
         let parts = [family(0, lay.nv), family(lay.nv, lay.nv + lay.nw), family(lay.nv + lay.nw, n)];
         let m = a.nrows();
         let energy = Mat::<f64>::from_fn(3 * m, m, |i, j| parts[i / m][(i % m, j)]);
+        let (kt_e, kt_omega) = (tilde(&k_e), tilde(&k_omega));
         Ok(Reduced {
             null5: sys.root_null_space().clone(),
             gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
             g,
             l_inv_t: l_inv.transpose().to_owned(),
-            kt_e: tilde(&k_e),
-            kt_omega: tilde(&k_omega),
+            blocks: uncoupled(&kt_e, &kt_omega, &l_inv, sys.root_null_space().ncols()),
+            kt_e,
+            kt_omega,
             energy,
             k_e,
             k_omega,
@@ -235,7 +243,31 @@ impl Reduced {
             }
         }
         let mut y = Mat::<f64>::zeros(m, m);
-        eigen::self_adjoint_evd_into(kt.as_ref(), mu, y.as_mut())?;
+        if self.blocks.len() == 1 {
+            eigen::self_adjoint_evd_into(kt.as_ref(), mu, y.as_mut())?;
+        } else {
+            // Block by block, then all pairs in ascending order (as one
+            // solve of the whole would order them).
+            let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(m);
+            let mut vecs = Vec::with_capacity(self.blocks.len());
+            for (b, idx) in self.blocks.iter().enumerate() {
+                let nb = idx.len();
+                let sub = Mat::<f64>::from_fn(nb, nb, |i, j| kt[(idx[i], idx[j])]);
+                let mut s = vec![0.0; nb];
+                let mut u = Mat::<f64>::zeros(nb, nb);
+                eigen::self_adjoint_evd_into(sub.as_ref(), &mut s, u.as_mut())?;
+                pairs.extend(s.iter().enumerate().map(|(c, &v)| (v, b, c)));
+                vecs.push(u);
+            }
+            pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
+            for (col, &(v, b, c)) in pairs.iter().enumerate() {
+                mu[col] = v;
+                let out = y.col_as_slice_mut(col);
+                for (r, &i) in self.blocks[b].iter().enumerate() {
+                    out[i] = vecs[b][(r, c)];
+                }
+            }
+        }
         // X = L⁻ᵀY, (CX), (E Y): products in column (axpy) form, which
         // vectorizes at this size.
         product_into(&self.l_inv_t, &y, x, true);
@@ -374,6 +406,9 @@ fn product_into(a: &Mat<f64>, b: &Mat<f64>, out: &mut Mat<f64>, upper: bool) {
         let o = out.col_as_slice_mut(k);
         o.fill(0.0);
         for (j, &s) in b.col_as_slice(k).iter().enumerate() {
+            if s == 0.0 {
+                continue;
+            }
             let col = a.col_as_slice(j);
             let col = if upper { &col[..=j] } else { col };
             for (x, y) in o.iter_mut().zip(col) {
@@ -381,6 +416,49 @@ fn product_into(a: &Mat<f64>, b: &Mat<f64>, out: &mut Mat<f64>, upper: bool) {
             }
         }
     }
+}
+
+/// The sets of coordinates `0..m` that no entry of `kt_e`, `kt_omega`
+/// (symmetric, `m × m`) or of the root block's image `L⁻¹[:, :k] R
+/// L⁻¹[:, :k]ᵀ` joins ([`Reduced`]'s `blocks`), each ascending, ordered by
+/// their first coordinate.
+fn uncoupled(kt_e: &Mat<f64>, kt_omega: &Mat<f64>, l_inv: &Mat<f64>, k: usize) -> Vec<Vec<usize>> {
+    let m = kt_e.nrows();
+    let mut set: Vec<usize> = (0..m).collect();
+    fn root(set: &mut [usize], mut i: usize) -> usize {
+        while set[i] != i {
+            set[i] = set[set[i]];
+            i = set[i];
+        }
+        i
+    }
+    let join = |set: &mut Vec<usize>, i: usize, j: usize| {
+        let (a, b) = (root(set, i), root(set, j));
+        set[a.max(b)] = a.min(b);
+    };
+    for j in 0..m {
+        for i in j + 1..m {
+            if kt_e[(i, j)] != 0.0 || kt_omega[(i, j)] != 0.0 {
+                join(&mut set, i, j);
+            }
+        }
+    }
+    // The root block reaches every row where one of L⁻¹'s first k columns
+    // is non-zero.
+    for i in 0..m {
+        if (0..k).any(|b| l_inv[(i, b)] != 0.0) {
+            join(&mut set, i, 0);
+        }
+    }
+    let mut blocks: Vec<(usize, Vec<usize>)> = vec![];
+    for i in 0..m {
+        let r = root(&mut set, i);
+        match blocks.iter_mut().find(|(b, _)| *b == r) {
+            Some((_, v)) => v.push(i),
+            None => blocks.push((r, vec![i])),
+        }
+    }
+    blocks.into_iter().map(|(_, v)| v).collect()
 }
 
 /// Per-thread scratch of [`Reduced::symmetric_light`], reused across the
@@ -841,4 +919,52 @@ fn expand(z: &faer::Mat<f64>, spec: &eigen::Spectrum) -> faer::Mat<faer::c64> {
         }
     }
     q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::blade::{Basis, ModeCounts};
+
+    /// Sorted natural frequencies of the general state form of the fully
+    /// assembled system (`eigen::quadratic`: no reduction cache, no
+    /// symmetric path).
+    fn general(rotor: &Rotor, op: &Operating) -> Vec<f64> {
+        let (_, sys) = rotor.system(op, Method::Lagrange).unwrap();
+        let (a, b, c) = sys.reduced();
+        let lam = eigen::quadratic(&a, &b, &c, false).unwrap().lambda;
+        let mut f: Vec<f64> = lam.iter().filter(|l| l.im > 1e-9 * l.norm()).map(|l| l.norm()).collect();
+        f.sort_by(f64::total_cmp);
+        f
+    }
+
+    #[test]
+    fn uncoupled_families_are_solved_apart_with_the_general_answers() {
+        // An untwisted, unpitched blade cantilevered: its lag, flap and
+        // torsion shapes never couple (docs/theory.md §2), so K̃ splits into
+        // the three families (4, 6 and 2 shapes) and each is solved on its
+        // own; on paper Case I's retention the root couples them (one set).
+        // Both must give the general state form's frequencies to 1e-9.
+        let blade =
+            crate::paper::blade(false, ModeCounts::new(4, 6, 2)).unwrap().with_basis(Basis::enriched()).unwrap();
+        let case = crate::paper::case("I", ModeCounts::new(4, 6, 2), &[("c_xi", 0.0)]).unwrap();
+        for (rotor, sizes) in [
+            (Rotor::new(blade.clone(), Retention::clamped()), vec![4, 6, 2]),
+            (Rotor::new(blade, case.retention().clone()), vec![17]),
+        ] {
+            for rpm in [0.0, 150.0, 286.0, 400.0] {
+                let op = Operating::rpm(rpm);
+                let (_, _, red) = rotor.on_reduction(&op, Method::Lagrange).unwrap().unwrap();
+                assert_eq!(red.blocks.iter().map(Vec::len).collect::<Vec<_>>(), sizes);
+                let light = rotor.solve_light(&op, Method::Lagrange).unwrap().unwrap();
+                let mut f: Vec<f64> = light.w2.iter().filter(|&&w| w > 0.0).map(|w| w.sqrt()).collect();
+                f.sort_by(f64::total_cmp);
+                let g = general(&rotor, &op);
+                assert_eq!(f.len(), g.len(), "{rpm} rpm");
+                for (x, y) in f.iter().zip(&g) {
+                    assert!((x / y - 1.0).abs() <= 1e-9, "{rpm} rpm: {x} vs {y}");
+                }
+            }
+        }
+    }
 }
