@@ -213,8 +213,8 @@ impl Reduced {
         let k = self.null5.ncols();
         let w2 = omega * omega;
         let li = &self.l_inv;
-        ws.size(m);
-        let LightScratch { c, kt, x, cx, ey, mu } = ws;
+        ws.size(m, &self.blocks);
+        let LightScratch { c, kt, x, cx, ey, mu, blocks, pairs } = ws;
         for j in 0..m {
             let (ce, co) = (self.k_e.col_as_slice(j), self.k_omega.col_as_slice(j));
             for (o, (x, y)) in c.col_as_slice_mut(j).iter_mut().zip(ce.iter().zip(co)) {
@@ -248,23 +248,22 @@ impl Reduced {
         } else {
             // Block by block, then all pairs in ascending order (as one
             // solve of the whole would order them).
-            let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(m);
-            let mut vecs = Vec::with_capacity(self.blocks.len());
-            for (b, idx) in self.blocks.iter().enumerate() {
-                let nb = idx.len();
-                let sub = Mat::<f64>::from_fn(nb, nb, |i, j| kt[(idx[i], idx[j])]);
-                let mut s = vec![0.0; nb];
-                let mut u = Mat::<f64>::zeros(nb, nb);
-                eigen::self_adjoint_evd_into(sub.as_ref(), &mut s, u.as_mut())?;
+            pairs.clear();
+            for (b, (idx, (sub, s, u))) in self.blocks.iter().zip(blocks.iter_mut()).enumerate() {
+                for (j, &cj) in idx.iter().enumerate() {
+                    for (i, &ri) in idx.iter().enumerate().skip(j) {
+                        sub[(i, j)] = kt[(ri, cj)];
+                    }
+                }
+                eigen::self_adjoint_evd_into(sub.as_ref(), s, u.as_mut())?;
                 pairs.extend(s.iter().enumerate().map(|(c, &v)| (v, b, c)));
-                vecs.push(u);
             }
             pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
             for (col, &(v, b, c)) in pairs.iter().enumerate() {
                 mu[col] = v;
                 let out = y.col_as_slice_mut(col);
                 for (r, &i) in self.blocks[b].iter().enumerate() {
-                    out[i] = vecs[b][(r, c)];
+                    out[i] = blocks[b].2[(r, c)];
                 }
             }
         }
@@ -471,14 +470,30 @@ struct LightScratch {
     cx: Mat<f64>,
     ey: Mat<f64>,
     mu: Vec<f64>,
+    /// Per uncoupled set: its block of `K̃`, eigenvalues and eigenvectors.
+    blocks: Vec<(Mat<f64>, Vec<f64>, Mat<f64>)>,
+    /// `(μ, set, column)` of every eigenpair of the sets.
+    pairs: Vec<(f64, usize, usize)>,
 }
 
 impl LightScratch {
-    /// Sized for `m` coordinates.
-    fn size(&mut self, m: usize) {
+    /// Sized for `m` coordinates split into `sets`.
+    fn size(&mut self, m: usize, sets: &[Vec<usize>]) {
         if self.c.nrows() != m {
             let sq = || Mat::<f64>::zeros(m, m);
-            *self = LightScratch { c: sq(), kt: sq(), x: sq(), cx: sq(), ey: Mat::zeros(3 * m, m), mu: vec![0.0; m] };
+            self.c = sq();
+            self.kt = sq();
+            self.x = sq();
+            self.cx = sq();
+            self.ey = Mat::zeros(3 * m, m);
+            self.mu = vec![0.0; m];
+        }
+        let same = self.blocks.len() == sets.len() && self.blocks.iter().zip(sets).all(|(b, s)| b.1.len() == s.len());
+        if !same && sets.len() > 1 {
+            self.blocks = sets
+                .iter()
+                .map(|s| (Mat::zeros(s.len(), s.len()), vec![0.0; s.len()], Mat::zeros(s.len(), s.len())))
+                .collect();
         }
     }
 }
@@ -491,6 +506,8 @@ thread_local! {
         cx: Mat::zeros(0, 0),
         ey: Mat::zeros(0, 0),
         mu: vec![],
+        blocks: vec![],
+        pairs: vec![],
     });
 }
 
@@ -501,7 +518,8 @@ type LightParts = (Vec<f64>, Mat<f64>, Vec<[f64; 3]>);
 type OnReduction = (Arc<BladeMatrices>, RootRows, Arc<Reduced>);
 
 fn constraint_key(collective: f64, coning: f64, rows: &RootRows) -> Vec<u64> {
-    let mut key = vec![collective.to_bits(), coning.to_bits()];
+    let mut key = Vec::with_capacity(2 + 5 * rows.constraints.len());
+    key.extend([collective.to_bits(), coning.to_bits()]);
     key.extend(rows.constraints.iter().flatten().map(|x| x.to_bits()));
     key
 }
