@@ -740,3 +740,40 @@ fn at_point(rotor: &Rotor, op: &Operating, params: &[(&str, &[f64])], x: &[f64])
     }
     Ok((r, o))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::blade::{Basis, ModeCounts};
+    use crate::retention::Retention;
+
+    #[test]
+    fn light_steps_on_different_reductions_track_through_q() {
+        // A collective sweep of an undamped, unconed cantilever: every point
+        // takes the light symmetric path, each on its own reduction (the
+        // blade's matrices change with θ₀), so consecutive steps are matched
+        // through their shapes in q. The tracked frequencies must be the
+        // general state form's (eigen::quadratic of the assembled system) at
+        // every point to 1e-9.
+        let blade =
+            crate::paper::blade(false, ModeCounts::new(4, 6, 2)).unwrap().with_basis(Basis::enriched()).unwrap();
+        let rotor = Rotor::new(blade, Retention::clamped());
+        let op = Operating::rpm(286.0);
+        let values: Vec<f64> = (0..=10).map(|i| 1.5 * i as f64).collect();
+        let t = sweep(&rotor, &op, &[("collective_deg", &values)], 6, Method::Lagrange).unwrap();
+        assert!(rotor.reductions() >= values.len());
+        for (k, &deg) in values.iter().enumerate() {
+            let at = Operating { collective_deg: deg, ..op };
+            let (_, sys) = rotor.system(&at, Method::Lagrange).unwrap();
+            let (a, b, c) = sys.reduced();
+            let lam = crate::eigen::quadratic(&a, &b, &c, false).unwrap().lambda;
+            let mut g: Vec<f64> = lam.iter().filter(|l| l.im > 1e-9 * l.norm()).map(|l| l.norm()).collect();
+            g.sort_by(f64::total_cmp);
+            let mut f = t.frequency[k].clone();
+            f.sort_by(f64::total_cmp);
+            for (x, y) in f.iter().zip(&g) {
+                assert!((x / y - 1.0).abs() <= 1e-9, "{deg} deg: {x} vs {y}");
+            }
+        }
+    }
+}
