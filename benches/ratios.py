@@ -36,6 +36,9 @@ show("rotor_solve_N15", "ours_eigenvalues_only", "faer_bare_eigenvalues")
 for n in (20, 30, 60):
     show("eigenvalues_only_qr", f"hqr_n{n}", f"faer_evd_real_n{n}")
 show("campbell_100_speeds", "ours_tracked", "faer_bare_eigen_x100_serial")
+cant = "campbell_cantilever_enriched_100_speeds"
+show(cant, "ours_tracked_1_thread", "faer_bare_eigen_x100_serial")
+show(cant, "ours_tracked_1_thread", "faer_bare_self_adjoint_eigen_x100_serial")
 show("sweep_10000_variants", "ours_eigenvalues_1_threads", "faer_bare_eigenvalues_x10000_serial")
 show("sweep_10000_variants", "ours_eigenvalues_2_threads", "faer_bare_eigenvalues_x10000_serial")
 show("sensitivities_N15", "ours_sensitivities_20_params", "ours_modes_with_shapes")
