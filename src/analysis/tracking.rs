@@ -256,8 +256,10 @@ impl Step {
         // root has no vector.
         let vector = |i: usize| (i % 2 == 0 || light.w2[i / 2] < 0.0).then_some(i / 2);
         let kinds = classify(&lambda, light.omega_ref);
+        // |λ| once per root (the sort would take it per comparison).
+        let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
         let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
-        osc.sort_by(|&i, &j| lambda[i].norm().total_cmp(&lambda[j].norm()));
+        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
         let mut real: Vec<(f64, usize)> = Vec::new();
         for (i, k) in kinds.iter().enumerate() {
             match k {
