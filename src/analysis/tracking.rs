@@ -2,12 +2,17 @@
 //! sweeps): mass-weighted MAC and a Hungarian assignment
 //! (docs/theory.md, "Tracking").
 
+use std::borrow::Cow;
+use std::sync::Arc;
+
 use faer::{c64, Mat};
 
 use crate::assembly::Method;
+use crate::blade::BladeMatrices;
+use crate::eigen::{classify, RootKind};
 use crate::error::{Error, Result};
-use crate::modes::Modes;
-use crate::rotor::{Operating, Rotor};
+use crate::modes::{dominant, ModeKind, Modes};
+use crate::rotor::{Light, Operating, Reduced, Rotor};
 
 /// Mass-weighted modal assurance criterion of two complex vectors:
 /// `|aᴴ A b|² / ((aᴴ A a)(bᴴ A b))`.
@@ -48,15 +53,25 @@ fn mac_weighted(a: &[c64], ma: &[c64], b: &[c64], mb: &[c64]) -> f64 {
 /// Minimum-cost assignment of each row to a distinct column (rows ≤
 /// columns), Hungarian algorithm (Kuhn-Munkres with potentials).
 pub fn assign(cost: &[Vec<f64>]) -> Vec<usize> {
-    let n = cost.len();
+    let m = cost.first().map_or(0, |r| r.len());
+    let flat: Vec<f64> = cost.iter().flat_map(|r| r.iter().copied()).collect();
+    assign_flat(&flat, cost.len(), m)
+}
+
+/// [`assign`] of an `n × m` cost matrix stored row by row.
+fn assign_flat(cost: &[f64], n: usize, m: usize) -> Vec<usize> {
     if n == 0 {
         return vec![];
     }
-    let m = cost[0].len();
     let inf = f64::INFINITY;
-    let (mut u, mut v) = (vec![0.0; n + 1], vec![0.0; m + 1]);
-    let (mut p, mut way) = (vec![0usize; m + 1], vec![0usize; m + 1]);
-    let (mut minv, mut used) = (vec![inf; m + 1], vec![false; m + 1]);
+    // Potentials u (rows), v (columns) and the column minima in one buffer;
+    // the matching and the path in another.
+    let mut reals = vec![0.0; n + 1 + 2 * (m + 1)];
+    let (u, rest) = reals.split_at_mut(n + 1);
+    let (v, minv) = rest.split_at_mut(m + 1);
+    let mut ints = vec![0usize; 2 * (m + 1)];
+    let (p, way) = ints.split_at_mut(m + 1);
+    let mut used = vec![false; m + 1];
     for i in 1..=n {
         p[0] = i;
         let mut j0 = 0;
@@ -69,7 +84,7 @@ pub fn assign(cost: &[Vec<f64>]) -> Vec<usize> {
             let mut j1 = 0;
             for j in 1..=m {
                 if !used[j] {
-                    let cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
+                    let cur = cost[(i0 - 1) * m + j - 1] - u[i0] - v[j];
                     if cur < minv[j] {
                         minv[j] = cur;
                         way[j] = j0;
@@ -155,9 +170,38 @@ struct Candidate {
     abs: f64,
     /// `vectorᴴ A vector`.
     norm: f64,
-    kind: String,
+    /// The mode's name; `None` on a real root.
+    kind: Option<ModeKind>,
     energy: [f64; 3],
     real: bool,
+}
+
+impl Candidate {
+    /// The name tracking reports ("real" on a real root).
+    fn name(&self) -> String {
+        self.kind.map_or_else(|| "real".to_string(), |k| k.to_string())
+    }
+}
+
+/// Candidates' vectors in the full coordinates `q` (columns): real and
+/// imaginary parts and `A` times them.
+#[derive(Clone)]
+struct Full {
+    re: Mat<f64>,
+    im: Mat<f64>,
+    are: Mat<f64>,
+    aim: Mat<f64>,
+}
+
+/// The candidates' vectors of a step.
+enum Vectors {
+    /// In `q` ([`Full`]).
+    Full(Full),
+    /// Real, in the mass-orthonormal coordinates `y` of one cached
+    /// reduction ([`Light`]): on the same reduction `qᴴAq' = yᵀy'`, so the
+    /// MAC of two such steps is a plain dot product. `bm` and `reduced`
+    /// map them to `q` against a step on another reduction.
+    Light { y: Mat<f64>, yt: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
 }
 
 /// One solved point of the path.
@@ -165,12 +209,7 @@ struct Step {
     x: Vec<f64>,
     omega: f64,
     cands: Vec<Candidate>,
-    /// The candidates' vectors (columns), real and imaginary parts.
-    re: Mat<f64>,
-    im: Mat<f64>,
-    /// `A` times them.
-    are: Mat<f64>,
-    aim: Mat<f64>,
+    vectors: Vectors,
 }
 
 impl Step {
@@ -195,36 +234,131 @@ impl Step {
                 let norm = d(&re, &are) + d(&im, &aim);
                 let real = k >= n_osc;
                 let (lambda, kind, energy) = if real {
-                    (c64::new(m.real_roots[c], 0.0), "real".to_string(), m.real_energy_fractions[c])
+                    (c64::new(m.real_roots[c], 0.0), None, m.real_energy_fractions[c])
                 } else {
-                    (m.eigenvalues[c], m.kinds[c].to_string(), m.energy_fractions[c])
+                    (m.eigenvalues[c], Some(m.kinds[c]), m.energy_fractions[c])
                 };
                 Candidate { lambda, abs: lambda.norm(), norm, kind, energy, real }
             })
             .collect();
-        Step { x, omega: m.omega, cands, re, im, are, aim }
+        Step { x, omega: m.omega, cands, vectors: Vectors::Full(Full { re, im, are, aim }) }
     }
 
-    /// Every candidate's MAC with every candidate of `other`, by four real
-    /// matrix products: `[i][j]`.
-    fn macs(&self, other: &Step) -> Mat<f64> {
-        let re = self.re.transpose() * &other.are + self.im.transpose() * &other.aim;
-        let im = self.re.transpose() * &other.aim - self.im.transpose() * &other.are;
-        Mat::from_fn(self.cands.len(), other.cands.len(), |i, j| {
-            let (a, b) = (self.cands[i].norm, other.cands[j].norm);
-            if a <= 0.0 || b <= 0.0 {
-                0.0
-            } else {
-                (re[(i, j)].powi(2) + im[(i, j)].powi(2)) / (a * b)
+    /// The candidates of a symmetric solve on a cached reduction, sorted,
+    /// classified and named exactly as [`Modes`] sorts, classifies and
+    /// names the spectrum [`crate::eigen::symmetric_quadratic`] gives
+    /// (oscillatory modes by `|λ|`, named by their dominant kinetic-energy
+    /// family and counted per family; real and static roots ascending),
+    /// without forming the modes in `q`.
+    fn from_light(x: Vec<f64>, light: Light, keep: usize) -> Step {
+        let lambda: Vec<c64> = light.roots().map(|r| r.0).collect();
+        // Root i belongs to mode i / 2; the conjugate of an oscillatory
+        // root has no vector.
+        let vector = |i: usize| (i % 2 == 0 || light.w2[i / 2] < 0.0).then_some(i / 2);
+        let kinds = classify(&lambda, light.omega_ref);
+        // |λ| once per root (the sort would take it per comparison).
+        let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
+        let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+        let mut real: Vec<(f64, usize)> = Vec::new();
+        for (i, k) in kinds.iter().enumerate() {
+            match k {
+                RootKind::Real => real.push((lambda[i].re, i)),
+                RootKind::Zero => real.push((0.0, i)),
+                _ => {}
             }
+        }
+        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let energy = |v: Option<usize>| v.map_or([0.0; 3], |k| light.energy[k]);
+        let n_osc = osc.len().min(keep);
+        let m = light.y.nrows();
+        let mut y = Mat::<f64>::zeros(m, n_osc + real.len());
+        let mut cands = Vec::with_capacity(n_osc + real.len());
+        // Names counted per family in the order of |λ|, as Modes counts
+        // them (the kept modes are the lowest, so the count over them is
+        // the count over all).
+        let mut count = [0usize; 3];
+        let picked =
+            osc[..n_osc].iter().map(|&i| (i, lambda[i])).chain(real.iter().map(|&(v, i)| (i, c64::new(v, 0.0))));
+        for (c, (i, lam)) in picked.enumerate() {
+            let v = vector(i);
+            let mut norm = 0.0;
+            if let Some(k) = v {
+                let (src, dst) = (light.y.col_as_slice(k), y.col_as_slice_mut(c));
+                dst.copy_from_slice(src);
+                norm = src.iter().map(|a| a * a).sum();
+            }
+            let kind = (c < n_osc).then(|| {
+                let family = dominant(energy(v));
+                let n = &mut count[family as usize];
+                *n += 1;
+                ModeKind { family, index: *n }
+            });
+            cands.push(Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: energy(v), real: c >= n_osc });
+        }
+        let root = light.bm.layout.root();
+        let yt = y.transpose().to_owned();
+        Step {
+            x,
+            omega: light.omega,
+            cands,
+            vectors: Vectors::Light { y, yt, bm: light.bm, reduced: light.reduced, root },
+        }
+    }
+
+    /// The candidates' vectors in `q`.
+    fn full(&self) -> Cow<'_, Full> {
+        match &self.vectors {
+            Vectors::Full(f) => Cow::Borrowed(f),
+            Vectors::Light { y, bm, reduced, root, .. } => {
+                let mut re = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
+                for c in 0..y.ncols() {
+                    reduced.full(*root, y.col_as_slice(c), re.col_as_slice_mut(c));
+                }
+                let im = Mat::<f64>::zeros(re.nrows(), re.ncols());
+                let are = &bm.a * &re;
+                let aim = im.clone();
+                Cow::Owned(Full { re, im, are, aim })
+            }
+        }
+    }
+
+    /// Every candidate's MAC with every candidate of `other`: `[i][j]`. On
+    /// the same reduction one real product of the `y`; otherwise four real
+    /// matrix products in `q`.
+    fn macs(&self, other: &Step) -> Mat<f64> {
+        let (na, nb) = (self.cands.len(), other.cands.len());
+        let mac = |x: f64, a: f64, b: f64| if a <= 0.0 || b <= 0.0 { 0.0 } else { x / (a * b) };
+        if let (Vectors::Light { yt: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
+            (&self.vectors, &other.vectors)
+        {
+            if Arc::ptr_eq(ra, rb) {
+                // Gᵢⱼ = yᵢ·yⱼ as Yₐᵀ Y_b.
+                let mut g = crate::rotor::product(ya, yb);
+                for j in 0..nb {
+                    for (i, x) in g.col_as_slice_mut(j).iter_mut().enumerate() {
+                        *x = mac(*x * *x, self.cands[i].norm, other.cands[j].norm);
+                    }
+                }
+                return g;
+            }
+        }
+        let (a, b) = (self.full(), other.full());
+        let re = a.re.transpose() * &b.are + a.im.transpose() * &b.aim;
+        let im = a.re.transpose() * &b.aim - a.im.transpose() * &b.are;
+        Mat::from_fn(na, nb, |i, j| {
+            mac(re[(i, j)].powi(2) + im[(i, j)].powi(2), self.cands[i].norm, other.cands[j].norm)
         })
     }
 
-    /// The `n`-th lowest oscillatory natural frequency (or the highest).
+    /// The `n`-th lowest oscillatory natural frequency (or the highest):
+    /// the oscillatory candidates come first, ascending in `|λ|`.
     fn nth_frequency(&self, n: usize) -> f64 {
-        let mut f: Vec<f64> = self.cands.iter().filter(|c| !c.real).map(|c| c.abs).collect();
-        f.sort_by(f64::total_cmp);
-        f.get(n.saturating_sub(1)).or(f.last()).copied().unwrap_or(0.0)
+        let n_osc = self.cands.iter().take_while(|c| !c.real).count();
+        match n_osc {
+            0 => 0.0,
+            _ => self.cands[n.saturating_sub(1).min(n_osc - 1)].abs,
+        }
     }
 }
 
@@ -253,28 +387,29 @@ fn link(
     // Chains near the tracked range: below 1.25× the n-th lowest frequency.
     let cut = 1.25 * a.nth_frequency(n_modes).max(b.nth_frequency(n_modes));
     let all = a.macs(b);
-    let macs: Vec<Vec<f64>> = rows.iter().map(|&(_, i)| (0..m).map(|j| all[(i, j)]).collect()).collect();
-    let cost: Vec<Vec<f64>> = rows
-        .iter()
-        .zip(&macs)
-        .map(|(&(_, i), row)| {
-            let (la, na) = (a.cands[i].lambda, a.cands[i].abs);
-            let mut c: Vec<f64> = (0..m)
-                .map(|j| {
-                    let (lb, nb) = (b.cands[j].lambda, b.cands[j].abs);
-                    // The eigenvalue's distance breaks ties between nearly
-                    // parallel shapes (repeated or zero roots).
-                    let gap = (la - lb).norm() / (na + nb + f64::MIN_POSITIVE);
-                    1.0 - row[j] + 1e-3 * gap
-                })
-                .collect();
-            c.extend(std::iter::repeat_n(LOST, rows.len()));
-            c
-        })
-        .collect();
-    let p = assign(&cost);
+    let mac = |r: usize, j: usize| all[(rows[r].1, j)];
+    // |x − y| (no overflow at rotor frequencies: no need for hypot).
+    let dist = |x: c64, y: c64| {
+        let d = x - y;
+        (d.re * d.re + d.im * d.im).sqrt()
+    };
+    let width = m + rows.len();
+    let mut cost = vec![LOST; rows.len() * width];
+    for (r, &(_, i)) in rows.iter().enumerate() {
+        let (la, na) = (a.cands[i].lambda, a.cands[i].abs);
+        for (j, cb) in b.cands.iter().enumerate() {
+            // The eigenvalue's distance breaks ties between nearly
+            // parallel shapes (repeated or zero roots).
+            let gap = dist(la, cb.lambda) / (na + cb.abs + f64::MIN_POSITIVE);
+            cost[r * width + j] = 1.0 - all[(i, j)] + 1e-3 * gap;
+        }
+    }
+    let p = assign_flat(&cost, rows.len(), width);
     let relevant = |i: usize| a.cands[i].abs <= cut;
-    let same = |x: c64, y: c64| (x - y).norm() <= 1e-6 * x.norm().max(y.norm());
+    let same = |k: usize, j: usize| {
+        let (x, y) = (&b.cands[k], &b.cands[j]);
+        dist(x.lambda, y.lambda) <= 1e-6 * x.abs.max(y.abs)
+    };
     let mut ambiguous = false;
     for (r, &(_, i)) in rows.iter().enumerate() {
         if !relevant(i) {
@@ -284,11 +419,8 @@ fn link(
             ambiguous = true;
             continue;
         };
-        let best = macs[r][j];
-        let second = (0..m)
-            .filter(|&k| k != j && !same(b.cands[k].lambda, b.cands[j].lambda))
-            .map(|k| macs[r][k])
-            .fold(0.0f64, f64::max);
+        let best = mac(r, j);
+        let second = (0..m).filter(|&k| k != j && !same(k, j)).map(|k| mac(r, k)).fold(0.0f64, f64::max);
         if best < 0.8 || second > 0.25 {
             ambiguous = true;
         }
@@ -308,7 +440,7 @@ fn link(
             }
             let before = ca1.abs - ca2.abs;
             let after = cb1.abs - cb2.abs;
-            let coupled = macs[r1][j2].max(macs[r2][j1]) > 1e-8;
+            let coupled = mac(r1, j2).max(mac(r2, j1)) > 1e-8;
             if before * after < 0.0 && coupled {
                 ambiguous = true;
             }
@@ -421,16 +553,27 @@ where
         warnings: vec![],
         refinements,
     };
+    // Names formatted once each (a curve keeps its name over most steps).
+    let mut names: Vec<(Option<ModeKind>, String)> = vec![];
+    let mut name_of = |x: &Candidate| match names.iter().find(|(k, _)| *k == x.kind) {
+        Some((_, n)) => n.clone(),
+        None => {
+            names.push((x.kind, x.name()));
+            x.name()
+        }
+    };
+    let nc = curves.len();
     for k in 0..ns {
-        let (mut f, mut z, mut re, mut kd, mut en) = (vec![], vec![], vec![], vec![], vec![]);
+        let (mut f, mut z, mut re) = (Vec::with_capacity(nc), Vec::with_capacity(nc), Vec::with_capacity(nc));
+        let (mut kd, mut en) = (Vec::with_capacity(nc), Vec::with_capacity(nc));
         for &c in &curves {
             match cand(k, c) {
                 Some(x) => {
-                    let l = x.lambda;
-                    f.push(if x.real { 0.0 } else { l.norm() });
-                    z.push(if l.norm() > 0.0 { -l.re / l.norm() } else { 0.0 });
+                    let (l, a) = (x.lambda, x.abs);
+                    f.push(if x.real { 0.0 } else { a });
+                    z.push(if a > 0.0 { -l.re / a } else { 0.0 });
                     re.push(l.re);
-                    kd.push(x.kind.clone());
+                    kd.push(name_of(x));
                     en.push(x.energy);
                 }
                 None => {
@@ -454,22 +597,23 @@ where
             .filter_map(|k| cand(k, c).filter(|x| !x.real).map(|x| (k.abs_diff(reference), x)))
             .min_by_key(|(d, _)| *d)
             .map(|(_, x)| x);
-        let (name, energy) = named.map_or(("real".to_string(), [0.0; 3]), |x| (x.kind.clone(), x.energy));
+        let (name, energy) = named.map_or(("real".to_string(), [0.0; 3]), |x| (x.name(), x.energy));
         let mut label = crate::modes::label(&name, energy);
         if let Some(x) = cand(reference, c).filter(|x| x.real) {
             label.push_str(if x.lambda.re > 0.0 { " (divergent)" } else { " (real root)" });
         }
         out.labels.push(label);
-        let mut seen: Vec<&str> = vec![];
+        let mut seen: Vec<ModeKind> = vec![];
         for k in 0..ns {
-            if let Some(x) = cand(k, c).filter(|x| !x.real) {
-                if !seen.contains(&x.kind.as_str()) {
-                    seen.push(x.kind.as_str());
+            if let Some(kind) = cand(k, c).filter(|x| !x.real).and_then(|x| x.kind) {
+                if !seen.contains(&kind) {
+                    seen.push(kind);
                 }
             }
         }
         if seen.len() > 1 {
-            out.warnings.push(format!("curve {} ('{name}') changes name along the path: {}", j + 1, seen.join(" → ")));
+            let path: Vec<String> = seen.iter().map(|k| k.to_string()).collect();
+            out.warnings.push(format!("curve {} ('{name}') changes name along the path: {}", j + 1, path.join(" → ")));
         }
         if let Some(k) = (0..ns).find(|&k| cand(k, c).is_none()) {
             out.warnings.push(format!("curve {} ('{name}') could not be followed to step {k}", j + 1));
@@ -487,6 +631,11 @@ fn kept(n_modes: usize) -> usize {
 }
 
 fn solve_point(rotor: &Rotor, op: &Operating, method: Method, x: Vec<f64>, n_modes: usize) -> Result<Step> {
+    // Undamped and non-gyroscopic on a cached reduction: the symmetric
+    // solve in its mass-orthonormal coordinates, no modes formed in `q`.
+    if let Some(light) = rotor.solve_light(op, method)? {
+        return Ok(Step::from_light(x, light, kept(n_modes)));
+    }
     let m = rotor.modes(op, method)?;
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     Ok(Step::new(x, &m, &bm.a, kept(n_modes)))
@@ -592,4 +741,41 @@ fn at_point(rotor: &Rotor, op: &Operating, params: &[(&str, &[f64])], x: &[f64])
         (r, o) = with_param(&r, &o, name, value)?;
     }
     Ok((r, o))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::blade::{Basis, ModeCounts};
+    use crate::retention::Retention;
+
+    #[test]
+    fn light_steps_on_different_reductions_track_through_q() {
+        // A collective sweep of an undamped, unconed cantilever: every point
+        // takes the light symmetric path, each on its own reduction (the
+        // blade's matrices change with θ₀), so consecutive steps are matched
+        // through their shapes in q. The tracked frequencies must be the
+        // general state form's (eigen::quadratic of the assembled system) at
+        // every point to 1e-9.
+        let blade =
+            crate::paper::blade(false, ModeCounts::new(4, 6, 2)).unwrap().with_basis(Basis::enriched()).unwrap();
+        let rotor = Rotor::new(blade, Retention::clamped());
+        let op = Operating::rpm(286.0);
+        let values: Vec<f64> = (0..=10).map(|i| 1.5 * i as f64).collect();
+        let t = sweep(&rotor, &op, &[("collective_deg", &values)], 6, Method::Lagrange).unwrap();
+        assert!(rotor.reductions() >= values.len());
+        for (k, &deg) in values.iter().enumerate() {
+            let at = Operating { collective_deg: deg, ..op };
+            let (_, sys) = rotor.system(&at, Method::Lagrange).unwrap();
+            let (a, b, c) = sys.reduced();
+            let lam = crate::eigen::quadratic(&a, &b, &c, false).unwrap().lambda;
+            let mut g: Vec<f64> = lam.iter().filter(|l| l.im > 1e-9 * l.norm()).map(|l| l.norm()).collect();
+            g.sort_by(f64::total_cmp);
+            let mut f = t.frequency[k].clone();
+            f.sort_by(f64::total_cmp);
+            for (x, y) in f.iter().zip(&g) {
+                assert!((x / y - 1.0).abs() <= 1e-9, "{deg} deg: {x} vs {y}");
+            }
+        }
+    }
 }
