@@ -140,50 +140,35 @@ impl Modes {
         let n = lay.n();
         let has_vec = spec.vectors.ncols() > 0;
         let tip = if has_vec { Some(blade.basis_at(blade.length())) } else { None };
-        let mut vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { osc.len() } else { 0 });
-        let mut real_vectors = Mat::<c64>::zeros(if has_vec { n } else { 0 }, if has_vec { real.len() } else { 0 });
-        if let Some(tip) = &tip {
-            for (k, &(_, i)) in real.iter().enumerate() {
-                let scale = normalizer(spec.vectors.col_as_slice(i), tip, lay.nv, lay.nw);
-                for (o, x) in real_vectors.col_as_slice_mut(k).iter_mut().zip(spec.vectors.col_as_slice(i)) {
-                    *o = x / scale;
-                }
-            }
-        }
-        let mut energy = Vec::new();
-        let mut real_energy = Vec::new();
-        if let Some(tip) = &tip {
-            for (k, &i) in osc.iter().enumerate() {
-                let scale = normalizer(spec.vectors.col_as_slice(i), tip, lay.nv, lay.nw);
-                for (o, x) in vectors.col_as_slice_mut(k).iter_mut().zip(spec.vectors.col_as_slice(i)) {
-                    *o = x / scale;
-                }
-            }
-            energy = kinetic_fractions(&vectors, &bm.a, lay);
-            real_energy = kinetic_fractions(&real_vectors, &bm.a, lay);
-        }
-        // The retention's own coordinates (rows past the blade's), scaled alike.
+        // Each kept column normalized once (largest tip value 1 + 0i) and
+        // split: the blade's coordinates, then the retention's own (rows past
+        // the blade's: a flexbeam with mass).
         let extra = if has_vec { spec.vectors.nrows().saturating_sub(n) } else { 0 };
-        let mut attached_vectors = Mat::<c64>::zeros(extra, if extra > 0 { osc.len() } else { 0 });
-        let mut attached_real_vectors = Mat::<c64>::zeros(extra, if extra > 0 { real.len() } else { 0 });
-        if let (Some(tip), true) = (&tip, extra > 0) {
-            let cols = osc.iter().map(|&i| (i, false)).chain(real.iter().map(|r| (r.1, true)));
-            let (mut ko, mut kr) = (0, 0);
-            for (i, is_real) in cols {
+        let normalized = |cols: &[usize]| -> (Mat<c64>, Mat<c64>) {
+            let Some(tip) = &tip else { return (Mat::zeros(0, 0), Mat::zeros(0, 0)) };
+            let mut blade_part = Mat::<c64>::zeros(n, cols.len());
+            let mut own = Mat::<c64>::zeros(extra, if extra > 0 { cols.len() } else { 0 });
+            for (k, &i) in cols.iter().enumerate() {
                 let v = spec.vectors.col_as_slice(i);
                 let scale = normalizer(v, tip, lay.nv, lay.nw);
-                let out = if is_real {
-                    kr += 1;
-                    attached_real_vectors.col_as_slice_mut(kr - 1)
-                } else {
-                    ko += 1;
-                    attached_vectors.col_as_slice_mut(ko - 1)
-                };
-                for (o, x) in out.iter_mut().zip(&v[n..]) {
+                for (o, x) in blade_part.col_as_slice_mut(k).iter_mut().zip(v) {
                     *o = x / scale;
                 }
+                if extra > 0 {
+                    for (o, x) in own.col_as_slice_mut(k).iter_mut().zip(&v[n..]) {
+                        *o = x / scale;
+                    }
+                }
             }
-        }
+            (blade_part, own)
+        };
+        let (vectors, attached_vectors) = normalized(&osc);
+        let (real_vectors, attached_real_vectors) = normalized(&real.iter().map(|r| r.1).collect::<Vec<usize>>());
+        let (energy, real_energy) = if has_vec {
+            (kinetic_fractions(&vectors, &bm.a, lay), kinetic_fractions(&real_vectors, &bm.a, lay))
+        } else {
+            (Vec::new(), Vec::new())
+        };
         let root_idx = lay.root();
         let real_root_dofs = (0..real_vectors.ncols())
             .map(|k| {
