@@ -350,9 +350,17 @@ fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64
     let mut st = vec![0.0; n];
     let mut sw = vec![0.0; n];
     // Over the bending coordinates (lag and flap; a twisted blade's coupled
-    // shapes move both).
-    st[..fv.len()].copy_from_slice(&fv);
-    sw[..fw.len()].copy_from_slice(&fw);
+    // shapes move both); with section offsets or point-mass geometry over
+    // torsion too, and radially (docs/theory.md §7).
+    let mut blade_radial = None;
+    if rotor.blade().has_geometry() {
+        let (lead, radial) = rotor.blade().first_moment_rows_at(op.collective(), op.coning());
+        st[..lead.len()].copy_from_slice(&lead);
+        blade_radial = Some(radial);
+    } else {
+        st[..fv.len()].copy_from_slice(&fv);
+        sw[..fw.len()].copy_from_slice(&fw);
+    }
     let idx = lay.root();
     let mut mass = rotor.blade().total_mass();
     for p in rotor.retention().parts() {
@@ -375,7 +383,15 @@ fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64
         offset += at.len();
         mass += at.total_mass;
     }
-    Ok((st, sw.into_iter().map(|x| -sb * x).collect(), mass))
+    let mut sr: Vec<f64> = sw.into_iter().map(|x| -sb * x).collect();
+    if let Some(radial) = blade_radial {
+        // The blade's own row is radial already (the hardware's and
+        // flexbeams' are vertical, turned above).
+        for (o, r) in sr.iter_mut().zip(radial) {
+            *o += r;
+        }
+    }
+    Ok((st, sr, mass))
 }
 
 fn quad_form(x: &[f64], a: &Mat<f64>) -> f64 {

@@ -28,7 +28,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::blade::{Basis, Blade, ModeCounts, Sections};
+use crate::blade::{Basis, Blade, ModeCounts, PointMass, SectionExtras, Sections};
 use crate::error::{Error, Result};
 use crate::retention::{PartKind, Retention};
 use crate::rotor::{Operating, Rotor};
@@ -87,6 +87,14 @@ struct UniformSpec {
     ei_flap: f64,
     ei_lag: f64,
     gj: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cg_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tension_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    shear_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ea: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -98,6 +106,52 @@ struct FrequencySpec {
     lag_rad_s: f64,
     flap_rad_s: f64,
     torsion_rad_s: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cg_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tension_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    shear_offset: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ea: Option<f64>,
+}
+
+/// The section offsets and axial stiffness of a uniform blade (one value each).
+fn scalar_extras(cg: Option<f64>, tension: Option<f64>, shear: Option<f64>, ea: Option<f64>) -> SectionExtras {
+    let one = |x: Option<f64>| x.map_or_else(Vec::new, |v| vec![v]);
+    SectionExtras {
+        cg_offset: one(cg),
+        tension_offset: one(tension),
+        shear_offset: one(shear),
+        ea: one(ea),
+        inertia_twist_deg: vec![],
+    }
+}
+
+/// A section column: one number (every station) or one per station.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(untagged)]
+enum Column {
+    One(f64),
+    Table(Vec<f64>),
+}
+
+impl Column {
+    fn values(c: &Option<Column>) -> Vec<f64> {
+        match c {
+            None => vec![],
+            Some(Column::One(x)) => vec![*x],
+            Some(Column::Table(v)) => v.clone(),
+        }
+    }
+    /// `None` where the column is its default everywhere.
+    fn written(v: &[f64], default: impl Fn(usize) -> f64) -> Option<Column> {
+        if v.iter().enumerate().all(|(i, &x)| x == default(i) || (x.is_infinite() && default(i).is_infinite())) {
+            None
+        } else {
+            Some(Column::Table(v.to_vec()))
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -112,6 +166,23 @@ struct SectionSpec {
     gj: Vec<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     twist_deg: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cg_offset: Option<Column>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tension_offset: Option<Column>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    shear_offset: Option<Column>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ea: Option<Column>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    inertia_twist_deg: Option<Column>,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+fn is_zero3(x: &[f64; 3]) -> bool {
+    x.iter().all(|&v| v == 0.0)
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -119,6 +190,14 @@ struct SectionSpec {
 struct PointMassSpec {
     s: f64,
     mass: f64,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    chordwise: f64,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    normal: f64,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    axial: f64,
+    #[serde(default, skip_serializing_if = "is_zero3")]
+    inertia: [f64; 3],
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -284,7 +363,18 @@ impl Rotor {
         let at = Located::new(text);
         let b = spec.blade;
         let modes = ModeCounts::new(b.modes[0], b.modes[1], b.modes[2]);
-        let pm: Vec<(f64, f64)> = b.point_masses.iter().map(|p| (p.s, p.mass)).collect();
+        let masses: Vec<PointMass> = b
+            .point_masses
+            .iter()
+            .map(|p| PointMass {
+                s: p.s,
+                mass: p.mass,
+                chordwise: p.chordwise,
+                normal: p.normal,
+                axial: p.axial,
+                inertia: p.inertia,
+            })
+            .collect();
         let given = [b.uniform.is_some(), b.frequencies.is_some(), b.sections.is_some()].iter().filter(|x| **x).count();
         if given != 1 {
             return Err(Error::input(
@@ -296,15 +386,27 @@ impl Rotor {
         let name = b.basis.as_deref().unwrap_or(Basis::default().name());
         let basis = Basis::parse(name, b.reference_rpm).map_err(|e| at.locate(e, "blade."))?;
         let length = b.radius - b.attachment;
-        let sections = if let Some(u) = b.uniform {
-            Sections::uniform(length, u.mass, u.i_yy, u.i_zz, u.ei_flap, u.ei_lag, u.gj)
+        let (sections, extras) = if let Some(u) = b.uniform {
+            (
+                Sections::uniform(length, u.mass, u.i_yy, u.i_zz, u.ei_flap, u.ei_lag, u.gj),
+                scalar_extras(u.cg_offset, u.tension_offset, u.shear_offset, u.ea),
+            )
         } else if let Some(f) = b.frequencies {
-            Sections::from_frequencies(length, f.mass, f.i_yy, f.i_zz, f.lag_rad_s, f.flap_rad_s, f.torsion_rad_s)
-                .map_err(|e| at.locate(e, "blade."))?
+            let sec =
+                Sections::from_frequencies(length, f.mass, f.i_yy, f.i_zz, f.lag_rad_s, f.flap_rad_s, f.torsion_rad_s)
+                    .map_err(|e| at.locate(e, "blade."))?;
+            (sec, scalar_extras(f.cg_offset, f.tension_offset, f.shear_offset, f.ea))
         } else {
             let s = b.sections.ok_or_else(|| Error::input("blade.sections", "missing", at.line("blade")))?;
             let n = s.span.len();
-            Sections {
+            let extras = SectionExtras {
+                cg_offset: Column::values(&s.cg_offset),
+                tension_offset: Column::values(&s.tension_offset),
+                shear_offset: Column::values(&s.shear_offset),
+                ea: Column::values(&s.ea),
+                inertia_twist_deg: Column::values(&s.inertia_twist_deg),
+            };
+            let sec = Sections {
                 span: s.span,
                 mass: s.mass,
                 i_yy: s.i_yy,
@@ -313,9 +415,10 @@ impl Rotor {
                 ei_lag: s.ei_lag,
                 gj: s.gj,
                 twist_deg: s.twist_deg.unwrap_or_else(|| vec![0.0; n]),
-            }
+            };
+            (sec, extras)
         };
-        let blade = Blade::new_with_basis(b.radius, b.attachment, sections, pm, modes, basis)
+        let blade = Blade::from_parts(b.radius, b.attachment, sections, extras, masses, modes, basis)
             .map_err(|e| at.locate(e, "blade."))?;
         let retention = read_parts(spec.retention, &at)?;
         retention.check_attachment(blade.attachment())?;
@@ -335,6 +438,7 @@ impl Rotor {
         let b = self.blade();
         let m = b.modes();
         let s = b.sections();
+        let x = b.extras();
         let spec = FileSpec {
             blade: BladeSpec {
                 radius: b.radius(),
@@ -353,8 +457,24 @@ impl Rotor {
                     ei_lag: s.ei_lag.clone(),
                     gj: s.gj.clone(),
                     twist_deg: Some(s.twist_deg.clone()),
+                    cg_offset: Column::written(&x.cg_offset, |_| 0.0),
+                    tension_offset: Column::written(&x.tension_offset, |_| 0.0),
+                    shear_offset: Column::written(&x.shear_offset, |_| 0.0),
+                    ea: Column::written(&x.ea, |_| f64::INFINITY),
+                    inertia_twist_deg: Column::written(&x.inertia_twist_deg, |i| s.twist_deg[i]),
                 }),
-                point_masses: b.point_masses().iter().map(|&(s, mass)| PointMassSpec { s, mass }).collect(),
+                point_masses: b
+                    .masses()
+                    .iter()
+                    .map(|p| PointMassSpec {
+                        s: p.s,
+                        mass: p.mass,
+                        chordwise: p.chordwise,
+                        normal: p.normal,
+                        axial: p.axial,
+                        inertia: p.inertia,
+                    })
+                    .collect(),
             },
             operating: self.operating().map(|o| OperatingSpec {
                 rpm: o.rpm,

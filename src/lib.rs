@@ -40,7 +40,7 @@ pub mod rotor;
 mod python;
 
 pub use assembly::Method;
-pub use blade::{Blade, BladeMatrices, Layout, ModeCounts, Sections};
+pub use blade::{Blade, BladeMatrices, Layout, ModeCounts, PointMass, SectionExtras, Sections};
 pub use error::{Error, Result};
 pub use modes::{Family, ModeKind, Modes, Shapes};
 pub use retention::{AngularDof, HingeKind, PartKind, Retention};

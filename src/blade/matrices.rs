@@ -3,6 +3,7 @@
 
 use faer::Mat;
 
+use super::offsets::QuadExtras;
 use super::sections::{tail_moments, Sections};
 use super::{BasisValues, Blade, Layout};
 use crate::error::{finite, Result};
@@ -24,6 +25,10 @@ pub(super) struct Quadrature {
     pub(super) tail_m0: Vec<f64>,
     pub(super) tail_m1: Vec<f64>,
     pub(super) basis: Vec<BasisValues>,
+    /// Offsets and inertia-axis twist at the points (a blade with geometry).
+    pub(super) extras: Option<QuadExtras>,
+    /// The basis at the attachment.
+    pub(super) root_basis: BasisValues,
 }
 
 impl Quadrature {
@@ -51,6 +56,8 @@ impl Quadrature {
             tail_m0,
             tail_m1,
             basis: Vec::new(),
+            extras: None,
+            root_basis: BasisValues::empty(),
         }
     }
 }
@@ -112,6 +119,11 @@ impl Blade {
     pub fn matrices(&self, theta0: f64, beta_c: f64) -> Result<BladeMatrices> {
         finite("collective", theta0)?;
         finite("coning", beta_c)?;
+        if self.has_geometry() {
+            // Offsets or point-mass geometry: every term on the rows of
+            // the section kinematics (docs/theory.md §2).
+            return Ok(self.general_matrices(theta0, beta_c));
+        }
         let lay = self.layout();
         let n = lay.n();
         let (nv, nw, np) = (lay.nv, lay.nw, lay.nphi);
@@ -242,7 +254,7 @@ impl Blade {
 
 /// `v`, `v'`, `v''` and `w`, `w'`, `w''` of every bending coordinate
 /// `(q_v, q_w)` at one station, cross content included.
-fn bending_rows(b: &BasisValues) -> ([Vec<f64>; 3], [Vec<f64>; 3]) {
+pub(super) fn bending_rows(b: &BasisValues) -> ([Vec<f64>; 3], [Vec<f64>; 3]) {
     let join = |x: &Vec<f64>, y: &Vec<f64>| x.iter().chain(y).copied().collect::<Vec<f64>>();
     (
         [join(&b.v[0], &b.v_of_w[0]), join(&b.v[1], &b.v_of_w[1]), join(&b.v[2], &b.v_of_w[2])],

@@ -8,18 +8,21 @@
 //! cantilever modes or the enriched shapes of docs/theory.md §2 ([`Basis`]).
 
 mod accuracy;
+mod extras;
 mod matrices;
+mod offsets;
 mod sections;
 mod shapes;
 
 pub use accuracy::Accuracy;
+pub use extras::{PointMass, SectionExtras};
 pub use matrices::BladeMatrices;
 pub use sections::Sections;
 pub use shapes::clamped_free_roots;
 
 use std::f64::consts::PI;
 
-use crate::error::{finite, non_negative, positive, Error, Result};
+use crate::error::{non_negative, positive, Error, Result};
 use matrices::Quadrature;
 use sections::is_constant;
 use shapes::{FamilyInput, ShapeFamily, ShapeKind};
@@ -191,6 +194,23 @@ pub struct BasisValues {
     pub w_of_v: [Vec<f64>; 3],
     /// The lag content `v, v', v''` of the flap coordinates (length `nw`).
     pub v_of_w: [Vec<f64>; 3],
+    /// `Fφ_l''` (length `nphi`): the shear-centre offset's bending term
+    /// (docs/theory.md §2, "Section offsets and point masses").
+    pub phi2: Vec<f64>,
+}
+
+impl BasisValues {
+    /// No coordinates (a placeholder before the basis is built).
+    pub(crate) fn empty() -> Self {
+        BasisValues {
+            v: Default::default(),
+            w: Default::default(),
+            phi: Default::default(),
+            w_of_v: Default::default(),
+            v_of_w: Default::default(),
+            phi2: Vec::new(),
+        }
+    }
 }
 
 /// A blade outboard of its attachment point, with its generalized
@@ -201,6 +221,8 @@ pub struct Blade {
     attachment: f64,
     sections: Sections,
     point_masses: Vec<(f64, f64)>,
+    extras: SectionExtras,
+    masses: Vec<PointMass>,
     modes: ModeCounts,
     basis: Basis,
     lag: ShapeFamily,
@@ -225,13 +247,28 @@ impl Blade {
         Blade::new_with_basis(radius, attachment, sections, point_masses, modes, Basis::default())
     }
 
-    /// As [`Blade::new`] with the shapes of `basis`: every constructor
-    /// comes here, and every input is checked here.
+    /// As [`Blade::new`] with the shapes of `basis`.
     pub fn new_with_basis(
         radius: f64,
         attachment: f64,
         sections: Sections,
         point_masses: Vec<(f64, f64)>,
+        modes: ModeCounts,
+        basis: Basis,
+    ) -> Result<Blade> {
+        let masses = point_masses.into_iter().map(|(s, m)| PointMass::at(s, m)).collect();
+        Blade::from_parts(radius, attachment, sections, SectionExtras::none(), masses, modes, basis)
+    }
+
+    /// A blade with every section column ([`Sections`] and
+    /// [`SectionExtras`]) and point masses with geometry ([`PointMass`]):
+    /// every constructor comes here, and every input is checked here.
+    pub fn from_parts(
+        radius: f64,
+        attachment: f64,
+        sections: Sections,
+        extras: SectionExtras,
+        masses: Vec<PointMass>,
         modes: ModeCounts,
         basis: Basis,
     ) -> Result<Blade> {
@@ -248,14 +285,9 @@ impl Blade {
         let last = sections.span.len() - 1;
         sections.span[0] = 0.0;
         sections.span[last] = length;
-        for (i, &(s, m)) in point_masses.iter().enumerate() {
-            finite(format!("point_masses[{i}].s"), s)?;
-            if !(0.0..=length * (1.0 + 1e-12)).contains(&s) {
-                return Err(Error::invalid(format!("point_masses[{i}].s"), s, format!("a station in [0, {length}]")));
-            }
-            positive(format!("point_masses[{i}].mass"), m)?;
-        }
-        let point_masses: Vec<(f64, f64)> = point_masses.into_iter().map(|(s, m)| (s.min(length), m)).collect();
+        let extras = extras.resolve(&sections)?;
+        let masses = masses.iter().enumerate().map(|(i, p)| p.checked(i, length)).collect::<Result<Vec<_>>>()?;
+        let point_masses: Vec<(f64, f64)> = masses.iter().map(|p| (p.s, p.mass)).collect();
 
         let uni_lag = is_constant(&sections.mass) && is_constant(&sections.ei_lag);
         let uni_flap = is_constant(&sections.mass) && is_constant(&sections.ei_flap);
@@ -333,17 +365,28 @@ impl Blade {
         }
         let torsion = family(ShapeKind::Torsion, modes.torsion, nf_tor, &quad.gj, false)?;
 
-        let empty = BasisValues {
-            v: Default::default(),
-            w: Default::default(),
-            phi: Default::default(),
-            w_of_v: Default::default(),
-            v_of_w: Default::default(),
+        let empty = BasisValues::empty();
+        let mut blade = Blade {
+            radius,
+            attachment,
+            sections,
+            point_masses,
+            extras,
+            masses,
+            modes,
+            basis,
+            lag,
+            flap,
+            torsion,
+            quad,
+            tip: empty,
         };
-        let mut blade =
-            Blade { radius, attachment, sections, point_masses, modes, basis, lag, flap, torsion, quad, tip: empty };
         blade.tip = blade.eval_basis(length);
         blade.quad.basis = blade.quad.s.iter().map(|&s| blade.eval_basis(s)).collect();
+        blade.quad.root_basis = blade.eval_basis(0.0);
+        if blade.has_geometry() {
+            blade.quad.extras = Some(offsets::QuadExtras::new(&blade.sections, &blade.extras, &blade.quad.s));
+        }
         Ok(blade)
     }
 
@@ -388,24 +431,22 @@ impl Blade {
 
     /// The same blade with another number of shapes per family (same basis).
     pub fn with_modes(&self, modes: ModeCounts) -> Result<Blade> {
-        Blade::new_with_basis(
-            self.radius,
-            self.attachment,
-            self.sections.clone(),
-            self.point_masses.clone(),
-            modes,
-            self.basis,
-        )
+        self.rebuilt(modes, self.basis)
     }
 
     /// The same blade with the shapes of another basis (same counts).
     pub fn with_basis(&self, basis: Basis) -> Result<Blade> {
-        Blade::new_with_basis(
+        self.rebuilt(self.modes, basis)
+    }
+
+    fn rebuilt(&self, modes: ModeCounts, basis: Basis) -> Result<Blade> {
+        Blade::from_parts(
             self.radius,
             self.attachment,
             self.sections.clone(),
-            self.point_masses.clone(),
-            self.modes,
+            self.extras.clone(),
+            self.masses.clone(),
+            modes,
             basis,
         )
     }
@@ -429,6 +470,23 @@ impl Blade {
     /// Concentrated masses `(s, kg)`.
     pub fn point_masses(&self) -> &[(f64, f64)] {
         &self.point_masses
+    }
+    /// Concentrated masses with their geometry (offsets, rotary inertias).
+    pub fn masses(&self) -> &[PointMass] {
+        &self.masses
+    }
+    /// The section columns beyond [`Sections`], one value per station
+    /// (defaults filled in).
+    pub fn extras(&self) -> &SectionExtras {
+        &self.extras
+    }
+    /// Whether any section offset, inertia-axis twist or point-mass
+    /// geometry is present (else the matrices are the model without them,
+    /// docs/theory.md §2).
+    pub fn has_geometry(&self) -> bool {
+        self.extras.has_offsets()
+            || self.extras.inertia_twisted(&self.sections)
+            || self.masses.iter().any(PointMass::has_geometry)
     }
     /// Shapes per family.
     pub fn modes(&self) -> ModeCounts {
@@ -487,9 +545,11 @@ impl Blade {
             out
         };
         let mut phi = [vec![1.0], vec![0.0]];
+        let mut phi2 = vec![0.0];
         for m in self.torsion.eval(len, s) {
             phi[0].push(m.0);
             phi[1].push(m.1);
+            phi2.push(m.2);
         }
         // Cross content: zero for the rigid root modes and uncoupled shapes.
         let cross = |fam: &ShapeFamily, n: usize| {
@@ -507,6 +567,7 @@ impl Blade {
             phi,
             w_of_v: cross(&self.lag, self.modes.lag),
             v_of_w: cross(&self.flap, self.modes.flap),
+            phi2,
         }
     }
 

@@ -135,13 +135,14 @@ impl ShapeFamily {
                 ShapeKind::Bending => bending_closed(self.roots[k], len, s),
                 ShapeKind::Torsion => {
                     let (f, d) = torsion_closed(k, len, s);
-                    (f, d, 0.0)
+                    let g = (2 * k + 1) as f64 * PI / (2.0 * len);
+                    (f, d, -g * g * f)
                 }
             };
         }
     }
 
-    /// Values `(φ, φ', φ'')` of the shapes at `s`.
+    /// Values `(φ, φ', φ'')` of the shapes at `s` (torsion too).
     pub fn eval(&self, len: f64, s: f64) -> Vec<(f64, f64, f64)> {
         let mut fun = vec![(0.0, 0.0, 0.0); self.n_fun];
         self.functions(len, s, &mut fun);

@@ -4,6 +4,8 @@
 //! and checked in `tests/blade.rs` against Wright et al. (1982).
 #![allow(dead_code)]
 
+pub mod coupled;
+
 use faer::{Mat, Side};
 
 /// A rotating beam for the FE reference.
