@@ -4,12 +4,14 @@ OpenFAST ElastoDyn blade file.
 
 Reading is I/O only: the values are checked, converted to SI and passed to
 the :class:`~rotormodes.Blade` constructor and the retention builders.
-Every field the deck carries is either used or refused: a field our model
-does not represent (c.g., shear-centre and tension-centre offsets, axial
-stiffness, inertia twist unlike the structural twist, tip-mass offsets and
-inertias, towers and their supports) raises :class:`rotormodes.InputError`
-naming the file, the line, the field and the value, unless the caller
-names the field in ``ignore=`` to drop it knowingly. Output-only options
+Every property field the deck carries is used: the c.g., tension-centre and
+shear-centre offsets, the axial stiffness (carried; the blade is
+inextensible), the inertia twist and the tip mass with its offsets and
+inertias (``_deck_fields``). What our model does not represent (products of
+inertia of the tip mass, towers and their supports) raises one
+:class:`rotormodes.InputError` listing every such field with its file and
+line, unless the caller names the fields in ``ignore=`` to drop them
+knowingly (``ignore=`` drops any field the same way). Output-only options
 (``Echo``, ``modepr``, ``TabDelim``, ``mid_node_tw``) and BModes'
 finite-element mesh (``nselt``, ``el_loc``: our blade is discretized by
 its mode counts, ``modes=``) carry no property and are not used.
@@ -32,6 +34,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from . import _core
+from ._deck_fields import bmodes_fields, elastodyn_fields, refused_error
 
 # The 13 columns of a BModes section-properties table, in order.
 SEC_COLUMNS = (
@@ -295,8 +298,14 @@ class BModesDeck:
         }
 
     def refuse(self, ignore: Iterable[str] = ()) -> None:
-        """Raises for every field our model does not carry, unless named in
-        ``ignore`` (field names)."""
+        """Raises one error listing every field our model does not carry,
+        fields named in ``ignore`` (field names) excepted."""
+        self.fields(ignore)
+
+    def fields(self, ignore: Iterable[str] = ()) -> dict:
+        """The offsets, axial stiffness, inertia twist and tip mass as
+        :class:`~rotormodes.Blade` arguments (``ignore``: fields to drop);
+        raises one error for what our model does not carry."""
         ignore = set(ignore)
         unknown = ignore - set(SEC_COLUMNS) - set(_TIP)
         if unknown:
@@ -305,58 +314,7 @@ class BModesDeck:
                 field="ignore",
                 value=sorted(unknown),
             )
-        s, raw = self.sections, self.raw_sections
-        checks = [
-            ("cg_offst", "the c.g. offset from the reference axis"),
-            ("sc_offst", "the shear-centre offset"),
-            ("tc_offst", "the tension-centre offset"),
-        ]
-        for col, what in checks:
-            nz = np.nonzero(s[col])[0]
-            if nz.size and col not in ignore:
-                i = int(nz[0])
-                raise _error(
-                    f"`{col}` = {raw[col][i]:g} m at station {i + 1}: {what} is not in "
-                    f"our model (sections are on their elastic axis); "
-                    f"pass ignore=({col!r},) to drop it",
-                    file=self.sec_path,
-                    line=self.sec_lines[i],
-                    field=col,
-                    value=raw[col][i],
-                )
-        if "axial_stff" not in ignore:
-            raise _error(
-                f"`axial_stff` = {raw['axial_stff'][0]:g} N at station 1: our blade is "
-                "inextensible (no axial stiffness, no axial modes); pass "
-                "ignore=('axial_stff',) to read it as inextensible",
-                file=self.sec_path,
-                line=self.sec_lines[0],
-                field="axial_stff",
-                value=raw["axial_stff"][0],
-            )
-        diff = np.nonzero(np.abs(s["tw_iner"] - s["str_tw"]) > 1e-9)[0]
-        if diff.size and "tw_iner" not in ignore:
-            i = int(diff[0])
-            raise _error(
-                f"`tw_iner` = {raw['tw_iner'][i]:g} deg at station {i + 1} differs from "
-                f"`str_tw` = {raw['str_tw'][i]:g} deg: our model has one twist for the "
-                "inertia and the stiffness axes",
-                file=self.sec_path,
-                line=self.sec_lines[i],
-                field="tw_iner",
-                value=raw["tw_iner"][i],
-            )
-        for f in _TIP[1:]:
-            if self.values[f] != 0.0 and f not in ignore:
-                raise _error(
-                    f"`{f}` = {self.values[f]:g}: the tip mass is a point mass on the "
-                    "elastic axis in our model (no offsets, no rotary inertia); "
-                    f"pass ignore=({f!r},) to drop it",
-                    file=self.path,
-                    line=self.lines[f],
-                    field=f,
-                    value=self.values[f],
-                )
+        return bmodes_fields(self, ignore)
 
 
 def _read_sections(path: pathlib.Path):
@@ -442,7 +400,7 @@ def _construct(ctor, file, kwargs, basis):
 
 
 def _blade_from_deck(deck: BModesDeck, modes, basis, ignore) -> _core.Blade:
-    deck.refuse(ignore)
+    extra = deck.fields(ignore)
     v, s = deck.values, deck.sections
     radius, hub = v["radius"], v["hub_rad"]
     if not 0 <= hub < radius:
@@ -475,7 +433,7 @@ def _blade_from_deck(deck: BModesDeck, modes, basis, ignore) -> _core.Blade:
         gj=s["tor_stff"],
         twist_deg=s["str_tw"],
         modes=modes,
-        point_masses=[(length, tip)] if tip > 0 else None,
+        **extra,
     )
     return _construct(_core.Blade, deck.sec_path, kwargs, basis)
 
@@ -485,16 +443,21 @@ def blade_from_bmodes(path, modes=None, basis=None, ignore=()) -> _core.Blade:
     section-properties file is found relative to it).
 
     Uses the tip radius ``radius`` (m), ``hub_rad`` as the attachment (m),
-    every section column (span fraction, structural twist in deg, mass per
-    length kg/m, flap and lag mass moments of inertia per length kg·m, flap
-    and lag bending stiffnesses and the torsion stiffness N·m²) with their
-    multipliers applied, and ``tip_mass`` (kg) as a point mass at the tip.
-    ``modes``: (lag, flap, torsion) mode counts; ``basis``: passed to the
-    Blade constructor when given. Fields our model does not carry raise
-    :class:`~rotormodes.InputError` naming the file, line, field and value
-    unless named in ``ignore`` (e.g. ``ignore=("axial_stff",)``: the blade
-    is inextensible). The rotor-level fields are read by
-    :meth:`Rotor.from_bmodes`.
+    every section column with its multiplier (span fraction, structural
+    twist and inertia twist in deg, mass per length kg/m, flap and lag mass
+    moments of inertia per length kg·m, flap and lag bending stiffnesses and
+    the torsion stiffness N·m², axial stiffness N, c.g., shear-centre and
+    tension-centre offsets m) and the tip mass (kg) at the tip with its
+    chordwise (``cm_loc``) and axial (``cm_axial``) offsets (m) and its
+    inertias ``izz_tip`` (torsion), ``iyy_tip`` (flap), ``ixx_tip`` (lag)
+    (kg·m²), as BModes' user guide (NREL/TP-500-39133) defines them. The
+    axial stiffness is carried (``Blade.sections["ea"]``): the blade stays
+    inextensible. ``modes``: (lag, flap, torsion) mode counts; ``basis``:
+    passed to the Blade constructor when given. Fields our model does not
+    carry (the tip mass's products of inertia) raise one
+    :class:`~rotormodes.InputError` listing each with its file and line,
+    unless named in ``ignore`` (which drops any field knowingly). The
+    rotor-level fields are read by :meth:`Rotor.from_bmodes`.
     """
     return _blade_from_deck(BModesDeck(path), modes, basis, ignore)
 
@@ -547,10 +510,12 @@ def blade_to_bmodes(self: _core.Blade, path, rpm=0.0, hub_conn=1, n_el=40) -> pa
     ``<stem>_sec_props.dat`` beside it. ``rpm`` (rpm) and ``hub_conn`` (1
     cantilevered, 4 pinned) are written to the deck's general block;
     ``n_el`` is BModes' number of beam elements (its discretization, evenly
-    spaced). Offsets and the tip mass are written as zero and the axial
-    stiffness as 1e6 times the largest bending stiffness over the length
-    squared (effectively inextensible). A blade with point masses cannot be
-    written (they are not kept in ``Blade.sections``). Returns ``path``.
+    spaced). The offsets, the inertia twist and the axial stiffness are
+    written as the blade carries them (an infinite axial stiffness as 1e6
+    times the largest bending stiffness over the length squared: effectively
+    inextensible); a point mass at the tip as the tip mass, with its
+    chordwise and axial offsets and inertias. Point masses elsewhere, or
+    with an offset normal to the chord, cannot be written. Returns ``path``.
     """
     path = pathlib.Path(path)
     if hub_conn not in _HUB_CONN:
@@ -560,45 +525,39 @@ def blade_to_bmodes(self: _core.Blade, path, rpm=0.0, hub_conn=1, n_el=40) -> pa
             value=hub_conn,
         )
     s = self.sections
-    distributed = float(np.trapezoid(s["mass"], s["span"]))
-    if abs(self.total_mass - distributed) > 1e-9 * max(self.total_mass, 1.0):
-        raise _error(
-            f"the blade carries {self.total_mass - distributed:g} kg of point masses, "
-            "which a BModes deck cannot hold except at the tip; write the sections only",
-            field="point_masses",
-            value=self.total_mass - distributed,
-        )
     length = self.length
-    ea = 1e6 * max(float(np.max(s["ei_flap"])), float(np.max(s["ei_lag"]))) / length**2
+    masses = self.point_masses
+    at_tip = [p for p in masses if abs(p["s"] - length) <= 1e-12 * length]
+    if len(masses) > 1 or len(masses) != len(at_tip) or any(p["normal"] for p in masses):
+        raise _error(
+            f"the blade carries {len(masses)} point mass(es); a BModes deck holds one, at "
+            "the tip, offset along the chord and the axis only: write the sections only",
+            field="point_masses",
+            value=len(masses),
+        )
+    tip = at_tip[0] if at_tip else None
+    big = 1e6 * max(float(np.max(s["ei_flap"])), float(np.max(s["ei_lag"]))) / length**2
+    ea_col = np.where(np.isfinite(s["ea"]), s["ea"], big)
     sec = path.with_name(path.stem + "_sec_props.dat")
     rows = "\n".join(
         " ".join(
             f"{x:.10e}"
-            for x in (
-                sp / length,
-                tw,
-                tw,
-                m,
-                iy,
-                iz,
-                ef,
-                el,
-                gj,
-                ea,
-                0.0,
-                0.0,
-                0.0,
-            )
+            for x in (sp / length, tw, twi, m, iy, iz, ef, el, gj, ea, cg, sc, tc)
         )
-        for sp, tw, m, iy, iz, ef, el, gj in zip(
+        for sp, tw, twi, m, iy, iz, ef, el, gj, ea, cg, sc, tc in zip(
             s["span"],
             s["twist_deg"],
+            s["inertia_twist_deg"],
             s["mass"],
             s["i_yy"],
             s["i_zz"],
             s["ei_flap"],
             s["ei_lag"],
             s["gj"],
+            ea_col,
+            s["cg_offset"],
+            s["shear_offset"],
+            s["tension_offset"],
             strict=True,
         )
     )
@@ -625,6 +584,17 @@ def blade_to_bmodes(self: _core.Blade, path, rpm=0.0, hub_conn=1, n_el=40) -> pa
         "mid_node_tw": "f",
     }
     el = " ".join(f"{x:.8f}" for x in np.linspace(0.0, 1.0, n_el + 1))
+    tip_values = {}
+    if tip is not None:
+        j_xx, j_yy, j_zz = tip["inertia"]
+        tip_values = dict(
+            tip_mass=float(tip["mass"]),
+            cm_loc=float(tip["chordwise"]),
+            cm_axial=float(tip["axial"]),
+            ixx_tip=float(j_zz),
+            iyy_tip=float(j_yy),
+            izz_tip=float(j_xx),
+        )
     out = [
         "==========================   Main Input File   ==========================",
         "written by rotormodes",
@@ -633,7 +603,7 @@ def blade_to_bmodes(self: _core.Blade, path, rpm=0.0, hub_conn=1, n_el=40) -> pa
         *(f"{val:<14} {key}" for key, val in general.items()),
         "",
         "--------- Blade-tip mass properties --------------------------------------",
-        *(f"{'0.':<14} {key}" for key in _TIP),
+        *(f"{tip_values.get(key, 0.0)!r:<14} {key}" for key in _TIP),
         "",
         "--------- Distributed-property identifiers -------------------------------",
         f"{'1':<14} id_mat",
@@ -668,8 +638,6 @@ _ED_SCALARS = (
     "AdjEdSt",
 )
 _ED_REQUIRED = ("BlFract", "StrcTwst", "BMassDen", "FlpStff", "EdgStff")
-# Columns of older (FAST v7) blade files that our model cannot carry.
-_ED_REFUSED = ("FlpcgOf", "EdgcgOf", "FlpEAOf", "EdgEAOf", "PrecrvRef", "PreswpRef")
 
 
 def _ed_scalars(path: pathlib.Path, lines):
@@ -685,9 +653,9 @@ def _ed_scalars(path: pathlib.Path, lines):
 def blade_from_elastodyn(
     path,
     *,
-    gj,
-    i_yy,
-    i_zz,
+    gj=None,
+    i_yy=None,
+    i_zz=None,
     radius=None,
     attachment=None,
     modes=None,
@@ -701,7 +669,13 @@ def blade_from_elastodyn(
 
     ElastoDyn has no torsion data: ``gj`` (N·m²) and the mass moments of
     inertia per length ``i_yy``, ``i_zz`` (kg·m) must be given, each a
-    number or an array over the file's stations. ``path`` may be the main
+    number or an array over the file's stations, unless the file has the
+    FAST v7 columns ``GJStff``, ``FlpIner``, ``EdgIner``; those files' axial
+    stiffness ``EAStff`` (N) is carried, the edgewise c.g. offset
+    ``EdgcgOf`` and elastic-axis offset ``EdgEAOf`` (the shear and tension
+    centre) are read as the section offsets (m); their flapwise offsets,
+    ``Alpha``, ``PrecrvRef`` and ``PreswpRef`` are refused when nonzero, in
+    one error with the structural damping. ``path`` may be the main
     ElastoDyn file, whose ``TipRad`` and ``HubRad`` (m) give the radius and
     the attachment and whose ``BldFile(1)`` names the blade file; for a
     blade file give ``radius`` and ``attachment`` (m). ElastoDyn's
@@ -750,16 +724,11 @@ def blade_from_elastodyn(
         if f not in scal:
             raise _error(f"`{f}` is missing", file=path, field=f)
         values[f] = _float(scal[f], file=path, line=where[f], field=f)
-    for f in ("BldFlDmp(1)", "BldFlDmp(2)", "BldEdDmp(1)"):
-        if values[f] != 0 and f not in ignore:
-            raise _error(
-                f"`{f}` = {values[f]:g} %: structural damping is not in our model; "
-                f"pass ignore=({f!r},) to drop it",
-                file=path,
-                line=where[f],
-                field=f,
-                value=values[f],
-            )
+    refused = [
+        (path, where[f], f, f"{values[f]:g} %", "structural damping is not in our model")
+        for f in ("BldFlDmp(1)", "BldFlDmp(2)", "BldEdDmp(1)")
+        if values[f] != 0 and f not in ignore
+    ]
     for f in ("FlStTunr(1)", "FlStTunr(2)"):
         if values[f] != 1:
             raise _error(
@@ -810,30 +779,39 @@ def blade_from_elastodyn(
                     field=c,
                     value=cols[c][i],
                 )
-        for c in _ED_REFUSED:
-            if c in cols and cols[c][i] != 0 and c not in ignore:
-                raise _error(
-                    f"`{c}` = {cols[c][i]:g} at station {i + 1} is not in our model "
-                    f"(sections on their elastic axis, a straight blade); pass "
-                    f"ignore=({c!r},) to drop it",
-                    file=path,
-                    line=ln + 1,
-                    field=c,
-                    value=cols[c][i],
-                )
+    cols = {c: v[:n] for c, v in cols.items()}
+    extra, more = elastodyn_fields(path, cols, n, lambda i: head + 3 + i, ignore)
+    refused += more
+    if refused:
+        raise refused_error(refused)
+    given = {"gj": gj, "i_yy": i_yy, "i_zz": i_zz}
+    for name, value in given.items():
+        if value is None and name not in extra:
+            raise _error(
+                f"`{name}` is needed: this ElastoDyn file has no "
+                f"{ {'gj': 'GJStff', 'i_yy': 'FlpIner', 'i_zz': 'EdgIner'}[name]} column",
+                file=path,
+                field=name,
+            )
+        if value is not None and name in extra:
+            raise _error(
+                f"`{name}` is given twice: by the argument and by the file's column",
+                file=path,
+                field=name,
+            )
+        if value is not None:
+            extra[name] = _per_station(name, value, n, path)
     length = float(radius) - float(attachment)
     kwargs = dict(
         radius=float(radius),
         attachment=float(attachment),
         span=cols["BlFract"] * length,
         mass=cols["BMassDen"] * values["AdjBlMs"],
-        i_yy=_per_station("i_yy", i_yy, n, path),
-        i_zz=_per_station("i_zz", i_zz, n, path),
         ei_flap=cols["FlpStff"] * values["AdjFlSt"],
         ei_lag=cols["EdgStff"] * values["AdjEdSt"],
-        gj=_per_station("gj", gj, n, path),
         twist_deg=cols["StrcTwst"],
         modes=modes,
+        **extra,
     )
     return _construct(_core.Blade, path, kwargs, basis)
 

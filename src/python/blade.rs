@@ -5,9 +5,10 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{array, num, operating, opt_modes, point_masses_list, type_err, vec1};
+use super::blade_geometry::{extras, masses, masses_out};
+use super::convert::{array, num, operating, opt_modes, type_err, vec1};
 use super::retention::Retention;
-use crate::blade::{Basis, Blade as CoreBlade, Sections};
+use crate::blade::{Basis, Blade as CoreBlade, SectionExtras, Sections};
 use crate::retention::Retention as CoreRetention;
 use crate::rotor::Rotor as CoreRotor;
 
@@ -23,6 +24,28 @@ fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, 
         _ => Basis::default().name().to_string(),
     };
     Ok(Basis::parse(&name, rpm)?)
+}
+
+/// One value each (a uniform blade's offsets and axial stiffness).
+fn scalar_extras(
+    cg_offset: Option<&Bound<'_, PyAny>>,
+    tension_offset: Option<&Bound<'_, PyAny>>,
+    shear_offset: Option<&Bound<'_, PyAny>>,
+    ea: Option<&Bound<'_, PyAny>>,
+) -> PyResult<SectionExtras> {
+    let one = |f: &str, o: Option<&Bound<'_, PyAny>>| -> PyResult<Vec<f64>> {
+        match o {
+            Some(v) if !v.is_none() => Ok(vec![num(f, v)?]),
+            _ => Ok(vec![]),
+        }
+    };
+    Ok(SectionExtras {
+        cg_offset: one("cg_offset", cg_offset)?,
+        tension_offset: one("tension_offset", tension_offset)?,
+        shear_offset: one("shear_offset", shear_offset)?,
+        ea: one("ea", ea)?,
+        inertia_twist_deg: vec![],
+    })
 }
 
 /// A rotor blade outboard of its attachment point (SI units).
@@ -43,9 +66,26 @@ fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, 
 ///     gj: torsional stiffness (N·m²).
 ///     twist_deg: built-in structural twist at each station (deg), default 0.
 ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
-///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+///     point_masses: `(s, mass)` pairs (station in m from the attachment, kg), or
+///         dicts with `s`, `mass` and optionally `chordwise`, `normal`, `axial` (m,
+///         the centre's offsets from the reference axis at `s`) and `inertia`
+///         `(j_xx, j_yy, j_zz)` (kg·m², about its centre: blade axis, chord, chord
+///         normal); BModes' tip mass (`cm_loc`, `cm_axial`, `izz_tip`, `iyy_tip`,
+///         `ixx_tip`).
 ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
 ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
+///     cg_offset: chordwise offset of the section's centre of mass from the
+///         reference (pitch) axis (m, toward the leading edge; a number or one per
+///         station), default 0. Measured as BModes' `cg_offst` (NREL/TP-500-39133),
+///         along the chord turned by the section pitch; `i_yy`, `i_zz` are then
+///         about the reference axis.
+///     tension_offset: the tension (area) centre's offset (m, as `cg_offset`), default 0.
+///     shear_offset: the shear centre's (elastic axis) offset (m), default 0: elastic
+///         twist turns the section about it.
+///     ea: axial stiffness (N, a number or one per station), default inf; carried
+///         and reported, not used (the blade is inextensible).
+///     inertia_twist_deg: pitch of the principal inertia axes (deg, per station),
+///         default `twist_deg`; the propeller moment follows it.
 #[pyclass(frozen, module = "rotormodes._core")]
 pub struct Blade {
     pub(crate) inner: CoreBlade,
@@ -55,7 +95,7 @@ pub struct Blade {
 impl Blade {
     /// Tabulated blade (documented on the class: PyO3 shows the class's doc).
     #[new]
-    #[pyo3(signature = (*, radius, attachment, span, mass, i_yy, i_zz, ei_flap, ei_lag, gj, twist_deg=None, modes=None, point_masses=None, basis=None, reference_rpm=None))]
+    #[pyo3(signature = (*, radius, attachment, span, mass, i_yy, i_zz, ei_flap, ei_lag, gj, twist_deg=None, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None, inertia_twist_deg=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         radius: &Bound<'_, PyAny>,
@@ -72,6 +112,11 @@ impl Blade {
         point_masses: Option<&Bound<'_, PyAny>>,
         basis: Option<&Bound<'_, PyAny>>,
         reference_rpm: Option<&Bound<'_, PyAny>>,
+        cg_offset: Option<&Bound<'_, PyAny>>,
+        tension_offset: Option<&Bound<'_, PyAny>>,
+        shear_offset: Option<&Bound<'_, PyAny>>,
+        ea: Option<&Bound<'_, PyAny>>,
+        inertia_twist_deg: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let span = array("span", span)?;
         let twist = match twist_deg {
@@ -89,11 +134,12 @@ impl Blade {
             span,
         };
         let modes = opt_modes(modes)?;
-        let inner = CoreBlade::new_with_basis(
+        let inner = CoreBlade::from_parts(
             num("radius", radius)?,
             num("attachment", attachment)?,
             sections,
-            point_masses_list(point_masses)?,
+            extras(cg_offset, tension_offset, shear_offset, ea, inertia_twist_deg)?,
+            masses(point_masses)?,
             modes,
             basis_arg(basis, reference_rpm)?,
         )?;
@@ -112,11 +158,14 @@ impl Blade {
     ///     ei_lag: lagwise bending stiffness (N·m²).
     ///     gj: torsional stiffness (N·m²).
     ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
-    ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+    ///     point_masses: `(s, mass)` pairs or dicts with geometry (as `Blade`).
     ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
     ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
+    ///     cg_offset, tension_offset, shear_offset: chordwise offsets from the
+    ///         reference axis (m, as `Blade`), default 0.
+    ///     ea: axial stiffness (N), default inf (carried, not used).
     #[staticmethod]
-    #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None))]
+    #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None))]
     #[allow(clippy::too_many_arguments)]
     fn uniform(
         radius: &Bound<'_, PyAny>,
@@ -131,6 +180,10 @@ impl Blade {
         point_masses: Option<&Bound<'_, PyAny>>,
         basis: Option<&Bound<'_, PyAny>>,
         reference_rpm: Option<&Bound<'_, PyAny>>,
+        cg_offset: Option<&Bound<'_, PyAny>>,
+        tension_offset: Option<&Bound<'_, PyAny>>,
+        shear_offset: Option<&Bound<'_, PyAny>>,
+        ea: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let modes = opt_modes(modes)?;
         let (r, a) = (num("radius", radius)?, num("attachment", attachment)?);
@@ -143,14 +196,9 @@ impl Blade {
             num("ei_lag", ei_lag)?,
             num("gj", gj)?,
         );
-        let inner = CoreBlade::new_with_basis(
-            r,
-            a,
-            sections,
-            point_masses_list(point_masses)?,
-            modes,
-            basis_arg(basis, reference_rpm)?,
-        )?;
+        let x = scalar_extras(cg_offset, tension_offset, shear_offset, ea)?;
+        let inner =
+            CoreBlade::from_parts(r, a, sections, x, masses(point_masses)?, modes, basis_arg(basis, reference_rpm)?)?;
         Ok(Blade { inner })
     }
 
@@ -167,11 +215,15 @@ impl Blade {
     ///     flap_rad_s: first flap cantilever frequency (rad/s); sets `ei_flap`.
     ///     torsion_rad_s: first torsion frequency (rad/s); sets `gj`.
     ///     modes: cantilever shapes per family `(lag, flap, torsion)`, default `(4, 4, 2)`.
-    ///     point_masses: `(s, mass)` pairs: station (m from the attachment) and mass (kg).
+    ///     point_masses: `(s, mass)` pairs or dicts with geometry (as `Blade`).
     ///     basis: "cantilever" (the paper's, default) or "enriched" (docs/theory.md §2).
     ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
+    ///     cg_offset, tension_offset, shear_offset: chordwise offsets from the
+    ///         reference axis (m, as `Blade`), default 0: the frequencies set the
+    ///         rigidities of the uncoupled blade, the offsets then couple it.
+    ///     ea: axial stiffness (N), default inf (carried, not used).
     #[staticmethod]
-    #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None))]
+    #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None))]
     #[allow(clippy::too_many_arguments)]
     fn from_frequencies(
         radius: &Bound<'_, PyAny>,
@@ -186,6 +238,10 @@ impl Blade {
         point_masses: Option<&Bound<'_, PyAny>>,
         basis: Option<&Bound<'_, PyAny>>,
         reference_rpm: Option<&Bound<'_, PyAny>>,
+        cg_offset: Option<&Bound<'_, PyAny>>,
+        tension_offset: Option<&Bound<'_, PyAny>>,
+        shear_offset: Option<&Bound<'_, PyAny>>,
+        ea: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let modes = opt_modes(modes)?;
         let (r, a) = (num("radius", radius)?, num("attachment", attachment)?);
@@ -198,14 +254,9 @@ impl Blade {
             num("flap_rad_s", flap_rad_s)?,
             num("torsion_rad_s", torsion_rad_s)?,
         )?;
-        let inner = CoreBlade::new_with_basis(
-            r,
-            a,
-            sections,
-            point_masses_list(point_masses)?,
-            modes,
-            basis_arg(basis, reference_rpm)?,
-        )?;
+        let x = scalar_extras(cg_offset, tension_offset, shear_offset, ea)?;
+        let inner =
+            CoreBlade::from_parts(r, a, sections, x, masses(point_masses)?, modes, basis_arg(basis, reference_rpm)?)?;
         Ok(Blade { inner })
     }
 
@@ -319,10 +370,13 @@ impl Blade {
     }
 
     /// The section table: dict of arrays `span` (m from the attachment),
-    /// `mass`, `i_yy`, `i_zz`, `ei_flap`, `ei_lag`, `gj`, `twist_deg`.
+    /// `mass`, `i_yy`, `i_zz`, `ei_flap`, `ei_lag`, `gj`, `twist_deg`, and
+    /// `cg_offset`, `tension_offset`, `shear_offset` (m), `ea` (N, inf when
+    /// not given) and `inertia_twist_deg`, one value per station.
     #[getter]
     fn sections<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let s = self.inner.sections();
+        let x = self.inner.extras();
         let d = PyDict::new(py);
         for (k, v) in [
             ("span", &s.span),
@@ -333,10 +387,22 @@ impl Blade {
             ("ei_lag", &s.ei_lag),
             ("gj", &s.gj),
             ("twist_deg", &s.twist_deg),
+            ("cg_offset", &x.cg_offset),
+            ("tension_offset", &x.tension_offset),
+            ("shear_offset", &x.shear_offset),
+            ("ea", &x.ea),
+            ("inertia_twist_deg", &x.inertia_twist_deg),
         ] {
             d.set_item(k, vec1(py, v.clone()))?;
         }
         Ok(d)
+    }
+
+    /// The concentrated masses, as dicts with `s` (m), `mass` (kg),
+    /// `chordwise`, `normal`, `axial` (m) and `inertia` (kg·m²).
+    #[getter]
+    fn point_masses<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+        masses_out(py, self.inner.masses())
     }
 
     /// Rotor radius R (m).

@@ -77,26 +77,6 @@ pub(crate) fn mode_counts_of(field: &str, least: &str, obj: &Bound<'_, PyAny>) -
     Ok(ModeCounts::new(n[0], n[1], n[2]))
 }
 
-pub(crate) fn point_masses_list(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(f64, f64)>> {
-    let Some(obj) = obj else { return Ok(vec![]) };
-    if obj.is_none() {
-        return Ok(vec![]);
-    }
-    let mut out = vec![];
-    for (i, item) in obj.try_iter().map_err(|_| type_err("point_masses", "a list of (s, kg) pairs", obj))?.enumerate() {
-        let item = item?;
-        let pair: Vec<Bound<'_, PyAny>> = item
-            .try_iter()
-            .map_err(|_| type_err(&format!("point_masses[{i}]"), "an (s, kg) pair", &item))?
-            .collect::<PyResult<_>>()?;
-        if pair.len() != 2 {
-            return Err(InputError::new_err(format!("`point_masses[{i}]`: expected an (s, kg) pair")));
-        }
-        out.push((num(&format!("point_masses[{i}].s"), &pair[0])?, num(&format!("point_masses[{i}].mass"), &pair[1])?));
-    }
-    Ok(out)
-}
-
 pub(crate) fn vec1<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
     v.into_pyarray(py)
 }

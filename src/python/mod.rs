@@ -2,6 +2,7 @@
 //! exceptions only; every number is computed by the Rust core.
 
 mod blade;
+mod blade_geometry;
 mod convert;
 mod ground_resonance;
 mod modes;
