@@ -1338,10 +1338,10 @@ fn group_shares(g: &Group, model: &BladeModel, n_blades: usize, omega: f64, l: c
             s[j] = diag(j) * v[j].norm_sqr();
         }
     } else {
-        let off = if g.harmonic == 1 { 2 } else { 0 };
-        if g.harmonic == 1 {
-            s[0] = g.m[(0, 0)] * v[0].norm_sqr();
-            s[1] = g.m[(1, 1)] * v[1].norm_sqr();
+        // The hub's DOFs lead the hub-coupled group (none held: x, y).
+        let off = g.names.iter().take_while(|n| matches!(n.0, GrKind::HubX | GrKind::HubY)).count();
+        for i in 0..off {
+            s[i] = g.m[(i, i)] * v[i].norm_sqr();
         }
         let h = 0.5 * n_blades as f64;
         let nomega = g.harmonic as f64 * omega;
@@ -1364,8 +1364,36 @@ fn group_shares(g: &Group, model: &BladeModel, n_blades: usize, omega: f64, l: c
     s
 }
 
+/// Whether each hub direction `(x, y)` is held: its spring `k/M` above
+/// [`crate::retention::RigidLimit::STIFFNESS_RATIO`] times `ω_ref²`, its
+/// damper `c/M` above [`HUB_DAMPING_RATIO`] times `ω_ref`, or its own mass above [`HUB_MASS_RATIO`] times the blades'
+/// (`M` the hub's mass with the blades', `ω_ref` the largest of the rotor
+/// speed and the blade model's frequencies).
+fn hub_locked(model: &BladeModel, hub: &Hub, nb: f64) -> [bool; 2] {
+    use crate::retention::RigidLimit;
+    let top = (0..model.len())
+        .map(|j| (model.stiffness[(j, j)].abs() / model.mass[(j, j)]).sqrt())
+        .fold(model.omega, f64::max);
+    let held = |m: f64, k: f64, c: f64| {
+        let total = m + nb;
+        k / total > RigidLimit::STIFFNESS_RATIO * top * top
+            || c / total > HUB_DAMPING_RATIO * top
+            || m > HUB_MASS_RATIO * nb
+    };
+    [held(hub.m_x, hub.k_x, hub.c_x), held(hub.m_y, hub.k_y, hub.c_y)]
+}
+
+/// The hub's own mass over the blades' above which it does not move.
+pub const HUB_MASS_RATIO: f64 = 1e8;
+
+/// `c/(Mω_ref)` above which a hub damper holds its direction: the modes'
+/// residual change `ω/(c/M)` is then below 1e-6 (the hub's few
+/// coordinates keep the solve accurate far beyond the blade's
+/// [`crate::retention::RigidLimit::DAMPING_RATIO`]).
+pub const HUB_DAMPING_RATIO: f64 = 1e6;
+
 /// The multiblade groups: the hub-coupled cyclic group first (DOFs `x, y,
-/// q_1c, q_1s`), then collective, the cyclic groups `n = 2 … (N−1)/2`, and
+/// q_1c, q_1s`; a held hub direction left out), then collective, the cyclic groups `n = 2 … (N−1)/2`, and
 /// the differential group for even `N`.
 fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group> {
     let m = model.len();
@@ -1421,6 +1449,15 @@ fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group>
     let mut names: Vec<Name> = vec![(GrKind::HubX, 0, 1, "hub x".into()), (GrKind::HubY, 0, 1, "hub y".into())];
     names.extend((0..m).map(|j| (GrKind::RegressingLag, j + 1, 1, format!("regressing lag{}", suffix(j)))));
     names.extend((0..m).map(|j| (GrKind::ProgressingLag, j + 1, 1, format!("progressing lag{}", suffix(j)))));
+    // A hub direction whose spring, damper or mass is far above the rotor's
+    // scale is held (docs/theory.md §7, "Rigid limits"): its row removed.
+    let locked = hub_locked(model, hub, nb);
+    if locked.iter().any(|&l| l) {
+        let keep: Vec<usize> = (0..size).filter(|&i| i >= 2 || !locked[i]).collect();
+        let sub = |x: &Mat<f64>| Mat::<f64>::from_fn(keep.len(), keep.len(), |i, j| x[(keep[i], keep[j])]);
+        (mm, dd, kk) = (sub(&mm), sub(&dd), sub(&kk));
+        names = keep.iter().map(|&i| names[i].clone()).collect();
+    }
     groups.push(Group { harmonic: 1, differential: false, m: mm, d: dd, k: kk, names });
     // Collective.
     groups.push(Group {

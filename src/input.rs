@@ -318,7 +318,7 @@ impl Rotor {
         let blade = Blade::new_with_basis(b.radius, b.attachment, sections, pm, modes, basis)
             .map_err(|e| at.locate(e, "blade."))?;
         let retention = read_parts(spec.retention, &at)?;
-        retention.check_attachment(blade.attachment())?;
+        retention.check_blade(&blade)?;
         let mut rotor = Rotor::new(blade, retention);
         if let Some(o) = spec.operating {
             let op = Operating { rpm: o.rpm, collective_deg: o.collective_deg, coning_deg: o.coning_deg };

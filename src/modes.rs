@@ -64,6 +64,10 @@ pub struct Shapes {
 pub struct Modes {
     /// Rotor speed `Ω` (rad/s).
     pub omega: f64,
+    /// Collective pitch `θ₀` (rad) of the solve.
+    pub collective: f64,
+    /// Coning `β_c` (rad) of the solve.
+    pub coning: f64,
     /// Oscillatory eigenvalues `λ = σ + iω_d` (`ω_d > 0`), sorted by `|λ|`.
     pub eigenvalues: Vec<c64>,
     /// Eigenvectors in the blade's generalized coordinates (`N × n_modes`),
@@ -188,6 +192,8 @@ impl Modes {
             .collect();
         Modes {
             omega,
+            collective: bm.theta0,
+            coning: bm.beta_c,
             eigenvalues,
             vectors,
             attached_vectors,
@@ -345,7 +351,13 @@ impl Modes {
     pub fn table_n(&self, n: Option<usize>) -> String {
         let count = n.unwrap_or(self.len()).min(self.len());
         let mut s = String::new();
-        s.push_str(&format!("rotor speed {:.2} rad/s ({:.1} rpm)\n", self.omega, self.omega * 30.0 / PI));
+        s.push_str(&format!(
+            "rotor speed {:.2} rad/s ({:.1} rpm), collective {:.2} deg, coning {:.2} deg\n",
+            self.omega,
+            self.omega * 30.0 / PI,
+            self.collective.to_degrees(),
+            self.coning.to_degrees()
+        ));
         s.push_str(" #  mode        freq (rad/s)     freq (Hz)    per rev   damping ratio\n");
         let f = self.frequency();
         let z = self.damping_ratio();

@@ -113,6 +113,8 @@ impl Reduced {
             constraint_sources: rows.constraint_sources.clone(),
             inertia: RootInertia::default(),
             attached: vec![],
+            limit: rows.limit,
+            rigid_parts: vec![],
         };
         let sys = assemble(bm, &only, 0.0, Method::Lagrange)?;
         let a = sys.project(&sys.a);
@@ -572,6 +574,29 @@ impl Rotor {
         self.operating
     }
 
+    /// The operating point of a call: each value given overrides the
+    /// rotor's stored one ([`Rotor::default_operating`]), each `None`
+    /// takes it. Every entry point of the bindings and the CLI resolves
+    /// its `rpm`, `collective_deg` and `coning_deg` here, so a rotor read
+    /// from a deck with a pitch and a precone is solved at them.
+    ///
+    /// ```
+    /// use rotormodes::{Operating, Rotor};
+    /// let rotor = rotormodes::paper::case("II", Default::default(), &[])?
+    ///     .with_operating(Operating { rpm: 286.0, collective_deg: 10.0, coning_deg: 3.0 });
+    /// let op = rotor.operating_at(Some(200.0), None, Some(0.0));
+    /// assert_eq!(op, Operating { rpm: 200.0, collective_deg: 10.0, coning_deg: 0.0 });
+    /// # Ok::<(), rotormodes::Error>(())
+    /// ```
+    pub fn operating_at(&self, rpm: Option<f64>, collective_deg: Option<f64>, coning_deg: Option<f64>) -> Operating {
+        let d = self.default_operating();
+        Operating {
+            rpm: rpm.unwrap_or(d.rpm),
+            collective_deg: collective_deg.unwrap_or(d.collective_deg),
+            coning_deg: coning_deg.unwrap_or(d.coning_deg),
+        }
+    }
+
     /// The blade.
     pub fn blade(&self) -> &Blade {
         &self.blade
@@ -626,9 +651,23 @@ impl Rotor {
     }
 
     /// Where the root body sits at an operating point (attachment radius,
-    /// coning), for the root hardware's terms.
+    /// coning), for the root hardware's terms, with the blade's scale of
+    /// the rigid limits.
     pub fn root_frame(&self, op: &Operating) -> crate::retention::RootFrame {
-        crate::retention::RootFrame { attachment: self.blade.attachment(), coning: op.coning() }
+        self.frame_at(op.collective(), op.coning(), op.omega())
+    }
+
+    /// [`Rotor::root_frame`] at a collective and coning (rad) and a rotor
+    /// speed (rad/s).
+    pub fn frame_at(&self, collective: f64, coning: f64, omega: f64) -> crate::retention::RootFrame {
+        // The rigid limit's scale (docs/theory.md §3, "Rigid limits"): the
+        // blade's rigid root-mode mass and its highest retained frequency.
+        let rigid = self.blade_matrices(collective, coning).ok().and_then(|bm| {
+            let idx = bm.layout.root();
+            let a_rr = idx.map(|i| idx.map(|j| bm.a[(i, j)]));
+            crate::retention::RigidLimit::new(a_rr, self.blade.highest_retained_frequency().max(omega))
+        });
+        crate::retention::RootFrame { attachment: self.blade.attachment(), coning, rigid }
     }
 
     /// The reduced speed-independent matrices for these constraint rows,
@@ -707,7 +746,7 @@ impl Rotor {
         op.check()?;
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
-        self.retention.check_attachment(self.blade.attachment())?;
+        self.retention.check_blade(&self.blade)?;
         let frame = self.root_frame(op);
         self.retention.check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&frame).tension))?;
         let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &frame);
@@ -791,7 +830,7 @@ impl Rotor {
         op.check()?;
         let bm = self.blade_matrices(op.collective(), op.coning())?;
         let omega = op.omega();
-        self.retention.check_attachment(self.blade.attachment())?;
+        self.retention.check_blade(&self.blade)?;
         self.retention
             .check_tension(omega * omega * (bm.tension_root + self.retention.inertia(&self.root_frame(op)).tension))?;
         let rows = self.retention.rows_on(bm.tension_root, omega, op.collective(), &self.root_frame(op));
@@ -901,7 +940,11 @@ pub fn residual(sys: &crate::assembly::System, m: &Modes) -> f64 {
     let n = z.ncols();
     let mut worst = 0.0f64;
     let cols = (0..m.vectors.ncols()).map(|k| (m.eigenvalues[k], &m.vectors, &m.attached_vectors, k));
+    // Static zero roots (`|λ|` below √ε of the reference frequency, reported
+    // as 0 and only counted) are left out: a slow real root of a damper near
+    // its lock (`−k/c`) is one, and its vector is not a null vector of `C`.
     let reals = (0..m.real_vectors.ncols())
+        .filter(|&k| m.real_roots[k] != 0.0)
         .map(|k| (faer::c64::new(m.real_roots[k], 0.0), &m.real_vectors, &m.attached_real_vectors, k));
     for (lam, v, extra, k) in cols.chain(reals) {
         // p = Zᵀ q (Z has orthonormal columns and q = Z p); q includes the

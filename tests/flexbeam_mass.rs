@@ -173,7 +173,7 @@ fn negligible_mass_is_the_massless_flexbeam() {
         t0: 2.0e5,
         omega,
         collective: 10f64.to_radians(),
-        frame: RootFrame { attachment: paper::E_I, coning: 0.0 },
+        frame: RootFrame { attachment: paper::E_I, coning: 0.0, rigid: None },
     };
     let massless = tapered_twisted();
     let mut light = tapered_twisted();
@@ -342,8 +342,12 @@ fn flexbeam_first_moments_match_the_cubic_static_shapes() {
     beam.mass = Profile::Uniform(m);
     let mut r = Retention::free();
     r.add(Some("fb"), PartKind::Flexbeam(beam)).unwrap();
-    let rows =
-        r.rows_at(&Load { t0: 0.0, omega: 0.0, collective: 0.0, frame: RootFrame { attachment: l, coning: 0.0 } });
+    let rows = r.rows_at(&Load {
+        t0: 0.0,
+        omega: 0.0,
+        collective: 0.0,
+        frame: RootFrame { attachment: l, coning: 0.0, rigid: None },
+    });
     let at = &rows.attached[0];
     let [lead, vertical] = &at.first_moments;
     for (row, (d, s)) in [(lead, (0, 1)), (vertical, (2, 3))] {

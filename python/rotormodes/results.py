@@ -452,7 +452,8 @@ def _campbell(
     an overdamped mode, a divergence). Warns for curves whose name changes.
 
     ``rpm`` in rpm; ``collective_deg``, ``coning_deg`` collective pitch and
-    coning (deg, default 0); ``method`` as in :meth:`Rotor.modes`;
+    coning (deg; default the rotor's stored operating point, else 0);
+    ``method`` as in :meth:`Rotor.modes`;
     ``threads=None`` uses all cores. Returns a :class:`Campbell`.
     """
     data = self._campbell(
@@ -494,7 +495,8 @@ def _sweep(
     ``values`` (and ``values2`` of ``parameter2``) in the parameter's SI unit
     (deg for ``_deg``, rpm for ``rpm``); ``rpm``: the rotor speed where
     ``rpm`` is not swept (default the rotor's operating speed, else 0);
-    ``n_modes`` curves; ``collective_deg``, ``coning_deg`` (deg, default 0);
+    ``n_modes`` curves; ``collective_deg``, ``coning_deg`` (deg; default the
+    rotor's stored operating point, else 0);
     ``method`` as in :meth:`Rotor.modes`."""
     data = self._sweep(
         parameter,
@@ -599,7 +601,10 @@ def _modes_html(self) -> str:
         )
         for i in range(len(self))
     ]
-    caption = f"Modes at {self.rpm:g} rpm ({self.omega:.3f} rad/s)"
+    caption = (
+        f"Modes at {self.rpm:g} rpm ({self.omega:.3f} rad/s), collective "
+        f"{self.collective_deg:g} deg, coning {self.coning_deg:g} deg"
+    )
     header = ["#", "mode", "frequency (rad/s)", "frequency (Hz)", "per rev", "damping ratio"]
     notes = list(self.warnings)
     if self.n_zero_roots:

@@ -133,8 +133,8 @@ def _sensitivities(
     self,
     rpm,
     parameters,
-    collective_deg=0.0,
-    coning_deg=0.0,
+    collective_deg=None,
+    coning_deg=None,
     method="lagrange",
 ) -> Sensitivities:
     """Design sensitivities of every mode at ``rpm`` with respect to
@@ -142,7 +142,8 @@ def _sensitivities(
     ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
     ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
     (docs/theory.md §8; by central differences of the solve, with a
-    warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg),
+    warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg;
+    None: the rotor's stored operating point, else 0),
     with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
     ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
     masked entries. Returns a :class:`Sensitivities`."""
@@ -204,8 +205,8 @@ def _solve_for(
     *,
     rpm,
     bounds,
-    collective_deg=0.0,
-    coning_deg=0.0,
+    collective_deg=None,
+    coning_deg=None,
     method="lagrange",
 ) -> Solved:
     """The value of ``parameter`` (a retention parameter name, ``rpm``,

@@ -52,7 +52,8 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let ret = rotor.retention();
     // Root hardware: its centrifugal force adds to the tension, its
     // centrifugal blocks to K₂ (docs/theory.md §3, "Root hardware mass").
-    let hw_frame = crate::retention::RootFrame { attachment: rotor.blade().attachment(), coning };
+    // The frame carries the rigid limit (docs/theory.md §3, "Rigid limits").
+    let hw_frame = rotor.frame_at(collective, coning, 0.0);
     let hw = ret.inertia(&hw_frame);
     let tau = bm.tension_root + hw.tension;
     let mut plain = crate::retention::Retention::free();
@@ -67,8 +68,9 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         }
         target.add(Some(&p.name), kind)?;
     }
-    let r0 = plain.rows(0.0);
-    let r1 = plain.rows(tau);
+    let at = |t0: f64| crate::retention::Load { t0, omega: 0.0, collective, frame: hw_frame };
+    let r0 = plain.rows_at(&at(0.0));
+    let r1 = plain.rows_at(&at(tau));
     let mut lin = [[0.0; 5]; 5];
     for i in 0..5 {
         for j in 0..5 {
@@ -77,7 +79,7 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     }
     // The null space of the constraints over the blade's coordinates (a
     // flexbeam with mass enters statically, through its condensation K_c).
-    let mut r_static = ret.rows(0.0);
+    let mut r_static = ret.rows_at(&at(0.0));
     r_static.attached.clear();
     let sys = crate::assembly::assemble(&bm, &r_static, 0.0, Method::Lagrange)?;
     let z = &sys.z;

@@ -6,7 +6,7 @@ use pyo3::types::PyDict;
 
 use super::{InputError, InputTypeError};
 use crate::blade::ModeCounts;
-use crate::rotor::Operating;
+use crate::rotor::{Operating, Rotor as CoreRotor};
 
 pub(crate) fn type_err(field: &str, expected: &str, obj: &Bound<'_, PyAny>) -> PyErr {
     let tn = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
@@ -119,6 +119,26 @@ pub(crate) fn operating(
         collective_deg: opt_num("collective_deg", collective_deg)?,
         coning_deg: opt_num("coning_deg", coning_deg)?,
     })
+}
+
+/// A number, or `None` when absent or `None`.
+pub(crate) fn maybe_num(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
+    match obj {
+        Some(o) if !o.is_none() => num(field, o).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// The operating point of a call on `rotor`: each argument given overrides
+/// the rotor's stored operating point, each absent one takes it
+/// ([`CoreRotor::operating_at`]).
+pub(crate) fn operating_on(
+    rotor: &CoreRotor,
+    rpm: Option<f64>,
+    collective_deg: Option<&Bound<'_, PyAny>>,
+    coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Operating> {
+    Ok(rotor.operating_at(rpm, maybe_num("collective_deg", collective_deg)?, maybe_num("coning_deg", coning_deg)?))
 }
 
 pub(crate) fn opt_num(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<f64> {

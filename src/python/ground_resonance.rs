@@ -6,7 +6,7 @@ use numpy::{Complex64, IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{array, num, opt_num, type_err, vec1};
+use super::convert::{array, num, operating_on, opt_num, type_err, vec1};
 use super::rotor::Rotor;
 use super::InputError;
 use crate::ground_resonance::{BladeModel, Coleman, GrModes, GroundResonance as Core, Hub, LagDamping};
@@ -167,15 +167,8 @@ impl GroundResonance {
             Some(b) if !b.is_none() => count("blade_modes", b)?,
             _ => 1,
         };
-        let op = core_rotor.default_operating();
-        let col = match collective_deg {
-            Some(c) if !c.is_none() => opt_num("collective_deg", Some(c))?,
-            _ => op.collective_deg,
-        };
-        let con = match coning_deg {
-            Some(c) if !c.is_none() => opt_num("coning_deg", Some(c))?,
-            _ => op.coning_deg,
-        };
+        let op = operating_on(&core_rotor, None, collective_deg, coning_deg)?;
+        let (col, con) = (op.collective_deg, op.coning_deg);
         let method = Method::parse(method)?;
         let inner = Core::new(core_rotor, blades, hub, bm)?.with_operating(col, con)?.with_method(method);
         Ok(GroundResonance { inner })

@@ -72,6 +72,18 @@ impl Modes {
     fn rpm(&self) -> f64 {
         self.inner.rpm()
     }
+    /// Collective pitch θ₀ of the solve (deg): the call's, else the
+    /// rotor's stored operating point.
+    #[getter]
+    fn collective_deg(&self) -> f64 {
+        self.inner.collective.to_degrees()
+    }
+    /// Coning β_c of the solve (deg): the call's, else the rotor's stored
+    /// operating point.
+    #[getter]
+    fn coning_deg(&self) -> f64 {
+        self.inner.coning.to_degrees()
+    }
     /// Eigenvectors in generalized coordinates (N × n_modes, complex).
     #[getter]
     fn vectors<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<Complex64>> {

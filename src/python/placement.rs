@@ -4,7 +4,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{array, num, operating, type_err};
+use super::convert::{array, num, operating, operating_on, type_err};
 use super::rotor::Rotor;
 use super::InputError;
 use crate::Method;
@@ -52,12 +52,17 @@ fn _placement<'py>(
         _ => 0.1,
     };
     let method = Method::parse(method)?;
-    let op = operating(0.0, collective_deg, coning_deg)?;
     let core = match rotor {
         Some(r) if !r.is_none() => {
             Some(r.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", r))?.get().inner.clone())
         }
         _ => None,
+    };
+    // The refining solves at the rotor's stored collective and coning
+    // unless given.
+    let op = match &core {
+        Some(c) => operating_on(c, None, collective_deg, coning_deg)?,
+        None => operating(0.0, collective_deg, coning_deg)?,
     };
     let p = py.detach(|| {
         let solve = |r: f64| -> crate::Result<Vec<f64>> {

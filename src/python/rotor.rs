@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::blade::Blade;
-use super::convert::{array, dict_params, mode_counts, num, operating, opt_num, type_err, vec1};
+use super::convert::{array, dict_params, maybe_num, mode_counts, num, operating, operating_on, type_err, vec1};
 use super::modes::Modes;
 use super::retention::Retention;
 use super::InputError;
@@ -17,6 +17,7 @@ use crate::rotor::{Operating, Rotor as CoreRotor};
 use crate::Method;
 
 pub(crate) fn designs_arg(
+    rotor: &CoreRotor,
     rpm: &Bound<'_, PyAny>,
     params: Option<&Bound<'_, PyDict>>,
     collective_deg: Option<&Bound<'_, PyAny>>,
@@ -24,7 +25,7 @@ pub(crate) fn designs_arg(
 ) -> PyResult<(crate::batch::Designs, Operating)> {
     let mut names = vec![];
     let mut cols: Vec<Vec<f64>> = vec![];
-    let mut op = operating(0.0, collective_deg, coning_deg)?;
+    let mut op = operating_on(rotor, None, collective_deg, coning_deg)?;
     if rpm.extract::<f64>().is_ok() && !rpm.is_instance_of::<pyo3::types::PyBool>() {
         op.rpm = num("rpm", rpm)?;
     } else {
@@ -55,7 +56,10 @@ pub(crate) fn designs_arg(
 ///     retention: the root `Retention`; None clamps the root.
 ///
 /// Rotor speeds are in rpm, angles in degrees (`collective_deg`,
-/// `coning_deg`, default 0); `method` is "lagrange" (default),
+/// `coning_deg`). Every solve and analysis takes the rotor's stored
+/// operating point (`with_operating`, an input file's `[operating]`, a
+/// BModes deck's pitch and precone) for each of `rpm` (where optional),
+/// `collective_deg` and `coning_deg` not given, else 0; `method` is "lagrange" (default),
 /// "descriptor" or "pseudo" (docs/theory.md §4); `threads=None` uses all
 /// cores.
 #[pyclass(frozen, module = "rotormodes._core")]
@@ -79,14 +83,14 @@ impl Rotor {
                 .inner
                 .clone(),
         };
-        ret.check_attachment(blade.get().inner.attachment())?;
+        ret.check_blade(&blade.get().inner)?;
         Ok(Rotor { inner: CoreRotor::new(blade.get().inner.clone(), ret) })
     }
 
     /// Modes at `rpm` (≥ 0), collective and coning in degrees. `method` is
     /// "lagrange" (null-space, default), "descriptor" (paper Eq. 3 pencil,
     /// QZ) or "pseudo" (paper Eqs. 4-7; no infinite stiffness).
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0). `check=True` also
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point). `check=True` also
     /// computes the backward error (`Modes.residual`) and raises
     /// `SolverError` above the tolerance.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange", check=false))]
@@ -99,11 +103,7 @@ impl Rotor {
         method: &str,
         check: bool,
     ) -> PyResult<Modes> {
-        let op = Operating {
-            rpm: num("rpm", rpm)?,
-            collective_deg: opt_num("collective_deg", collective_deg)?,
-            coning_deg: opt_num("coning_deg", coning_deg)?,
-        };
+        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
         if check {
@@ -118,7 +118,7 @@ impl Rotor {
         let r =
             retention.cast::<Retention>().map_err(|_| type_err("retention", "a rotormodes.Retention", retention))?;
         let r = r.borrow().inner.clone();
-        r.check_attachment(self.inner.blade().attachment())?;
+        r.check_blade(self.inner.blade())?;
         Ok(Rotor { inner: self.inner.with_retention(r) })
     }
 
@@ -149,11 +149,8 @@ impl Rotor {
         operating_rpm: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rpms = array("rpm", rpm)?;
-        let reference = match operating_rpm {
-            Some(r) if !r.is_none() => num("operating_rpm", r)?,
-            _ => self.inner.default_operating().rpm,
-        };
-        let op = operating(reference, collective_deg, coning_deg)?;
+        let reference = maybe_num("operating_rpm", operating_rpm)?;
+        let op = operating_on(&self.inner, reference, collective_deg, coning_deg)?;
         op.check()?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
@@ -184,11 +181,8 @@ impl Rotor {
         method: &str,
     ) -> PyResult<Bound<'py, PyDict>> {
         let v1 = array("values", values)?;
-        let rpm = match rpm {
-            Some(r) if !r.is_none() => num("rpm", r)?,
-            _ => self.inner.default_operating().rpm,
-        };
-        let op = operating(rpm, collective_deg, coning_deg)?;
+        let op = operating_on(&self.inner, maybe_num("rpm", rpm)?, collective_deg, coning_deg)?;
+        let rpm = op.rpm;
         let method = Method::parse(method)?;
         let v2 = match (parameter2, values2) {
             (Some(_), Some(v)) => Some(array("values2", v)?),
@@ -218,7 +212,7 @@ impl Rotor {
     /// number or an array of that length. Returns a dict with `frequency`
     /// and `damping_ratio` (variants × `n_modes`, NaN-padded), plus `modes`
     /// (a list of `Modes`) when `vectors=True`. `threads=None` uses all cores.
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point);
     /// `method` as in `modes`.
     #[pyo3(signature = (rpm, params=None, n_modes=8, vectors=false, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
     #[allow(clippy::too_many_arguments)]
@@ -234,7 +228,7 @@ impl Rotor {
         method: &str,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let (designs, op) = designs_arg(rpm, params, collective_deg, coning_deg)?;
+        let (designs, op) = designs_arg(&self.inner, rpm, params, collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
         let r = py.detach(|| {
@@ -254,7 +248,7 @@ impl Rotor {
 
     /// Divergence speed (rpm) of many variants in parallel (NaN where none,
     /// 0 where statically unstable at any speed); `params` as for `batch`.
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `threads=None`
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point); `threads=None`
     /// uses all cores.
     #[pyo3(signature = (params, collective_deg=None, coning_deg=None, threads=None))]
     fn batch_divergence<'py>(
@@ -266,7 +260,7 @@ impl Rotor {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let zero = 0.0f64.into_pyobject(py)?.into_any();
-        let (designs, op) = designs_arg(&zero, Some(params), collective_deg, coning_deg)?;
+        let (designs, op) = designs_arg(&self.inner, &zero, Some(params), collective_deg, coning_deg)?;
         let rotor = &self.inner;
         let r =
             py.detach(|| crate::batch::with_threads(threads, || crate::batch::divergence(rotor, &op, &designs)))??;
@@ -275,7 +269,7 @@ impl Rotor {
 
     /// Effective δ3 as a fraction of its kinematic value in the first flap
     /// mode (paper Eq. 12a); None without a pitch link or with δ3 = 0. At
-    /// `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `method` as
+    /// `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point); `method` as
     /// in `modes`.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn effective_delta3_ratio(
@@ -290,7 +284,7 @@ impl Rotor {
 
     /// Effective α2 as a fraction of its kinematic value in the first lag
     /// mode (paper Eq. 12b); None without a lag snubber. At `rpm`;
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0); `method` as in `modes`.
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point); `method` as in `modes`.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn effective_alpha2_ratio(
         &self,
@@ -306,7 +300,7 @@ impl Rotor {
     /// `{"delta3": |K_φβ|/K_φφ, "alpha2": |K_φξ|/K_φφ}` at `rpm`.
     #[pyo3(signature = (rpm=None))]
     fn restraint_ratios<'py>(&self, py: Python<'py>, rpm: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyDict>> {
-        let op = operating(opt_num("rpm", rpm)?, None, None)?;
+        let op = operating_on(&self.inner, maybe_num("rpm", rpm)?, None, None)?;
         let (delta3, alpha2) = crate::analysis::restraint_ratios(&self.inner, &op)?;
         let d = PyDict::new(py);
         d.set_item("delta3", delta3)?;
@@ -321,7 +315,7 @@ impl Rotor {
         py: Python<'py>,
         rpm: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let op = operating(opt_num("rpm", rpm)?, None, None)?;
+        let op = operating_on(&self.inner, maybe_num("rpm", rpm)?, None, None)?;
         let k = crate::analysis::root_stiffness(&self.inner, &op)?;
         Ok(Array2::from_shape_fn((5, 5), |(i, j)| k[i][j]).into_pyarray(py))
     }
@@ -332,14 +326,14 @@ impl Rotor {
     /// (`include_snubber`), at `rpm`; `method` as in `modes`.
     #[pyo3(signature = (rpm, include_snubber=true, method="lagrange"))]
     fn lag_sdof_ratio(&self, rpm: &Bound<'_, PyAny>, include_snubber: bool, method: &str) -> PyResult<(f64, f64)> {
-        let op = operating(num("rpm", rpm)?, None, None)?;
+        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), None, None)?;
         Ok(crate::analysis::lag_sdof_ratio(&self.inner, &op, include_snubber, Method::parse(method)?)?)
     }
 
     /// Centrifugal divergence speed (rpm), found directly as the smallest
     /// positive Ω² where the stiffness turns singular; 0.0 if statically
     /// unstable at any speed, None if it never diverges.
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0).
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point).
     #[pyo3(signature = (collective_deg=None, coning_deg=None))]
     fn divergence_rpm(
         &self,
@@ -347,7 +341,7 @@ impl Rotor {
         collective_deg: Option<&Bound<'_, PyAny>>,
         coning_deg: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Option<f64>> {
-        let op = operating(0.0, collective_deg, coning_deg)?;
+        let op = operating_on(&self.inner, None, collective_deg, coning_deg)?;
         let rotor = &self.inner;
         Ok(py.detach(|| crate::analysis::divergence(rotor, op.collective(), op.coning()))?.rpm)
     }
@@ -356,7 +350,7 @@ impl Rotor {
     /// stiffness at any speed), `searched_to_rpm` (rpm; where the search
     /// stopped without a divergence because a flexbeam would act as a
     /// string beyond it, else None) and `rigid_rpm` (paper Eq. 15 for this root).
-    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0).
+    /// `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point).
     #[pyo3(signature = (collective_deg=None, coning_deg=None))]
     fn divergence<'py>(
         &self,
@@ -364,7 +358,7 @@ impl Rotor {
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let op = operating(0.0, collective_deg, coning_deg)?;
+        let op = operating_on(&self.inner, None, collective_deg, coning_deg)?;
         let d = crate::analysis::divergence(&self.inner, op.collective(), op.coning())?;
         let out = PyDict::new(py);
         out.set_item("rpm", d.rpm)?;
@@ -437,7 +431,7 @@ impl Rotor {
 
     /// Convergence study (paper Fig. 4): the lowest `n_modes` frequencies
     /// (rad/s) with each basis in `modes` (a list of (lag, flap, torsion)),
-    /// as an array (basis × mode), at `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
+    /// as an array (basis × mode), at `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg; default the stored operating point);
     /// `method` as in `modes`.
     #[pyo3(signature = (modes, rpm, n_modes=6, collective_deg=None, coning_deg=None, method="lagrange"))]
     #[allow(clippy::too_many_arguments)]
@@ -456,7 +450,7 @@ impl Rotor {
             .map_err(|_| type_err("modes", "a list of (lag, flap, torsion) tuples", modes))?
             .map(|m| mode_counts(&m?))
             .collect::<PyResult<_>>()?;
-        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
+        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
         let f = py.detach(|| crate::analysis::convergence(rotor, &bases, &op, n_modes, method))?;
@@ -501,7 +495,7 @@ impl Rotor {
         coning_deg: Option<&Bound<'_, PyAny>>,
         method: &str,
     ) -> PyResult<Option<f64>> {
-        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
+        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
         Ok(which(&self.inner, &op, Method::parse(method)?)?.map(|c| c.ratio))
     }
 }

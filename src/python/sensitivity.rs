@@ -6,9 +6,8 @@ use numpy::{Complex64, IntoPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{num, opt_num, type_err, vec1};
+use super::convert::{num, operating_on, type_err, vec1};
 use super::rotor::Rotor;
-use crate::rotor::Operating;
 use crate::Method;
 
 fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
@@ -37,11 +36,7 @@ pub(crate) fn _sensitivities<'py>(
     method: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
-    let op = Operating {
-        rpm: num("rpm", rpm)?,
-        collective_deg: opt_num("collective_deg", collective_deg)?,
-        coning_deg: opt_num("coning_deg", coning_deg)?,
-    };
+    let op = operating_on(&rotor.get().inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
     let method = Method::parse(method)?;
     let params = names(parameters)?;
     let inner = &rotor.get().inner;
@@ -101,11 +96,7 @@ pub(crate) fn _solve_for<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     use crate::analysis::Target;
     let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
-    let op = Operating {
-        rpm: num("rpm", rpm)?,
-        collective_deg: opt_num("collective_deg", collective_deg)?,
-        coning_deg: opt_num("coning_deg", coning_deg)?,
-    };
+    let op = operating_on(&rotor.get().inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
     let method = Method::parse(method)?;
     let targets: Vec<Target> =
         [damping_ratio.map(Target::DampingRatio), frequency.map(Target::Frequency), per_rev.map(Target::PerRev)]

@@ -480,11 +480,7 @@ impl Element for Flexbeam {
         } else {
             self.stiffness(load.t0, load.collective)
         };
-        for i in 0..5 {
-            for j in 0..5 {
-                rows.stiffness[i][j] += k[i][j];
-            }
-        }
+        rows.add_block(part, &k);
     }
     fn speed_dependent(&self) -> bool {
         true

@@ -58,10 +58,10 @@ impl Element for Flexstrap {
         }
         Ok(())
     }
-    fn rows(&self, _part: &str, t0: f64, rows: &mut RootRows) {
+    fn rows(&self, part: &str, t0: f64, rows: &mut RootRows) {
         let (l11, l12, l22) = tension_beam(self.ei_lag_f, self.length_f, t0);
         let (f11, f12, f22) = tension_beam(self.ei_flap_f, self.length_f, t0);
-        let s = &mut rows.stiffness;
+        let mut s = [[0.0; 5]; 5];
         for (a, b, k11, k12, k22) in [(root::V0, root::XI, l11, l12, l22), (root::W0, root::BETA, f11, f12, f22)] {
             s[a][a] += k11;
             s[a][b] += k12;
@@ -69,6 +69,7 @@ impl Element for Flexstrap {
             s[b][b] += k22;
         }
         s[root::PHI][root::PHI] += self.gj_f / self.length_f;
+        rows.add_block(part, &s);
     }
     fn speed_dependent(&self) -> bool {
         true

@@ -225,7 +225,7 @@ mod tests {
         // attachment: the attachment itself is held (its second-order motion
         // belongs to the tension-carrying element).
         let hw = HardwareMass { at: [-0.4, 0.15, -0.08], mass: 7.0, inertia: [0.3, 0.5, 0.7] };
-        let fr = RootFrame { attachment: 1.2, coning: 0.09 };
+        let fr = RootFrame { attachment: 1.2, coning: 0.09, rigid: None };
         let om = 30.0;
         let b = hw.blocks(&fr);
         let z = [0.0; 5];

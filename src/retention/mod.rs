@@ -24,6 +24,7 @@ mod flexstrap;
 mod hinge;
 mod lag_damper;
 mod lag_snubber;
+mod limits;
 mod mass;
 mod pitch_link;
 mod point;
@@ -38,6 +39,7 @@ pub use flexstrap::{d_tension_beam, tension_beam, Flexstrap};
 pub use hinge::Hinge;
 pub use lag_damper::LagDamper;
 pub use lag_snubber::LagSnubber;
+pub use limits::RigidLimit;
 pub use mass::HardwareMass;
 pub use pitch_link::PitchLink;
 pub use point::Point;
@@ -352,6 +354,11 @@ pub struct RootRows {
     /// Generalized coordinates the parts add to the system (a flexbeam with
     /// mass: its fixed-interface modes), in part order.
     pub attached: Vec<Attached>,
+    /// The rigid limit the rows were formed with ([`RootFrame::rigid`]).
+    pub limit: Option<RigidLimit>,
+    /// Parts whose block had a direction above the rigid limit (made
+    /// constraint rows by [`RootRows::add_block`]).
+    pub rigid_parts: Vec<String>,
 }
 
 /// Generalized coordinates a part adds to the system (docs/theory.md §3,
@@ -403,6 +410,9 @@ pub struct RootFrame {
     pub attachment: f64,
     /// Coning `β_c` (rad) of the root-body axes.
     pub coning: f64,
+    /// The blade's scale above which a finite rate acts as its limit
+    /// (docs/theory.md §3, "Rigid limits"); `None`: every rate as it is.
+    pub rigid: Option<RigidLimit>,
 }
 
 /// Rigid-body inertia of the root hardware on the five root DOFs
@@ -475,7 +485,14 @@ impl RootRows {
             constraint_sources: vec![],
             inertia: RootInertia::default(),
             attached: vec![],
+            limit: None,
+            rigid_parts: vec![],
         }
+    }
+
+    /// Empty rows for `load`, with its frame's rigid limit.
+    pub(crate) fn at(load: &Load) -> Self {
+        RootRows { limit: load.frame.rigid, ..RootRows::new() }
     }
 
     /// The error of the first part that could not be reduced at this load
@@ -529,10 +546,14 @@ impl RootRows {
             }
         }
     }
+    /// Adds a point or angular element of rate `k` and damper `c` on row
+    /// `g`: `k gᵀg` and `c gᵀg`, or, when `k` is infinite or either is above
+    /// the rigid limit ([`RootRows::is_rigid`]), the constraint `g q = 0`.
     pub(crate) fn add_element(&mut self, name: impl std::fmt::Display, g: [f64; 5], k: f64, c: f64) {
-        if k.is_infinite() {
+        if self.is_rigid(&g, k, c) {
             self.constraints.push(g);
             self.constraint_sources.push(name.to_string());
+            return;
         } else if k != 0.0 {
             Self::add_outer(&mut self.stiffness, &g, k);
         }
@@ -543,14 +564,16 @@ impl RootRows {
     /// Adds the structural damping `η k gᵀg` of an elastomer of finite rate
     /// `k` and loss factor `η` (its complex stiffness `k(1 + iη)`).
     pub(crate) fn add_loss(&mut self, g: [f64; 5], k: f64, eta: f64) {
-        if eta != 0.0 && k != 0.0 {
+        if eta != 0.0 && k != 0.0 && !self.is_rigid(&g, k, 0.0) {
             Self::add_outer(&mut self.structural, &g, eta * k);
         }
     }
     /// Adds the derivative of [`RootRows::add_element`]'s contribution
     /// `(g, k, c)` for the rates `(dg, dk, dc)`: `d(k gᵀg) = dk gᵀg + k(dgᵀg + gᵀdg)`
     /// (and the same for `c`); an infinite `k` adds the constraint row's
-    /// derivative `dg`, and is an error when `dk ≠ 0` (undefined).
+    /// derivative `dg`, and is an error when `dk ≠ 0` (undefined). A rate
+    /// above the rigid limit is its constraint: `dg`, and no rate of `k` or
+    /// `c` (the limit does not depend on them).
     pub(crate) fn add_d_element(
         &mut self,
         name: impl std::fmt::Display,
@@ -565,6 +588,10 @@ impl RootRows {
             }
             self.constraints.push(dg);
             self.constraint_sources.push(name.to_string());
+        } else if self.is_rigid(&g, k, c) {
+            self.constraints.push(dg);
+            self.constraint_sources.push(name.to_string());
+            return Ok(());
         } else {
             Self::add_d_outer(&mut self.stiffness, &g, &dg, k, dk);
         }
@@ -573,7 +600,7 @@ impl RootRows {
     }
     /// Derivative of [`RootRows::add_loss`]: `d(η k gᵀg)`.
     pub(crate) fn add_d_loss(&mut self, g: [f64; 5], dg: [f64; 5], (k, dk): (f64, f64), (eta, deta): (f64, f64)) {
-        if k.is_finite() {
+        if !self.is_rigid(&g, k, 0.0) {
             Self::add_d_outer(&mut self.structural, &g, &dg, eta * k, deta * k + eta * dk);
         }
     }
@@ -783,7 +810,7 @@ impl Retention {
             .iter()
             .zip(self.tension_shares(t0))
             .map(|(p, share)| {
-                let mut rows = RootRows::new();
+                let mut rows = RootRows::at(&load);
                 p.kind.element().rows_at(&p.name, &Load { t0: share, ..load }, &mut rows);
                 p.kind.element().inertia(frame, &mut rows.inertia);
                 for i in 0..5 {
@@ -806,7 +833,7 @@ impl Retention {
     /// The rows of every part at `load`; each tension path gets its share
     /// of `load.t0` ([`Retention::tension_shares`]), every other part all of it.
     pub fn rows_at(&self, load: &Load) -> RootRows {
-        let mut rows = RootRows::new();
+        let mut rows = RootRows::at(load);
         for (p, t0) in self.parts.iter().zip(self.tension_shares(load.t0)) {
             p.kind.element().rows_at(&p.name, &Load { t0, ..*load }, &mut rows);
         }
@@ -990,7 +1017,7 @@ impl Retention {
         for (p, &f) in self.parts.iter().zip(frac) {
             let e = p.kind.element();
             let own_load = Load { t0: load.t0 * f, ..*load };
-            let mut own = RootRows::new();
+            let mut own = RootRows::at(&own_load);
             e.rows_at(&p.name, &own_load, &mut own);
             let n_rows = own.constraints.len();
             let (wrts, scale): (Vec<Wrt<'_>>, f64) = match name {
@@ -1004,7 +1031,12 @@ impl Retention {
             let mut d = RootRows::new();
             d.constraints = vec![[0.0; 5]; n_rows];
             for wrt in wrts {
-                let mut one = RootRows::new();
+                let mut one = RootRows::at(&own_load);
+                if !own.rigid_parts.is_empty() {
+                    // A block above the rigid limit is a constraint there.
+                    undefined.get_or_insert(limits::block_rate_undefined(&p.name, wrt));
+                    continue;
+                }
                 if let Err(why) = e.d_rows(&p.name, &own_load, wrt, &mut one) {
                     undefined.get_or_insert(why);
                 }
@@ -1057,10 +1089,15 @@ pub(crate) fn damping(field: impl std::fmt::Display + Copy, c: f64) -> Result<()
     non_negative(field, c)
 }
 
-/// A loss factor's checks: finite, `≥ 0`, and only on a finite rate `k`.
+/// A loss factor's checks: finite, in `[0, 10]` (elastomers have 0.05-1;
+/// beyond 10 the complex stiffness means nothing physical), and only on a
+/// finite rate `k`.
 pub(crate) fn loss_factor(part: &str, k: f64, eta: f64) -> Result<()> {
     finite(Field(part, "loss_factor"), eta)?;
     non_negative(Field(part, "loss_factor"), eta)?;
+    if eta > 10.0 {
+        return Err(Error::invalid(Field(part, "loss_factor"), eta, "a loss factor in [0, 10]"));
+    }
     if eta > 0.0 && k.is_infinite() {
         return Err(Error::invalid(
             Field(part, "loss_factor"),

@@ -47,12 +47,9 @@ impl Element for RootStiffness {
         }
         Ok(())
     }
-    fn rows(&self, _part: &str, _t0: f64, rows: &mut RootRows) {
-        for i in 0..5 {
-            for j in 0..5 {
-                rows.stiffness[i][j] += 0.5 * (self.k[i][j] + self.k[j][i]);
-            }
-        }
+    fn rows(&self, part: &str, _t0: f64, rows: &mut RootRows) {
+        let k = std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (self.k[i][j] + self.k[j][i])));
+        rows.add_block(part, &k);
     }
     fn shares(&self, _param: &str) -> bool {
         false
