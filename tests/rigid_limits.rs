@@ -354,3 +354,15 @@ fn property_every_parameter_gives_a_finite_passive_answer_or_names_its_range() {
         })
         .unwrap();
 }
+
+#[test]
+fn a_strap_stiffening_past_the_rigid_limit_stays_held_in_the_divergence_search() {
+    // A 0.3 m flexstrap's k11 ~ T₀/ℓ grows with Ω² as fast as the in-plane
+    // softening (paper Eq. 15's m Ω² terms): no positive fixed point, as
+    // Eq. 15 itself says. Its lag rate passes the rigid limit as the
+    // iterate's tension grows; the direction must then be a constraint of
+    // the search, not a lost stiffness (which found 234,637 rpm).
+    let r = case("III", &[("length_f", 0.3)]);
+    assert_eq!(rotormodes::analysis::rigid_divergence_rpm(&r).unwrap(), None);
+    assert_eq!(rotormodes::analysis::divergence(&r, 0.0, 0.0).unwrap().rpm, None);
+}

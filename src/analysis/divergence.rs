@@ -78,16 +78,24 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         }
     }
     // The null space of the constraints over the blade's coordinates (a
-    // flexbeam with mass enters statically, through its condensation K_c).
-    let mut r_static = ret.rows_at(&at(0.0));
-    r_static.attached.clear();
-    let sys = crate::assembly::assemble(&bm, &r_static, 0.0, Method::Lagrange)?;
-    let z = &sys.z;
-    let zt = z.transpose();
-    let k2 = zt * (&bm.k_omega + embed(&lin, idx, n)) * z;
+    // flexbeam with mass enters statically, through its condensation K_c),
+    // with the speed-dependent parts' rows at each iterate: a tension path
+    // stiffening past the rigid limit becomes a constraint there
+    // (docs/theory.md §3, "Rigid limits").
+    let mut r_plain = plain.rows_at(&at(0.0));
+    r_plain.attached.clear();
+    let project = |extra: &crate::retention::RootRows| -> Result<(Mat<f64>, Mat<f64>)> {
+        let mut rows = r_plain.clone();
+        rows.constraints.extend(extra.constraints.iter().copied());
+        rows.constraint_sources.extend(extra.constraint_sources.iter().cloned());
+        let sys = crate::assembly::assemble(&bm, &rows, 0.0, Method::Lagrange)?;
+        let k2 = sys.z.transpose() * (&bm.k_omega + embed(&lin, idx, n)) * &sys.z;
+        Ok((sys.z, k2))
+    };
     let has_strap = !strap.parts().is_empty();
     let mut x_old = 0.0f64;
     let mut iterations = 0;
+    let mut projected: Option<(Vec<[f64; 5]>, Mat<f64>, Mat<f64>)> = None;
     loop {
         let mut k5 = r0.stiffness;
         strap.check_tension(x_old * tau)?;
@@ -100,7 +108,15 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
                 k5[i][j] += s[i][j];
             }
         }
-        let k0 = zt * (&bm.k_e + embed(&k5, idx, n)) * z;
+        let (cons, z, k2) = match projected.take() {
+            Some(p) if p.0 == srows.constraints => p,
+            _ => {
+                let (z, k2) = project(&srows)?;
+                (srows.constraints.clone(), z, k2)
+            }
+        };
+        let zt = z.transpose();
+        let k0 = zt * (&bm.k_e + embed(&k5, idx, n)) * &z;
         let (x, neutral) = smallest_divergence(&k0, &k2)?;
         if !has_strap || x.is_none() || iterations >= 200 {
             return Ok(Divergence { rpm: x.map(|x| rpm_of(x.sqrt())), neutral, iterations, searched_to_rpm: None });
@@ -115,6 +131,7 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         if (x - x_old).abs() <= 1e-12 * x.max(1e-300) {
             return Ok(Divergence { rpm: Some(rpm_of(x.sqrt())), neutral, iterations, searched_to_rpm: None });
         }
+        projected = Some((cons, z, k2));
         x_old = x;
     }
 }
