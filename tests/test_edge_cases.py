@@ -117,19 +117,19 @@ def test_stiffness_ratios_between_elements(ratio):
     if 1e9 <= ratio <= 1e12:
         # A stiff one: the clamped blade, to O(1 / ratio) and roundoff.
         np.testing.assert_allclose(m.frequency[:2], _cantilever(B1), rtol=10 / ratio + 1e-6)
-    if ratio <= 1e12:
-        assert m.warnings == []
-    else:
+    assert m.warnings == []
+    if ratio > 1e12:
         # Past a root frequency 1e4 times the basis's highest, the lowest
-        # modes lose accuracy the residual does not show: a warning says so,
-        # and the rigid element (inf, a constraint) is the exact limit.
-        assert any("model the element as rigid" in w for w in m.warnings), m.warnings
+        # modes would lose accuracy the residual does not show: the spring is
+        # its limit, the rigid element (inf, a constraint), exactly
+        # (docs/theory.md §3, "Rigid limits").
         ret = rm.Retention().root_springs(
             k_y=math.inf, k_z=math.inf, k_xi=math.inf, k_beta=math.inf, k_theta=1e5
         )
         rigid = rm.Rotor(_blade(), ret).modes(rpm=0.0, check=True)
         _finite(rigid)
         np.testing.assert_allclose(rigid.frequency[:2], _cantilever(B1), rtol=1e-9)
+        np.testing.assert_allclose(m.frequency, rigid.frequency, rtol=1e-12)
 
 
 def test_constraints_removing_every_root_dof():

@@ -27,9 +27,7 @@ HUB = {"m_x": 800.0, "m_y": 800.0, "k_x": 2.0e6, "k_y": 2.0e6, "c_x": 2.0e4, "c_
 def stored():
     """Paper Case II (a coned, pitched rotor changes every family) with a
     stored operating point."""
-    return rm.paper.case("II").with_operating(
-        rpm=RPM, collective_deg=COLLECTIVE, coning_deg=CONING
-    )
+    return rm.paper.case("II").with_operating(rpm=RPM, collective_deg=COLLECTIVE, coning_deg=CONING)
 
 
 @pytest.fixture(scope="module")
@@ -69,13 +67,22 @@ def test_campbell_and_sweep(stored, bare):
     rpm = np.linspace(100.0, 300.0, 5)
     c = _quiet(stored.campbell, rpm, n_modes=5)
     ref = _quiet(
-        bare.campbell, rpm, n_modes=5, collective_deg=COLLECTIVE, coning_deg=CONING,
+        bare.campbell,
+        rpm,
+        n_modes=5,
+        collective_deg=COLLECTIVE,
+        coning_deg=CONING,
         operating_rpm=RPM,
     )
     np.testing.assert_array_equal(c.frequency, ref.frequency)
     s = _quiet(stored.sweep, "k_c", [1e6, 2e6], n_modes=4)
     ref = _quiet(
-        bare.sweep, "k_c", [1e6, 2e6], rpm=RPM, n_modes=4, collective_deg=COLLECTIVE,
+        bare.sweep,
+        "k_c",
+        [1e6, 2e6],
+        rpm=RPM,
+        n_modes=4,
+        collective_deg=COLLECTIVE,
         coning_deg=CONING,
     )
     np.testing.assert_array_equal(s.frequency, ref.frequency)
@@ -97,15 +104,23 @@ def test_batch_and_batch_divergence(stored, bare):
 def test_sensitivities_and_solve_for(stored, bare):
     s = _quiet(stored.sensitivities, RPM, ["k_c", "delta3_deg"])
     ref = _quiet(
-        bare.sensitivities, RPM, ["k_c", "delta3_deg"], collective_deg=COLLECTIVE,
+        bare.sensitivities,
+        RPM,
+        ["k_c", "delta3_deg"],
+        collective_deg=COLLECTIVE,
         coning_deg=CONING,
     )
     np.testing.assert_array_equal(s.d_frequency, ref.d_frequency)
     assert (s.collective_deg, s.coning_deg) == (COLLECTIVE, CONING)
     got = stored.solve_for("c_xi", mode="lag 1", damping_ratio=0.1, rpm=RPM, bounds=(1e4, 4e5))
     ref = bare.solve_for(
-        "c_xi", mode="lag 1", damping_ratio=0.1, rpm=RPM, bounds=(1e4, 4e5),
-        collective_deg=COLLECTIVE, coning_deg=CONING,
+        "c_xi",
+        mode="lag 1",
+        damping_ratio=0.1,
+        rpm=RPM,
+        bounds=(1e4, 4e5),
+        collective_deg=COLLECTIVE,
+        coning_deg=CONING,
     )
     assert got.value == ref.value
 

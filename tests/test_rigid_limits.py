@@ -52,17 +52,22 @@ def test_a_huge_lag_damper_locks_instead_of_destabilizing():
 
 def test_a_hub_with_a_huge_spring_is_held():
     # Reported: k_x = 1e22 made every ground-resonance root 0, "stable".
-    # Held in x, the hub's x coordinate leaves; its y and the blades stay
-    # as with a stiff but finite hub (k_x = 1e10: within 1e-6 of the hold).
+    # Held in x, the hub's x coordinate leaves; the rest is the limit of
+    # stiff finite hubs, which approach it like 1/k_x: the Richardson
+    # extrapolation of k_x = 1e10 and 1e11 (both below the hold).
     hub = {"m_x": 2000.0, "m_y": 1500.0, "k_x": 1e22, "k_y": 6e5, "c_x": 2e4, "c_y": 1.5e4}
     rotor = rm.paper.case("II")
+
+    def low(k_x):
+        f = rm.GroundResonance(rotor, 4, {**hub, "k_x": k_x}).modes(286.0).frequency
+        return np.sort(f[(f > 1.0) & (f < 200.0)])
+
     held = rm.GroundResonance(rotor, 4, hub).modes(286.0)
     stiff = rm.GroundResonance(rotor, 4, {**hub, "k_x": 1e10}).modes(286.0)
     assert "hub x" not in held.kind and "hub x" in stiff.kind
-    f_held = np.sort(held.frequency[held.frequency < 200])
-    f_stiff = np.sort(stiff.frequency[(stiff.frequency < 200)])
-    np.testing.assert_allclose(f_held, f_stiff, rtol=1e-6)
-    assert np.all(held.frequency[held.frequency > 0] > 1.0)
+    f1, f2 = low(1e10), low(1e11)
+    np.testing.assert_allclose(low(1e22), (1e11 * f2 - 1e10 * f1) / (1e11 - 1e10), rtol=1e-7)
+    assert np.all(held.frequency[held.frequency != 0] > 1.0)
 
 
 @pytest.mark.parametrize(

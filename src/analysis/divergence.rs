@@ -95,7 +95,8 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let has_strap = !strap.parts().is_empty();
     let mut x_old = 0.0f64;
     let mut iterations = 0;
-    let mut projected: Option<(Vec<[f64; 5]>, Mat<f64>, Mat<f64>)> = None;
+    // The constraint rows of the last projection, its `Z` and `ZᵀK₂Z`.
+    let mut projected: Option<Projection> = None;
     loop {
         let mut k5 = r0.stiffness;
         strap.check_tension(x_old * tau)?;
@@ -135,6 +136,8 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
         x_old = x;
     }
 }
+
+type Projection = (Vec<[f64; 5]>, Mat<f64>, Mat<f64>);
 
 fn sym_eigen(m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     let evd = m

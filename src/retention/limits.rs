@@ -26,6 +26,9 @@ pub struct RigidLimit {
     pub omega_ref: f64,
 }
 
+/// A block's rigid directions (constraint rows) and its remaining stiffness.
+pub type Split = (Vec<[f64; 5]>, [[f64; 5]; 5]);
+
 impl RigidLimit {
     /// `ω_k²/ω_ref²` above which a finite stiffness is its constraint.
     pub const STIFFNESS_RATIO: f64 = 1e5;
@@ -73,7 +76,7 @@ impl RigidLimit {
     /// accurate as that, which is why rank-one parts keep their rows
     /// exactly, [`RootRows::add_element`]). `None` when no direction is
     /// rigid.
-    pub fn split(&self, k: &[[f64; 5]; 5]) -> Option<(Vec<[f64; 5]>, [[f64; 5]; 5])> {
+    pub fn split(&self, k: &[[f64; 5]; 5]) -> Option<Split> {
         let half = sqrt_spd(self.mobility)?;
         let inv_half = invert_spd(half)?;
         let scaled = mul3(&half, k, &half);
