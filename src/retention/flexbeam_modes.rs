@@ -280,6 +280,23 @@ impl Flexbeam {
             let ng = idx.len();
             let kg = Mat::<f64>::from_fn(ng, ng, |i, j| k[(idx[i], idx[j])]);
             let Ok(llt) = kg.llt(Side::Lower) else {
+                // The propeller moment Ω²(i_zz − i_yy) cos 2θ softens the
+                // beam's torsion where its flap inertia exceeds its lag
+                // inertia: name that input (a flat beam has i_yy < i_zz).
+                if torsion {
+                    if let Some(i) = (0..self.span.len()).find(|&i| self.i_yy.at(i) > self.i_zz.at(i)) {
+                        let mut r = fail(String::new());
+                        r.attached.error = Some(Error::invalid(
+                            format!("{part}.i_yy"),
+                            self.i_yy.at(i),
+                            format!(
+                                "at most i_zz = {} at station {i}: with the flap inertia above the lag inertia the propeller moment makes the beam, clamped at both ends, unstable in torsion at this speed",
+                                self.i_zz.at(i)
+                            ),
+                        ));
+                        return r;
+                    }
+                }
                 return fail("the flexbeam clamped at both ends is not stable at this speed (its interior stiffness is not positive definite)".into());
             };
             // Static shapes Ψ = −K_II⁻¹ K_IB.
