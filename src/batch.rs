@@ -108,9 +108,7 @@ pub fn solve(
     vectors: bool,
     method: Method,
 ) -> Result<BatchResult> {
-    if n_modes == 0 {
-        return Err(Error::invalid("n_modes", 0, "at least 1 mode per variant"));
-    }
+    crate::analysis::check_n_modes(n_modes)?;
     for (k, v) in designs.values.iter().enumerate() {
         if v.len() != designs.names.len() {
             return Err(Error::LengthMismatch {

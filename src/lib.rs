@@ -32,6 +32,7 @@ pub mod hqr;
 pub mod input;
 pub mod modes;
 pub mod paper;
+pub mod plausibility;
 pub mod quadrature;
 pub mod retention;
 pub mod rotor;

@@ -13,6 +13,12 @@ use crate::error::{finite, Error, Result};
 use crate::modes::Modes;
 use crate::retention::{Retention, RootInertia, RootRows};
 
+/// Highest rotor speed accepted (rpm): ten times the fastest turbomachinery
+/// and orders of magnitude above any rotor blade, where `Ω²` times a blade's
+/// mass is still far from overflowing (an unphysical speed is refused,
+/// never solved into a numerical failure).
+pub const MAX_RPM: f64 = 1e7;
+
 /// Rotor speed, collective and coning of one solve.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Operating {
@@ -41,10 +47,10 @@ impl Operating {
     pub fn omega(&self) -> f64 {
         self.rpm * PI / 30.0
     }
-    /// Checks the operating point (finite, non-negative speed, coning within ±90°).
+    /// Checks the operating point (a speed in `[0, MAX_RPM]`, coning within ±90°).
     pub fn check(&self) -> Result<()> {
-        if !(self.rpm.is_finite() && self.rpm >= 0.0) {
-            return Err(Error::invalid("rpm", self.rpm, "a finite rotor speed >= 0"));
+        if !(self.rpm.is_finite() && (0.0..=MAX_RPM).contains(&self.rpm)) {
+            return Err(Error::invalid("rpm", self.rpm, format!("a rotor speed in [0, {MAX_RPM:e}] rpm")));
         }
         finite("collective_deg", self.collective_deg)?;
         finite("coning_deg", self.coning_deg)?;

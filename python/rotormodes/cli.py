@@ -609,9 +609,20 @@ def _cmd_paper(args) -> None:
     print(f"report written: {index}")
 
 
+def _warning_line(message, category, filename, lineno, file=None, line=None):
+    """Warnings on the command line: one line each, no source location."""
+    print(f"rotormodes: warning: {message}", file=sys.stderr)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.showwarning = _warning_line
+        return _run(args)
+
+
+def _run(args) -> int:
     try:
         if args.command == "example":
             from .io import example_text

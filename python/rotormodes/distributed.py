@@ -26,15 +26,15 @@ from __future__ import annotations
 
 import hashlib
 import itertools
-import json
 import os
 
 import numpy as np
 
-from . import _core
+from . import _core, _store
 from ._output import Progress
+from ._store import StoreDamageWarning
 
-__all__ = ["sweep"]
+__all__ = ["StoreDamageWarning", "sweep"]
 
 
 def _table(grid, designs):
@@ -55,6 +55,17 @@ def _table(grid, designs):
     if len(n) != 1:
         raise _core.InputError(f"`designs` columns differ in length: {sorted(n)}")
     return names, np.stack(cols, axis=1), None
+
+
+def _chunk_size(v) -> int:
+    """``chunk_size`` as a count of solves (an integer >= 1)."""
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+        raise _core.InputTypeError(
+            f"`chunk_size`: expected an integer number of solves, got {type(v).__name__}"
+        )
+    if v < 1:
+        raise _core.InputError(f"invalid value for `chunk_size`: {v} (at least 1 solve a chunk)")
+    return int(v)
 
 
 def _run_chunk(rotor, names, rows, rpms, n_modes, with_kind, method):
@@ -121,10 +132,23 @@ def sweep(
     (results do not depend on it). With a store the result is read back from
     it (kept backed by the store with ``lazy=True``); its attribute
     ``chunks_stored`` counts the chunks found already done.
+
+    The store never returns damaged data: each chunk's results carry a
+    SHA-256 written beside its done flag, checked when the store is resumed
+    and whenever results are read from it. A chunk that is missing,
+    unreadable or altered is recomputed on resume (with a
+    :class:`StoreDamageWarning` naming it); on reading, it raises
+    ``InputError`` naming the store and the chunk. The store is created
+    beside its path and renamed into place (a driver killed while creating
+    it leaves nothing to repair), and one driver at a time writes it (the
+    lock file ``<store>.lock``: a second one raises ``InputError`` at once).
+    ``chunk_size`` is an integer >= 1.
     """
     names, rows, axes = _table(grid, designs)
     rpms = np.atleast_1d(np.asarray(rpm, dtype=float))
-    per = max(1, int(chunk_size) // max(1, len(rpms)))
+    if rpms.size == 0:
+        raise _core.InputError("`rpm` is empty: give at least one rotor speed")
+    per = max(1, _chunk_size(chunk_size) // len(rpms))
     chunks = [rows[i : i + per] for i in range(0, len(rows), per)]
     if store is not None:
         return _stored(
@@ -240,12 +264,10 @@ def _dataset(names, rows, axes, rpms, n_modes, n_chunks, freq, zeta, kind):
     return xr.Dataset(data, coords=coords, attrs={"chunks": n_chunks})
 
 
-# The study store: results over a flat ``design`` dimension (the rows of the
-# design table in order), Zarr chunks equal to the study's chunks, and a
-# ``chunk_done`` flag per chunk written after the chunk's data, so a chunk
-# counts as done only once all of its data is on disk.
-_STUDY_ATTR = "rotormodes_study"
-_KIND_WIDTH = 64  # characters kept of a mode name (the longest is under 50)
+# The study store (``_store``): results over a flat ``design`` dimension,
+# one Zarr chunk per study chunk, a ``chunk_done`` flag and a checksum per
+# chunk written after the chunk's data.
+_STUDY_ATTR = _store.STUDY_ATTR
 
 
 def _definition(rotor, names, rows, axes, per, rpms, n_modes, with_kind, method):
@@ -254,7 +276,7 @@ def _definition(rotor, names, rows, axes, per, rpms, n_modes, with_kind, method)
 
     table = np.ascontiguousarray(rows, dtype="<f8")
     return {
-        "format": 1,
+        "format": _store.FORMAT,
         "rotormodes_version": __version__,
         "rotor_toml": rotor.to_toml(),
         "parameters": list(names),
@@ -278,120 +300,38 @@ def _differs(stored, given):
     return None
 
 
-def _short(v, n=120):
-    t = repr(v)
-    return t if len(t) <= n else t[: n - 3] + "..."
-
-
-def _open_study(path, definition, resume):
-    """Opens the store at ``path`` for ``definition``: returns the chunks
-    already done (a bool array) and the designs per chunk the store uses,
-    or None when the store is new."""
-    import xarray as xr
-
-    exists = os.path.exists(path)
-    if resume is True and not exists:
-        raise _core.InputError(f"`store` {str(path)!r}: no such store to resume")
-    if not exists:
-        return None
-    if resume is False:
-        raise _core.InputError(
-            f"`store` {str(path)!r} exists: resume it (resume=True) or remove it first"
-        )
-    try:
-        z = xr.open_zarr(path, consolidated=False)
-        stored = json.loads(z.attrs[_STUDY_ATTR])
-    except Exception as e:  # noqa: BLE001 - any unreadable store is refused alike
-        raise _core.InputError(
-            f"`store` {str(path)!r} is not a rotormodes study store ({type(e).__name__}: {e})"
-        ) from None
-    field = _differs(stored, definition)
-    if field is not None:
-        was, now = stored.get(field), definition[field]
-        show = (lambda v: "(not the same)") if field == "rotor_toml" else _short
-        raise _core.InputError(
-            f"`store` {str(path)!r} holds a different study: `{field}` differs "
-            f"(stored {show(was)}, given {show(now)})"
-        )
-    return np.asarray(z["chunk_done"].values, dtype=bool), int(stored["designs_per_chunk"])
-
-
-def _create_study(path, definition, names, rows, rpms, n_modes, with_kind, per, n_chunks):
-    import dask.array as da
-    import xarray as xr
-
-    shape = (len(rows), len(rpms), n_modes)
-    dims = ("design", "rpm", "mode")
-    blocks = (per, len(rpms), n_modes)
-    data = {
-        "frequency": (dims, da.full(shape, np.nan, chunks=blocks), {"units": "rad/s"}),
-        "damping_ratio": (dims, da.full(shape, np.nan, chunks=blocks), {"units": "1"}),
-        "chunk_done": (("chunk",), np.zeros(n_chunks, dtype=bool)),
-    }
-    if with_kind:
-        data["kind"] = (dims, da.full(shape, "", dtype=f"<U{_KIND_WIDTH}", chunks=blocks))
-    coords = {"design": np.arange(len(rows)), "rpm": rpms, "mode": np.arange(n_modes)}
-    coords.update({f"param_{k}": ("design", rows[:, j]) for j, k in enumerate(names)})
-    ds = xr.Dataset(data, coords=coords, attrs={_STUDY_ATTR: json.dumps(definition)})
-    encoding = {"chunk_done": {"chunks": (1,)}, "design": {"chunks": (per,)}}
-    encoding.update({f"param_{k}": {"chunks": (per,)} for k in names})
-    ds.to_zarr(path, mode="w-", compute=False, zarr_format=2, consolidated=False, encoding=encoding)
-
-
 def _commit(path, i, per, part):
-    """Writes chunk ``i``'s results into the store, then marks it done."""
-    import xarray as xr
-
-    freq, zeta, kind = part
-    dims = ("design", "rpm", "mode")
-    data = {"frequency": (dims, freq), "damping_ratio": (dims, zeta)}
-    if kind is not None:
-        if any(len(k) > _KIND_WIDTH for k in kind.ravel()):
-            raise _core.SolverError(f"a mode name is longer than {_KIND_WIDTH} characters")
-        data["kind"] = (dims, kind.astype(f"<U{_KIND_WIDTH}"))
-    rows = slice(i * per, i * per + len(freq))
-    xr.Dataset(data).to_zarr(path, region={"design": rows}, consolidated=False)
-    flag = xr.Dataset({"chunk_done": (("chunk",), np.ones(1, dtype=bool))})
-    flag.to_zarr(path, region={"chunk": slice(i, i + 1)}, consolidated=False)
+    """Writes chunk ``i``'s results into the store, then its checksum and
+    done flag."""
+    _store.commit(path, i, per, part)
 
 
 def _stored(
     rotor, names, rows, axes, chunks, per, rpms, n_modes, with_kind, method,
     client, retries, progress, lazy, path, resume,
 ):  # fmt: skip
-    import xarray as xr
-
     path = os.fspath(path)
+    # Names, values and counts checked by the core on the first design
+    # before anything is written.
+    _run_chunk(rotor, names, rows[:1], rpms[:1], n_modes, False, method)
     definition = _definition(rotor, names, rows, axes, per, rpms, n_modes, with_kind, method)
-    found = _open_study(path, definition, resume)
-    if found is None:
-        _create_study(path, definition, names, rows, rpms, n_modes, with_kind, per, len(chunks))
-        done = np.zeros(len(chunks), dtype=bool)
-    else:  # the store's chunking, whatever `chunk_size` says now
-        done, per = found
-        chunks = [rows[i : i + per] for i in range(0, len(rows), per)]
-    before = int(done.sum())
-    todo = np.flatnonzero(~done)
-    desc = "sweep" if before == 0 else f"sweep ({before} of {len(chunks)} chunks stored)"
-    _compute(
-        rotor, names, chunks, todo, rpms, n_modes, with_kind, method, client, retries,
-        Progress(len(todo), desc, "chunk", show=progress),
-        lambda i, part: _commit(path, i, per, part),
-    )  # fmt: skip
-    z = xr.open_zarr(path, consolidated=False)
-    if not z["chunk_done"].values.all():
-        raise _core.SolverError(f"`store` {path!r}: some chunks are still missing")
-    pick = (lambda v: v.data) if lazy else (lambda v: v.values)
-    ds = _dataset(
-        names,
-        rows,
-        axes,
-        rpms,
-        n_modes,
-        len(chunks),
-        pick(z["frequency"]),
-        pick(z["damping_ratio"]),
-        pick(z["kind"]) if with_kind else None,
-    )
+    with _store.locked(path):
+        found = _store.open_study(path, definition, resume, _differs)
+        if found is None:
+            _store.create(path, definition, names, rows, rpms, n_modes, with_kind, per, len(chunks))
+            done = np.zeros(len(chunks), dtype=bool)
+        else:  # the store's chunking, whatever `chunk_size` says now
+            done, per = found
+            chunks = [rows[i : i + per] for i in range(0, len(rows), per)]
+        before = int(done.sum())
+        todo = np.flatnonzero(~done)
+        desc = "sweep" if before == 0 else f"sweep ({before} of {len(chunks)} chunks stored)"
+        _compute(
+            rotor, names, chunks, todo, rpms, n_modes, with_kind, method, client, retries,
+            Progress(len(todo), desc, "chunk", show=progress),
+            lambda i, part: _commit(path, i, per, part),
+        )  # fmt: skip
+        freq, zeta, kind = _store.read(path, len(rows), per, with_kind, lazy, rpms, n_modes)
+    ds = _dataset(names, rows, axes, rpms, n_modes, len(chunks), freq, zeta, kind)
     ds.attrs.update({"chunks_stored": before, "store": path})
     return ds

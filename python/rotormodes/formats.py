@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 import pathlib
+import re
 from collections.abc import Iterable
 
 import numpy as np
@@ -86,6 +87,16 @@ _MULT = (
     "sc_offst_mult",
     "tc_offst_mult",
 )
+# What each property multiplier must be (the offsets' and the axial
+# stiffness's scale properties our model refuses or does not use).
+_MULT_RANGE = {
+    "sec_mass_mult": "positive",
+    "flp_iner_mult": "non-negative",
+    "lag_iner_mult": "non-negative",
+    "flp_stff_mult": "positive",
+    "edge_stff_mult": "positive",
+    "tor_stff_mult": "positive",
+}
 # Section columns that must be non-negative, and those that must be positive.
 _NONNEG = ("mass_den", "flp_iner", "edge_iner")
 _POS = ("flp_stff", "edge_stff", "tor_stff")
@@ -131,6 +142,30 @@ def _int(token, *, file, line, field) -> int:
             value=token,
         )
     return int(v)
+
+
+def _count(token, *, file, line, field, rows, at_end) -> int:
+    """A station count: an integer >= 2 and at most ``rows``, the non-blank
+    lines the table has (checked before anything is allocated)."""
+    n = _int(token, file=file, line=line, field=field)
+    if n < 2:
+        raise _error(
+            f"`{field}` = {token.strip()}: at least two stations are needed",
+            file=file,
+            line=line,
+            field=field,
+            value=token.strip(),
+        )
+    if n > rows:
+        raise _error(
+            f"`{field}` = {token.strip()} (line {line}) but the table ends after {rows} "
+            "stations (truncated table)",
+            file=file,
+            line=at_end,
+            field=field,
+            value=token.strip(),
+        )
+    return n
 
 
 class _Lines:
@@ -204,6 +239,7 @@ class BModesDeck:
         path = pathlib.Path(path)
         r = _Lines(path)
         self.path, self.values, self.lines = path, {}, {}
+        tokens = {}
 
         def take(field, conv):
             line, tok = r.var(field)
@@ -222,7 +258,7 @@ class BModesDeck:
                 v = tok.strip("'\"").replace("\\", "/")
             else:
                 v = conv(tok, file=path, line=line, field=field)
-            self.values[field], self.lines[field] = v, line
+            self.values[field], self.lines[field], tokens[field] = v, line, tok
 
         r.skip(1)  # banner
         if r.pos >= len(r.lines):
@@ -241,6 +277,17 @@ class BModesDeck:
         r.skip(2)
         for f in _MULT:
             take(f, _float)
+        for f, least in _MULT_RANGE.items():
+            m = self.values[f]
+            if m < 0 or (least == "positive" and m == 0):
+                raise _error(
+                    f"`{f}` = {tokens[f]}: a scaling factor of the section properties "
+                    f"must be {least}",
+                    file=path,
+                    line=self.lines[f],
+                    field=f,
+                    value=tokens[f],
+                )
         r.skip(2)
         take("nselt", _int)
         r.skip(1)
@@ -363,17 +410,11 @@ def _read_sections(path: pathlib.Path):
     r = _Lines(path)
     r.skip(1)  # title
     line, n_tok = r.var("n_secs")
-    n = _int(n_tok, file=path, line=line, field="n_secs")
-    if n < 2:
-        raise _error(
-            f"`n_secs` = {n}: at least two stations are needed",
-            file=path,
-            line=line,
-            field="n_secs",
-            value=n,
-        )
+    _int(n_tok, file=path, line=line, field="n_secs")
     r.var("column header")
     r.var("column units")
+    rows = sum(1 for x in r.lines[r.pos :] if x.strip())
+    n = _count(n_tok, file=path, line=line, field="n_secs", rows=rows, at_end=len(r.lines))
     cols = {c: np.empty(n) for c in SEC_COLUMNS}
     lines = []
     for i in range(n):
@@ -431,13 +472,20 @@ def _read_sections(path: pathlib.Path):
     return cols, lines
 
 
-def _construct(ctor, file, kwargs, basis):
+def _construct(ctor, file, kwargs, basis, lines=None):
+    """``ctor(**kwargs)``, its errors on ``file``; an error on station ``i``
+    of a column (``mass[3]``) at ``lines[i]`` when the stations' lines are
+    given."""
     if basis is not None:
         kwargs["basis"] = basis
     try:
         return ctor(**kwargs)
     except _core.InputError as e:
-        err = _error(str(e), file=file, field=e.field, value=e.value)
+        line = None
+        station = re.fullmatch(r"[A-Za-z_]\w*\[(\d+)\]", e.field or "")
+        if lines is not None and station and int(station.group(1)) < len(lines):
+            line = lines[int(station.group(1))]
+        err = _error(str(e), file=file, line=line, field=e.field, value=e.value)
         raise err from None
 
 
@@ -477,7 +525,7 @@ def _blade_from_deck(deck: BModesDeck, modes, basis, ignore) -> _core.Blade:
         modes=modes,
         point_masses=[(length, tip)] if tip > 0 else None,
     )
-    return _construct(_core.Blade, deck.sec_path, kwargs, basis)
+    return _construct(_core.Blade, deck.sec_path, kwargs, basis, deck.sec_lines)
 
 
 def blade_from_bmodes(path, modes=None, basis=None, ignore=()) -> _core.Blade:
@@ -760,6 +808,15 @@ def blade_from_elastodyn(
                 field=f,
                 value=values[f],
             )
+    for f in ("AdjBlMs", "AdjFlSt", "AdjEdSt"):
+        if values[f] <= 0:
+            raise _error(
+                f"`{f}` = {scal[f]}: a scaling factor of the blade properties must be positive",
+                file=path,
+                line=where[f],
+                field=f,
+                value=scal[f],
+            )
     for f in ("FlStTunr(1)", "FlStTunr(2)"):
         if values[f] != 1:
             raise _error(
@@ -770,7 +827,6 @@ def blade_from_elastodyn(
                 field=f,
                 value=values[f],
             )
-    n = int(values["NBlInpSt"])
     head = next((i for i, x in enumerate(text) if "BlFract" in x.split()), None)
     if head is None:
         raise _error("no `BlFract` column header", file=path, field="BlFract")
@@ -778,6 +834,18 @@ def blade_from_elastodyn(
     for c in _ED_REQUIRED:
         if c not in names:
             raise _error(f"the column `{c}` is missing", file=path, line=head + 1, field=c)
+    _ed_units(path, names, text, head)
+    rows = 0
+    while head + 2 + rows < len(text) and _is_number((text[head + 2 + rows].split() or ["x"])[0]):
+        rows += 1
+    n = _count(
+        scal["NBlInpSt"],
+        file=path,
+        line=where["NBlInpSt"],
+        field="NBlInpSt",
+        rows=rows,
+        at_end=min(head + 3 + rows, len(text)),
+    )
     cols = {c: np.empty(n) for c in names}
     for i in range(n):
         ln = head + 2 + i
@@ -835,7 +903,59 @@ def blade_from_elastodyn(
         twist_deg=cols["StrcTwst"],
         modes=modes,
     )
-    return _construct(_core.Blade, path, kwargs, basis)
+    return _construct(_core.Blade, path, kwargs, basis, [head + 3 + i for i in range(n)])
+
+
+# The SI units of the ElastoDyn columns read, as ElastoDyn's own files spell
+# them; compared without case, brackets, spaces and the marks - . * ^ ·
+# (so "(N-m^2)" and "(Nm2)" are "(Nm^2)").
+_ED_UNITS = {
+    "BlFract": "(-)",
+    "PitchAxis": "(-)",
+    "StrcTwst": "(deg)",
+    "BMassDen": "(kg/m)",
+    "FlpStff": "(Nm^2)",
+    "EdgStff": "(Nm^2)",
+}
+
+
+def _unit_key(u: str) -> str:
+    u = u.strip().strip("()[]").lower()
+    u = "".join(ch for ch in u if ch not in " -.*^·")
+    return {"degrees": "deg", "degree": "deg"}.get(u, u)
+
+
+def _ed_units(path, names, text, head):
+    """Refuses a units row (the line under the column names) in units other
+    than SI: the file's values are read as they stand."""
+    if head + 1 >= len(text):
+        return
+    units = text[head + 1].split()
+    if units and _is_number(units[0]):
+        return  # no units row: nothing to compare
+    if len(units) != len(names):  # not column by column: refuse what is plainly not SI
+        bad = next((u for u in units if any(x in u.lower() for x in ("lb", "ft", "slug"))), None)
+        if bad is not None:
+            raise _error(
+                f"the units row gives {bad}: ElastoDyn blade files are read in SI units "
+                f"({' '.join(_ED_UNITS[c] for c in names if c in _ED_UNITS)})",
+                file=path,
+                line=head + 2,
+                field="units",
+                value=bad,
+            )
+        return
+    for c, u in zip(names, units, strict=True):
+        si = _ED_UNITS.get(c)
+        if si is not None and _unit_key(u) != _unit_key(si):
+            raise _error(
+                f"`{c}` is given in {u}: ElastoDyn blade files are read in SI units, "
+                f"{si} for `{c}`; convert the column",
+                file=path,
+                line=head + 2,
+                field=c,
+                value=u,
+            )
 
 
 def _per_station(name, value, n, path):

@@ -37,8 +37,10 @@ def load_hub(path) -> dict:
     """Reads a ``[hub]`` table (docs/input-format.md, "Hub") from the TOML
     file at ``path`` into a dict; a malformed file raises :class:`rotormodes.InputError`
     naming the file, the key and its line."""
+    from .io import read_toml_text
+
     path = pathlib.Path(path)
-    text = path.read_text()
+    text = read_toml_text(path)
     try:
         return _core._GroundResonance.hub_from_toml(text)
     except _core.InputError as e:

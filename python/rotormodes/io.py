@@ -19,11 +19,41 @@ EXAMPLES = {
 DESIGN_EXAMPLES = {"bearingless": "bearingless.toml"}
 
 
+def read_toml_text(path: pathlib.Path) -> str:
+    """The text of the TOML file ``path`` (UTF-8, as TOML requires); a file
+    that cannot be read or is not UTF-8 raises :class:`rotormodes.InputError`
+    naming the file (and the line and byte that are not UTF-8)."""
+
+    def error(msg, line=None, value=None):
+        err = _core.InputError(f"{path}: " + (f"line {line}: " if line else "") + msg)
+        err.field, err.value, err.line, err.file = "path", value, line, str(path)
+        return err
+
+    try:
+        raw = path.read_bytes()
+    except OSError as e:
+        raise error(f"cannot read the file ({e.strerror})", value=str(path)) from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw.count(b"\n", 0, e.start) + 1
+        col = e.start - (raw.rfind(b"\n", 0, e.start) + 1) + 1
+        byte = f"0x{raw[e.start]:02x}"
+        raise error(
+            f"byte {byte} at column {col} is not UTF-8 text (TOML files are UTF-8; "
+            "re-save the file as UTF-8)",
+            line=line,
+            value=byte,
+        ) from None
+
+
 def load(path) -> _core.Rotor:
-    """Reads a rotor from the TOML input file ``path``. A malformed file raises
-    :class:`rotormodes.InputError` naming the file, the key path and line."""
+    """Reads a rotor from the TOML input file ``path``. A file that is
+    missing, unreadable, not UTF-8 or malformed raises
+    :class:`rotormodes.InputError` naming the file (and the key path and
+    line where there is one)."""
     path = pathlib.Path(path)
-    text = path.read_text()
+    text = read_toml_text(path)
     try:
         return _core.Rotor.from_toml(text)
     except _core.InputError as e:

@@ -14,6 +14,7 @@ pub fn convergence(
     n_modes: usize,
     method: Method,
 ) -> Result<Vec<Vec<f64>>> {
+    super::check_n_modes(n_modes)?;
     bases
         .iter()
         .map(|&m| {

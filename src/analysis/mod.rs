@@ -2,6 +2,8 @@
 //! direct divergence, the paper's derived quantities and rigid-blade
 //! references (Eqs. 12, 13, 15), and convergence studies.
 
+use crate::error::Result;
+
 mod convergence;
 mod divergence;
 pub(crate) mod energy;
@@ -20,6 +22,19 @@ pub use references::{
 };
 pub use sensitivity::{Sensitivities, Solved, Target, Validity};
 pub use tracking::{assign, campbell, mac, sweep, with_param, Tracked, OPERATING_PARAMS};
+
+/// Largest `n_modes` the analyses accept: more than any rotor has (a blade
+/// has at most `3 × MAX_MODES_PER_FAMILY + 5` coordinates).
+pub const MAX_N_MODES: usize = 1000;
+
+/// Checks a requested number of modes (`1..=MAX_N_MODES`).
+pub fn check_n_modes(n_modes: usize) -> Result<()> {
+    if (1..=MAX_N_MODES).contains(&n_modes) {
+        Ok(())
+    } else {
+        Err(crate::error::Error::invalid("n_modes", n_modes, format!("between 1 and {MAX_N_MODES} modes")))
+    }
+}
 
 /// rpm from rad/s.
 #[inline]

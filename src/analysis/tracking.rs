@@ -666,6 +666,14 @@ pub fn with_param(rotor: &Rotor, op: &Operating, name: &str, value: f64) -> Resu
 /// at rest, an overdamped lag mode) or lost to divergence is kept over the
 /// whole range, with frequency 0 where it is a real root.
 pub fn campbell(rotor: &Rotor, rpms: &[f64], n_modes: usize, op: &Operating, method: Method) -> Result<Tracked> {
+    super::check_n_modes(n_modes)?;
+    if rpms.is_empty() {
+        return Err(Error::invalid("rpm", "[] (empty)", "at least one rotor speed"));
+    }
+    let max = crate::rotor::MAX_RPM;
+    if let Some(i) = rpms.iter().position(|r| !(r.is_finite() && (0.0..=max).contains(r))) {
+        return Err(Error::invalid(format!("rpm[{i}]"), rpms[i], format!("a rotor speed in [0, {max:e}] rpm")));
+    }
     let reference = if op.rpm > 0.0 {
         (0..rpms.len()).min_by(|&i, &j| (rpms[i] - op.rpm).abs().total_cmp(&(rpms[j] - op.rpm).abs()))
     } else {
@@ -691,7 +699,14 @@ pub fn sweep(
     n_modes: usize,
     method: Method,
 ) -> Result<Tracked> {
+    super::check_n_modes(n_modes)?;
     let (_, v1) = params.first().ok_or_else(|| Error::invalid("parameter", "none", "at least one parameter"))?;
+    for (k, (name, v)) in params.iter().enumerate() {
+        if v.is_empty() {
+            let field = if k == 0 { "values" } else { "values2" };
+            return Err(Error::invalid(field, "[] (empty)", format!("at least one value of `{name}`")));
+        }
+    }
     let second = params.get(1);
     let outer: Vec<f64> = second.map_or(vec![f64::NAN], |(_, v2)| v2.to_vec());
     let n1 = v1.len();

@@ -58,6 +58,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, span, mass, i_yy, i_zz, ei_flap, ei_lag, gj, twist_deg=None, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         span: &Bound<'_, PyAny>,
@@ -97,6 +98,7 @@ impl Blade {
             modes,
             basis_arg(basis, reference_rpm)?,
         )?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 
@@ -119,6 +121,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
     fn uniform(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         mass: &Bound<'_, PyAny>,
@@ -151,6 +154,7 @@ impl Blade {
             modes,
             basis_arg(basis, reference_rpm)?,
         )?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 
@@ -174,6 +178,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None))]
     #[allow(clippy::too_many_arguments)]
     fn from_frequencies(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         mass: &Bound<'_, PyAny>,
@@ -206,6 +211,7 @@ impl Blade {
             modes,
             basis_arg(basis, reference_rpm)?,
         )?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 

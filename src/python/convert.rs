@@ -41,6 +41,25 @@ pub(crate) fn array(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     arr.call_method0("tolist")?.extract::<Vec<f64>>().map_err(|_| type_err(field, "a 1-D array of real numbers", obj))
 }
 
+/// A count (`n_modes`; `default` when None): a Python integer >= 0 (what range it must lie in
+/// is the core's to check, naming the field); a negative one is refused here,
+/// where it cannot become a count.
+pub(crate) fn count(field: &str, obj: Option<&Bound<'_, PyAny>>, default: usize) -> PyResult<usize> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(default) };
+    // Integers are what has `__index__` (int, numpy integers), not bool.
+    let index = match obj.is_instance_of::<pyo3::types::PyBool>() {
+        true => None,
+        false => obj.call_method0("__index__").ok(),
+    };
+    let Some(v) = index else { return Err(type_err(field, "an integer", obj)) };
+    let text = v.str()?.to_string();
+    if text.starts_with('-') {
+        return Err(InputError::new_err(format!("invalid value for `{field}`: {text} (a count >= 1)")));
+    }
+    // Beyond usize: the largest count, for the core to refuse by name.
+    Ok(v.extract::<usize>().unwrap_or(usize::MAX))
+}
+
 pub(crate) fn triple(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
     let v = array(field, obj)?;
     v.as_slice()

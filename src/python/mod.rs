@@ -14,7 +14,7 @@ mod sensitivity;
 
 use numpy::{Complex64, IntoPyArray, PyArray1};
 use pyo3::create_exception;
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -33,6 +33,43 @@ create_exception!(
     "Input of the wrong type: names the field and the type expected."
 );
 create_exception!(_core, SolverError, PyRuntimeError, "A numerical failure of the solver.");
+create_exception!(
+    _core,
+    PlausibilityWarning,
+    PyUserWarning,
+    "A value orders of magnitude outside what rotor blades have (most likely a unit or typing \
+     mistake); the model still runs. Attributes: `field`, `value`, `unit`, `usual` (low, high)."
+);
+
+/// Shows each notice as a `PlausibilityWarning` attributed to the caller's
+/// line (an error if the warnings filter makes it one).
+pub(crate) fn warn_implausible(
+    py: Python<'_>,
+    notes: impl IntoIterator<Item = crate::plausibility::Implausible>,
+) -> PyResult<()> {
+    let warn = py.import("warnings")?.getattr("warn")?;
+    for n in notes {
+        let w = py.get_type::<PlausibilityWarning>().call1((n.to_string(),))?;
+        w.setattr("field", &n.field)?;
+        w.setattr("value", n.value)?;
+        w.setattr("unit", n.unit)?;
+        w.setattr("usual", n.usual)?;
+        let kw = PyDict::new(py);
+        kw.set_item("stacklevel", 1)?;
+        warn.call((w,), Some(&kw))?;
+    }
+    Ok(())
+}
+
+/// [`warn_implausible`] for the highest finite speed of `rpms` on `rotor`.
+pub(crate) fn warn_speed(
+    py: Python<'_>,
+    rotor: &crate::rotor::Rotor,
+    rpms: impl IntoIterator<Item = f64>,
+) -> PyResult<()> {
+    let top = rpms.into_iter().filter(|r| r.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+    warn_implausible(py, rotor.implausible_speed(top))
+}
 
 impl From<Error> for PyErr {
     /// `SolverError` for numerical failures, else `InputError` with the
@@ -101,6 +138,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", input_error)?;
     m.add("InputTypeError", m.py().get_type::<InputTypeError>())?;
     m.add("SolverError", m.py().get_type::<SolverError>())?;
+    m.add("PlausibilityWarning", m.py().get_type::<PlausibilityWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

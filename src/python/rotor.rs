@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::blade::Blade;
-use super::convert::{array, dict_params, mode_counts, num, operating, opt_num, type_err, vec1};
+use super::convert::{array, count, dict_params, mode_counts, num, operating, opt_num, type_err, vec1};
 use super::modes::Modes;
 use super::retention::Retention;
 use super::InputError;
@@ -106,6 +106,8 @@ impl Rotor {
         };
         let method = Method::parse(method)?;
         let rotor = &self.inner;
+        op.check()?;
+        super::warn_speed(py, rotor, [op.rpm])?;
         if check {
             return Ok(Modes { inner: py.detach(|| rotor.modes_checked(&op, method))? });
         }
@@ -135,13 +137,13 @@ impl Rotor {
     /// `Rotor.campbell`): `n_modes` modes tracked over `rpm`, the curves and
     /// their names taken at `operating_rpm` (the rotor's operating speed
     /// when None and positive, else the highest speed).
-    #[pyo3(signature = (rpm, n_modes=8, collective_deg=None, coning_deg=None, method="lagrange", threads=None, operating_rpm=None))]
+    #[pyo3(signature = (rpm, n_modes=None, collective_deg=None, coning_deg=None, method="lagrange", threads=None, operating_rpm=None))]
     #[allow(clippy::too_many_arguments)]
     fn _campbell<'py>(
         &self,
         py: Python<'py>,
         rpm: &Bound<'py, PyAny>,
-        n_modes: usize,
+        n_modes: Option<&Bound<'py, PyAny>>,
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
@@ -156,10 +158,12 @@ impl Rotor {
         let op = operating(reference, collective_deg, coning_deg)?;
         op.check()?;
         let method = Method::parse(method)?;
+        let n_modes = count("n_modes", n_modes, 8)?;
         let rotor = &self.inner;
         let t = py.detach(|| {
             crate::batch::with_threads(threads, || crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))
         })??;
+        super::warn_speed(py, rotor, rpms.iter().copied())?;
         let kw = super::results::tracked(py, &t)?;
         kw.set_item("rpm", vec1(py, rpms))?;
         Ok(kw)
@@ -168,7 +172,7 @@ impl Rotor {
     /// Sweep data (wrapped by `rotormodes.Sweep` in `Rotor.sweep`): modes
     /// tracked over a named parameter (any retention parameter, `rpm`,
     /// `collective_deg`, `coning_deg`), optionally on a grid with a second.
-    #[pyo3(signature = (parameter, values, rpm=None, n_modes=8, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(signature = (parameter, values, rpm=None, n_modes=None, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method="lagrange"))]
     #[allow(clippy::too_many_arguments)]
     fn _sweep<'py>(
         &self,
@@ -176,7 +180,7 @@ impl Rotor {
         parameter: &str,
         values: &Bound<'py, PyAny>,
         rpm: Option<&Bound<'py, PyAny>>,
-        n_modes: usize,
+        n_modes: Option<&Bound<'py, PyAny>>,
         parameter2: Option<&str>,
         values2: Option<&Bound<'py, PyAny>>,
         collective_deg: Option<&Bound<'py, PyAny>>,
@@ -195,6 +199,7 @@ impl Rotor {
             (None, None) => None,
             _ => return Err(InputError::new_err("`parameter2` and `values2` go together")),
         };
+        let n_modes = count("n_modes", n_modes, 8)?;
         let rotor = &self.inner;
         let t = py.detach(|| {
             let mut params: Vec<(&str, &[f64])> = vec![(parameter, v1.as_slice())];
@@ -203,6 +208,15 @@ impl Rotor {
             }
             crate::analysis::sweep(rotor, &op, &params, n_modes, method)
         })?;
+        let swept = |p: Option<&str>, v: Option<&Vec<f64>>| {
+            if p == Some("rpm") {
+                v.cloned().unwrap_or_default()
+            } else {
+                vec![]
+            }
+        };
+        let speeds = [vec![rpm], swept(Some(parameter), Some(&v1)), swept(parameter2, v2.as_ref())].concat();
+        super::warn_speed(py, rotor, speeds)?;
         let kw = super::results::tracked(py, &t)?;
         kw.set_item("parameter", parameter)?;
         kw.set_item("values", vec1(py, v1))?;
@@ -220,14 +234,14 @@ impl Rotor {
     /// (a list of `Modes`) when `vectors=True`. `threads=None` uses all cores.
     /// `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
     /// `method` as in `modes`.
-    #[pyo3(signature = (rpm, params=None, n_modes=8, vectors=false, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
+    #[pyo3(signature = (rpm, params=None, n_modes=None, vectors=false, collective_deg=None, coning_deg=None, method="lagrange", threads=None))]
     #[allow(clippy::too_many_arguments)]
     fn batch<'py>(
         &self,
         py: Python<'py>,
         rpm: &Bound<'py, PyAny>,
         params: Option<&Bound<'py, PyDict>>,
-        n_modes: usize,
+        n_modes: Option<&Bound<'py, PyAny>>,
         vectors: bool,
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
@@ -236,10 +250,16 @@ impl Rotor {
     ) -> PyResult<Bound<'py, PyDict>> {
         let (designs, op) = designs_arg(rpm, params, collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
+        let n_modes = count("n_modes", n_modes, 8)?;
         let rotor = &self.inner;
+        let speeds = match designs.names.iter().position(|n| n == "rpm") {
+            Some(k) => designs.values.iter().map(|v| v[k]).collect(),
+            None => vec![op.rpm],
+        };
         let r = py.detach(|| {
             crate::batch::with_threads(threads, || crate::batch::solve(rotor, &op, &designs, n_modes, vectors, method))
         })??;
+        super::warn_speed(py, rotor, speeds)?;
         let n = designs.len();
         let out = PyDict::new(py);
         let grid = |v: &Vec<f64>| Array2::from_shape_fn((n, n_modes), |(i, j)| v[i * n_modes + j]).into_pyarray(py);
@@ -383,7 +403,16 @@ impl Rotor {
     /// Reads a rotor from TOML text (see docs/input-format.md); errors name
     /// the key path and line.
     #[staticmethod]
-    fn from_toml(text: &str) -> PyResult<Rotor> {
+    fn from_toml(py: Python<'_>, text: &str) -> PyResult<Rotor> {
+        let inner = CoreRotor::from_toml(text)?;
+        super::warn_implausible(py, inner.implausible())?;
+        Ok(Rotor { inner })
+    }
+
+    /// `from_toml` without plausibility warnings (unpickling: the rotor was
+    /// checked where it was made).
+    #[staticmethod]
+    fn _from_toml(text: &str) -> PyResult<Rotor> {
         Ok(Rotor { inner: CoreRotor::from_toml(text)? })
     }
 
@@ -397,7 +426,7 @@ impl Rotor {
     /// matrices are rebuilt at the first solve on the other side (so scatter
     /// a rotor once per worker, not per task).
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
-        Ok((py.import("rotormodes._core")?.getattr("Rotor")?.getattr("from_toml")?, (self.inner.to_toml()?,)))
+        Ok((py.import("rotormodes._core")?.getattr("Rotor")?.getattr("_from_toml")?, (self.inner.to_toml()?,)))
     }
 
     /// The same rotor with an operating point: `rpm` ≥ 0 (rpm),
@@ -407,12 +436,14 @@ impl Rotor {
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None))]
     fn with_operating(
         &self,
+        py: Python<'_>,
         rpm: &Bound<'_, PyAny>,
         collective_deg: Option<&Bound<'_, PyAny>>,
         coning_deg: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Rotor> {
         let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
         op.check()?;
+        super::warn_speed(py, &self.inner, [op.rpm])?;
         Ok(Rotor { inner: self.inner.with_operating(op) })
     }
 
@@ -439,14 +470,14 @@ impl Rotor {
     /// (rad/s) with each basis in `modes` (a list of (lag, flap, torsion)),
     /// as an array (basis × mode), at `rpm`; `collective_deg`, `coning_deg`: collective pitch and coning (deg, default 0);
     /// `method` as in `modes`.
-    #[pyo3(signature = (modes, rpm, n_modes=6, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(signature = (modes, rpm, n_modes=None, collective_deg=None, coning_deg=None, method="lagrange"))]
     #[allow(clippy::too_many_arguments)]
     fn convergence<'py>(
         &self,
         py: Python<'py>,
         modes: &Bound<'py, PyAny>,
         rpm: &Bound<'py, PyAny>,
-        n_modes: usize,
+        n_modes: Option<&Bound<'py, PyAny>>,
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
@@ -459,6 +490,7 @@ impl Rotor {
         let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
         let method = Method::parse(method)?;
         let rotor = &self.inner;
+        let n_modes = count("n_modes", n_modes, 6)?;
         let f = py.detach(|| crate::analysis::convergence(rotor, &bases, &op, n_modes, method))?;
         Ok(Array2::from_shape_fn((f.len(), n_modes), |(i, j)| f[i][j]).into_pyarray(py))
     }
