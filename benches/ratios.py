@@ -28,6 +28,7 @@ for g in ("blade_matrices",):
         v = est(g, n)
         if v:
             print(f"{g:24} {n:34} {v / 1e3:11.2f} us")
+show("blade_build_stations", "n10000", "n1000")
 show("retention_reassembly", "ours", "faer_bare_eigen")
 show("complex_eigen_N15", "ours_quadratic", "faer_bare_eigen")
 show("undamped_N15", "ours_symmetric", "faer_bare_eigen")

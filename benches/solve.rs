@@ -288,8 +288,47 @@ fn sensitivities(c: &mut Criterion) {
     g.finish();
 }
 
+/// A tapered, twisted blade of `n` stations (the paper's Case I blade's
+/// radius, mass and stiffnesses falling linearly by 4× root to tip).
+fn stations(n: usize) -> (f64, f64, rotormodes::Sections) {
+    let (r, e) = (6.096, 0.3);
+    let len = r - e;
+    let span: Vec<f64> = (0..n).map(|i| len * i as f64 / (n - 1) as f64).collect();
+    let taper = |root: f64| span.iter().map(|s| root * (1.0 - 0.75 * s / len)).collect::<Vec<f64>>();
+    let s = rotormodes::Sections {
+        mass: taper(14.34),
+        i_yy: taper(0.0084),
+        i_zz: taper(0.18),
+        ei_flap: taper(1.5e5),
+        ei_lag: taper(3.0e6),
+        gj: taper(1.0e5),
+        twist_deg: taper(-8.0),
+        span,
+    };
+    (r, e, s)
+}
+
+/// Building a blade (section checks, quadrature, shapes, modal matrices)
+/// against the number of stations: linear in the stations, so the 10,000-
+/// station build over the 1,000-station one is about 10.
+fn blade_build(c: &mut Criterion) {
+    let mut g = c.benchmark_group("blade_build_stations");
+    g.sample_size(10);
+    for n in [1_000, 10_000] {
+        let (r, e, s) = stations(n);
+        g.bench_function(format!("n{n}"), |b| {
+            b.iter(|| {
+                let blade = rotormodes::Blade::new(r, e, s.clone(), vec![], ModeCounts::default()).unwrap();
+                black_box(blade.matrices(0.0, 0.0).unwrap())
+            })
+        });
+    }
+    g.finish();
+}
+
 criterion_group!(
     benches,
+    blade_build,
     assembly,
     retention,
     eigen_solve,

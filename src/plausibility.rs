@@ -14,12 +14,16 @@ use crate::rotor::Rotor;
 /// Radius `R` (m): drone propellers of 2.5 cm to wind-turbine blades of
 /// about 140 m.
 pub const RADIUS_M: (f64, f64) = (0.01, 1000.0);
-/// Mean mass per length over the span (kg/m): a few grams per metre
-/// (propellers) to about 600 kg/m (the largest wind-turbine blades).
-pub const MASS_PER_LENGTH: (f64, f64) = (1e-3, 5e3);
+/// Mean mass per length over the span, per radius squared (kg/m per m²):
+/// the mass per length of similar blades grows as `R²` (0.04-0.07 R² for
+/// wind-turbine blades, 0.4 R² for a helicopter's, up to about 10 R² for
+/// small propellers); 100 R² is a solid steel section of chord R/5 and
+/// thickness R/16.
+pub const MASS_PER_LENGTH_PER_R2: (f64, f64) = (1e-3, 100.0);
 /// Bending and torsion stiffnesses at any station (N·m²): about 1e-3
-/// (a small plastic propeller) to 1e11 (the root of a 120 m blade).
-pub const STIFFNESS: (f64, f64) = (1e-4, 1e13);
+/// (a small plastic propeller) to 1e11 (the root of a 120 m blade), with
+/// margin for geometrically similar blades up to 300 m radius (`EI ∝ R⁴`).
+pub const STIFFNESS: (f64, f64) = (1e-5, 1e15);
 /// Blade tip speed `Ω R` (m/s): rotor blades run below about 300 m/s
 /// (transonic propeller tips); three times the speed of sound is not a
 /// rotor blade's.
@@ -62,9 +66,14 @@ fn g(x: f64) -> String {
     if x != 0.0 && (x.abs() >= 1e5 || x.abs() < 1e-3) {
         format!("{x:.3e}").replace(".000e", "e").replace("00e", "e").replace("0e", "e")
     } else {
-        let t = format!("{x:.4}");
-        let t = t.trim_end_matches('0').trim_end_matches('.');
-        t.to_string()
+        // Four significant digits, trailing zeros dropped.
+        let decimals = if x == 0.0 { 0 } else { (3 - x.abs().log10().floor() as i32).max(0) as usize };
+        let t = format!("{x:.decimals$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
     }
 }
 
@@ -74,11 +83,11 @@ fn outside(x: f64, (lo, hi): (f64, f64)) -> bool {
 
 impl Blade {
     /// The blade's values far outside what rotor blades have: the radius,
-    /// the mean mass per length, and the bending and torsion stiffness at
+    /// the mean mass per length (against [`MASS_PER_LENGTH_PER_R2`] times
+    /// `R²`), and the bending and torsion stiffness at
     /// the station furthest outside [`STIFFNESS`] of each column.
     pub fn implausible(&self) -> Vec<Implausible> {
         let mut out = vec![];
-        let note = |n: &str| n.to_string();
         if outside(self.radius(), RADIUS_M) {
             out.push(Implausible {
                 field: "radius".into(),
@@ -92,13 +101,18 @@ impl Blade {
         let distributed: f64 =
             s.span.windows(2).zip(s.mass.windows(2)).map(|(x, m)| 0.5 * (x[1] - x[0]) * (m[0] + m[1])).sum();
         let mean = distributed / self.length();
-        if outside(mean, MASS_PER_LENGTH) {
+        let r2 = self.radius() * self.radius();
+        let usual = (MASS_PER_LENGTH_PER_R2.0 * r2, MASS_PER_LENGTH_PER_R2.1 * r2);
+        if outside(mean, usual) {
             out.push(Implausible {
                 field: "mass".into(),
                 value: mean,
                 unit: "kg/m",
-                usual: MASS_PER_LENGTH,
-                note: note("mean over the span"),
+                usual,
+                note: format!(
+                    "mean over the span; the usual range is for radius {} m and grows as R²",
+                    g(self.radius())
+                ),
             });
         }
         for (name, col) in [("ei_flap", &s.ei_flap), ("ei_lag", &s.ei_lag), ("gj", &s.gj)] {
@@ -148,6 +162,9 @@ mod tests {
         assert_eq!(g(1e13), "1e13");
         assert_eq!(g(2.5e-5), "2.5e-5");
         assert_eq!(g(0.01), "0.01");
-        assert_eq!(g(1566.2), "1566.2");
+        assert_eq!(g(1566.4857), "1566");
+        assert_eq!(g(0.0371612), "0.03716");
+        assert_eq!(g(6.096), "6.096");
+        assert_eq!(g(12767.43), "12767");
     }
 }

@@ -48,3 +48,85 @@ def test_sweep_store_over_rpm(tmp_path, capsys):
     z = xr.open_zarr(store, consolidated=False)
     one = rm.paper.case("II").modes(rpm=200.0)
     np.testing.assert_allclose(z.frequency.values[0, 2], one.frequency[:3], rtol=1e-12)
+
+
+# ---- Faults of the store on the command line ---------------------------------
+_ARGS = ["sweep", "--case", "II", "--param", "k_c", "--values", "log:1e4:1e7:7"]
+_ARGS += ["--rpm", "286", "--n-modes", "4", "--chunk-size", "2"]
+
+
+def _flip(f):
+    data = f.read_bytes()
+    i = len(data) // 2
+    f.write_bytes(data[:i] + bytes([data[i] ^ 0x10]) + data[i + 1 :])
+
+
+@pytest.mark.parametrize("fault", ["missing", "truncated", "bit-flipped"])
+def test_resume_recomputes_damaged_chunks_one_line_each(tmp_path, capsys, fault):
+    store, ref = tmp_path / "s.zarr", tmp_path / "ref.zarr"
+    assert cli.main([*_ARGS, "--store", str(ref)]) == 0
+    assert cli.main([*_ARGS, "--store", str(store)]) == 0
+    capsys.readouterr()
+    for i in (0, 2):
+        f = store / "frequency" / f"{i}.0.0"
+        if fault == "missing":
+            f.unlink()
+        elif fault == "truncated":
+            f.write_bytes(f.read_bytes()[:10])
+        else:
+            _flip(f)
+    assert cli.main([*_ARGS, "--store", str(store), "--resume"]) == 0
+    out = capsys.readouterr()
+    lines = out.err.splitlines()
+    assert len(lines) == 2 and all(x.startswith("rotormodes: warning: `store` ") for x in lines)
+    assert "chunk 0 " in lines[0] and "chunk 2 " in lines[1] and "recomputing it" in lines[0]
+    assert "4 chunks (2 found stored, 2 computed)" in out.out
+    a, b = (xr.open_zarr(p, consolidated=False) for p in (store, ref))
+    np.testing.assert_array_equal(a.frequency.values, b.frequency.values)
+    np.testing.assert_array_equal(a.damping_ratio.values, b.damping_ratio.values)
+    assert (a.kind.values == b.kind.values).all()
+
+
+def test_store_faults_that_cannot_be_repaired_exit_2_with_one_line(tmp_path, capsys):
+    store = tmp_path / "s.zarr"
+    assert cli.main([*_ARGS, "--store", str(store)]) == 0
+    capsys.readouterr()
+    # The study definition (the group's attributes) damaged: refused, kept.
+    attrs = store / ".zattrs"
+    good = attrs.read_bytes()
+    attrs.write_bytes(good[:40])
+    assert cli.main([*_ARGS, "--store", str(store), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and err.startswith("rotormodes: error: `store` ")
+    attrs.write_bytes(good)
+    # A variable removed: refused.
+    import shutil
+
+    shutil.copytree(store, tmp_path / "t.zarr")
+    shutil.rmtree(tmp_path / "t.zarr" / "damping_ratio")
+    assert cli.main([*_ARGS, "--store", str(tmp_path / "t.zarr"), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "`damping_ratio` is missing" in err
+    # A chunk count that is not one.
+    assert cli.main([*_ARGS[:-1], "0", "--store", str(tmp_path / "u.zarr")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "`chunk_size`: 0" in err
+
+
+def test_store_in_use_exits_2_with_one_line(tmp_path, capsys):
+    import fcntl
+    import os
+
+    store = tmp_path / "s.zarr"
+    fd = os.open(f"{store}.lock", os.O_RDWR | os.O_CREAT)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        os.write(fd, b"pid 12345 on elsewhere")
+        assert cli.main([*_ARGS, "--store", str(store)]) == 2
+        err = capsys.readouterr().err
+        assert len(err.splitlines()) == 1
+        assert "in use by another process (pid 12345 on elsewhere)" in err
+        assert not store.exists()
+    finally:
+        os.close(fd)
+    assert cli.main([*_ARGS, "--store", str(store)]) == 0

@@ -286,3 +286,275 @@ def test_resumed_study_keeps_the_store_chunking(zarr_store, tmp_path):
     )
     assert again.attrs["chunks"] == first.attrs["chunks"] == again.attrs["chunks_stored"] == 2
     np.testing.assert_array_equal(again.frequency.values, first.frequency.values)
+
+
+# ---- Store faults: every damaged chunk recomputed, never returned -----------
+# Each test injects one fault into a finished (or interrupted) store and
+# compares what the store then gives with an uninterrupted run, bit for bit.
+def _chunk_file(store, var, i):
+    """Chunk ``i`` of ``var`` in the store's Zarr format-2 layout."""
+    f = store / var / (f"{i}" if var.startswith("chunk_") else f"{i}.0.0")
+    assert f.is_file(), f
+    return f
+
+
+def _damage(f, fault):
+    data = f.read_bytes()
+    if fault == "missing":
+        f.unlink()
+    elif fault == "truncated":
+        f.write_bytes(data[: len(data) // 2])
+    else:  # one bit flipped in the middle of the compressed bytes
+        i = len(data) // 2
+        f.write_bytes(data[:i] + bytes([data[i] ^ 0x10]) + data[i + 1 :])
+
+
+def _same(ds, whole):
+    np.testing.assert_array_equal(ds.frequency.values, whole.frequency.values)
+    np.testing.assert_array_equal(ds.damping_ratio.values, whole.damping_ratio.values)
+    assert (ds.kind.values == whole.kind.values).all()
+
+
+@pytest.fixture(scope="module")
+def whole():
+    """The uninterrupted run, without a store."""
+    return rmd.sweep(rm.paper.case("II"), _GRID, **_KW)
+
+
+@pytest.mark.parametrize("fault", ["missing", "truncated", "bit-flipped"])
+@pytest.mark.parametrize("var", ["frequency", "damping_ratio", "kind"])
+def test_damaged_chunk_is_recomputed_on_resume(
+    zarr_store, tmp_path, monkeypatch, whole, fault, var
+):
+    rotor, store = rm.paper.case("II"), tmp_path / "s.zarr"
+    rmd.sweep(rotor, _GRID, store=store, **_KW)
+    _damage(_chunk_file(store, var, 4), fault)
+    again = []
+    _counting(monkeypatch, again)
+    with pytest.warns(rmd.StoreDamageWarning, match=r"chunk 4 \(designs 8-9\)") as w:
+        ds = rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW)
+    assert len(w) == 1 and "recomputing it" in str(w[0].message)
+    # Only the damaged chunk was recomputed, and what comes back is the
+    # uninterrupted run's.
+    assert again == [tuple(rmd._table(_GRID, None)[1][8].tolist())]
+    assert ds.attrs["chunks_stored"] == 5
+    _same(ds, whole)
+    # The store is whole again: read without a warning, nothing recomputed.
+    again.clear()
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _same(rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW), whole)
+    assert again == []
+
+
+def test_damaged_flags_count_as_not_done(zarr_store, tmp_path, whole):
+    rotor, store = rm.paper.case("II"), tmp_path / "s.zarr"
+    rmd.sweep(rotor, _GRID, store=store, **_KW)
+    _damage(_chunk_file(store, "chunk_done", 1), "bit-flipped")
+    _damage(_chunk_file(store, "chunk_sha256", 3), "missing")
+    with pytest.warns(rmd.StoreDamageWarning) as w:
+        ds = rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW)
+    said = " ".join(str(x.message) for x in w)
+    assert "chunk 1" in said and "chunk 3" in said
+    assert ds.attrs["chunks_stored"] == 4
+    _same(ds, whole)
+
+
+@pytest.mark.parametrize("fault", ["missing", "truncated", "bit-flipped"])
+def test_reading_a_damaged_chunk_names_the_store_and_the_chunk(zarr_store, tmp_path, fault):
+    rotor, store = rm.paper.case("II"), tmp_path / "s.zarr"
+    lazy = rmd.sweep(rotor, _GRID, store=store, lazy=True, **_KW)
+    _damage(_chunk_file(store, "frequency", 2), fault)
+    with pytest.raises(rm.InputError, match=r"`store` '.*s\.zarr': chunk 2 \(designs 4-5\)"):
+        lazy.frequency.values  # noqa: B018 - reading is the test
+    # The other chunks (here one k_c value each) still read.
+    others = [0, 1, 3, 4, 5]
+    np.testing.assert_array_equal(
+        lazy.frequency.isel(k_c=others).values,
+        rmd.sweep(rotor, _GRID, **_KW).frequency.isel(k_c=others).values,
+    )
+
+
+def test_chunk_damaged_during_the_run_is_not_returned(zarr_store, tmp_path, monkeypatch):
+    # The eager result is read back and verified: a chunk damaged after it
+    # was written (here by the run itself, between commits) raises.
+    rotor, store = rm.paper.case("II"), tmp_path / "s.zarr"
+    commit = rmd._commit
+
+    def commit_and_damage(path, i, per, part):
+        commit(path, i, per, part)
+        if i == 5:
+            _damage(_chunk_file(store, "kind", 0), "truncated")
+
+    monkeypatch.setattr(rmd, "_commit", commit_and_damage)
+    with pytest.raises(rm.InputError, match=r"chunk 0 \(designs 0-1\) is unreadable"):
+        rmd.sweep(rotor, _GRID, store=store, **_KW)
+
+
+_KILLED_IN_CREATION = r"""
+import os, sys, time
+import xarray as xr
+import rotormodes as rm
+from rotormodes import distributed as rmd
+
+ready, store, grid = sys.argv[1], sys.argv[2], eval(sys.argv[3])
+write = xr.Dataset.to_zarr
+
+def group_then_hang(self, path, *args, **kw):
+    # The store's directory and group with the study's attributes, no
+    # variables yet: where a driver killed in its first milliseconds stops.
+    write(xr.Dataset(attrs=self.attrs), path, *args, **{**kw, "compute": True, "encoding": {}})
+    open(ready, "w").close()
+    time.sleep(600)  # killed here by the test, with SIGKILL
+
+xr.Dataset.to_zarr = group_then_hang
+rmd.sweep(rm.paper.case("II"), grid, store=store, rpm=[250.0, 286.0], n_modes=4,
+          chunk_size=4, progress=False)
+"""
+
+
+def _run_until(script, ready, *args):
+    import subprocess
+    import sys
+    import time
+
+    child = subprocess.Popen([sys.executable, "-c", script, str(ready), *map(str, args)])
+    deadline = time.monotonic() + 120
+    while not ready.exists():
+        assert child.poll() is None, "the study process ended before it was killed"
+        assert time.monotonic() < deadline, "the study process never got there"
+        time.sleep(0.05)
+    return child
+
+
+def _kill(child):
+    import signal
+
+    child.send_signal(signal.SIGKILL)
+    assert child.wait(timeout=30) == -signal.SIGKILL
+
+
+def test_driver_killed_while_creating_the_store_is_resumed(zarr_store, tmp_path, whole):
+    store, ready = tmp_path / "s.zarr", tmp_path / "ready"
+    _kill(_run_until(_KILLED_IN_CREATION, ready, store, repr(_GRID)))
+    # Nothing half-made at the store's path: it was being made beside it.
+    assert not store.exists()
+    with pytest.warns(rmd.StoreDamageWarning, match="creation was interrupted"):
+        ds = rmd.sweep(rm.paper.case("II"), _GRID, store=store, resume=True, **_KW)
+    assert ds.attrs["chunks_stored"] == 0
+    _same(ds, whole)
+    assert [p.name for p in tmp_path.iterdir() if "creating" in p.name] == []
+
+
+def test_incomplete_store_at_its_path_is_created_anew(zarr_store, tmp_path, whole):
+    # A store left with its directory, group and study attributes but no
+    # variables (what an interrupted creation left before creation moved
+    # beside the path) is completed by resume=True.
+    rotor, store = rm.paper.case("II"), tmp_path / "s.zarr"
+    rmd.sweep(rotor, _GRID, store=tmp_path / "ref.zarr", **_KW)
+    store.mkdir()
+    for name in (".zgroup", ".zattrs"):
+        (store / name).write_bytes((tmp_path / "ref.zarr" / name).read_bytes())
+    with pytest.warns(rmd.StoreDamageWarning, match="creation never finished"):
+        ds = rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW)
+    _same(ds, whole)
+    # A directory that is not a study store is never replaced.
+    other = tmp_path / "other.zarr"
+    other.mkdir()
+    (other / "data.txt").write_text("keep me")
+    with pytest.raises(rm.InputError, match="not a rotormodes study store"):
+        rmd.sweep(rotor, _GRID, store=other, **_KW)
+    assert (other / "data.txt").read_text() == "keep me"
+
+
+_HOLD = r"""
+import sys, time
+import rotormodes as rm
+from rotormodes import distributed as rmd
+
+ready, store, grid = sys.argv[1], sys.argv[2], eval(sys.argv[3])
+commit, n = rmd._commit, [0]
+
+def commit_then_hang(*args):
+    commit(*args)
+    n[0] += 1
+    if n[0] == 2:
+        open(ready, "w").close()
+        time.sleep(600)  # killed here by the test, with SIGKILL
+
+rmd._commit = commit_then_hang
+rmd.sweep(rm.paper.case("II"), grid, store=store, rpm=[250.0, 286.0], n_modes=4,
+          chunk_size=4, progress=False)
+"""
+
+
+def test_a_second_resumer_is_refused_while_the_first_writes(
+    zarr_store, tmp_path, monkeypatch, whole
+):
+    store, ready = tmp_path / "s.zarr", tmp_path / "ready"
+    child = _run_until(_HOLD, ready, store, repr(_GRID))
+    try:
+        seen = []
+        _counting(monkeypatch, seen)
+        with pytest.raises(rm.InputError, match=rf"in use by another process \(pid {child.pid} "):
+            rmd.sweep(rm.paper.case("II"), _GRID, store=store, resume=True, **_KW)
+        assert seen == []  # refused before computing or writing anything
+    finally:
+        _kill(child)
+    # The lock died with its process: the study resumes to the whole result.
+    ds = rmd.sweep(rm.paper.case("II"), _GRID, store=store, resume=True, **_KW)
+    assert ds.attrs["chunks_stored"] == 2
+    _same(ds, whole)
+
+
+_RACE = r"""
+import sys
+import rotormodes as rm
+from rotormodes import distributed as rmd
+
+store, grid = sys.argv[1], eval(sys.argv[2])
+try:
+    ds = rmd.sweep(rm.paper.case("II"), grid, store=store, rpm=[250.0, 286.0], n_modes=4,
+                   chunk_size=4, progress=False)
+except rm.InputError as e:
+    assert "in use by another process" in str(e), e
+    sys.exit(3)
+"""
+
+
+def test_two_resumers_started_together_do_not_corrupt_the_store(zarr_store, tmp_path, whole):
+    import subprocess
+    import sys
+
+    store = tmp_path / "s.zarr"
+    big = {**_GRID, "k_c": np.geomspace(1e5, 3e7, 24).tolist()}
+    runs = [
+        subprocess.Popen([sys.executable, "-c", _RACE, str(store), repr(big)]) for _ in range(2)
+    ]
+    codes = sorted(p.wait(timeout=300) for p in runs)
+    # One wrote the store; the other, if it overlapped, was refused at once.
+    assert codes in ([0, 0], [0, 3])
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no chunk is damaged
+        ds = rmd.sweep(rm.paper.case("II"), big, store=store, resume=True, **_KW)
+    assert ds.attrs["chunks_stored"] == ds.attrs["chunks"]
+    ref = rmd.sweep(rm.paper.case("II"), big, **_KW)
+    _same(ds, ref)
+
+
+def test_chunk_size_and_speeds_are_checked(zarr_store, tmp_path):
+    rotor = rm.paper.case("I")
+    with pytest.raises(rm.InputError, match=r"`chunk_size`: 0 \(at least 1"):
+        rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, chunk_size=0)
+    with pytest.raises(rm.InputTypeError, match="chunk_size"):
+        rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, chunk_size=2.5)
+    with pytest.raises(rm.InputError, match="`rpm` is empty"):
+        rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=[])
+    # Counts are the core's to check, before any store is made.
+    with pytest.raises(rm.InputError, match="n_modes"):
+        rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, n_modes=0, store=tmp_path / "s.zarr")
+    assert not (tmp_path / "s.zarr").exists()

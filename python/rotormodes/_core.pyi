@@ -42,6 +42,12 @@ class InputError(ValueError):
 class InputTypeError(TypeError): ...
 class SolverError(RuntimeError): ...
 
+class PlausibilityWarning(UserWarning):
+    field: str
+    value: float
+    unit: str
+    usual: tuple[float, float]
+
 @final
 class Blade:
     def __new__(

@@ -313,7 +313,8 @@ def _stored(
     path = os.fspath(path)
     # Names, values and counts checked by the core on the first design
     # before anything is written.
-    _run_chunk(rotor, names, rows[:1], rpms[:1], n_modes, False, method)
+    first = {k: rows[:1, j] for j, k in enumerate(names)}
+    rotor.batch(rpms[:1], first, n_modes=n_modes, method=method)
     definition = _definition(rotor, names, rows, axes, per, rpms, n_modes, with_kind, method)
     with _store.locked(path):
         found = _store.open_study(path, definition, resume, _differs)

@@ -472,14 +472,16 @@ def _read_sections(path: pathlib.Path):
     return cols, lines
 
 
-def _construct(ctor, file, kwargs, basis, lines=None):
+def _construct(ctor, file, kwargs, basis, lines=None, stacklevel=5):
     """``ctor(**kwargs)``, its errors on ``file``; an error on station ``i``
     of a column (``mass[3]``) at ``lines[i]`` when the stations' lines are
     given."""
+    from .io import from_file
+
     if basis is not None:
         kwargs["basis"] = basis
     try:
-        return ctor(**kwargs)
+        return from_file(file, lambda: ctor(**kwargs), stacklevel=stacklevel)
     except _core.InputError as e:
         line = None
         station = re.fullmatch(r"[A-Za-z_]\w*\[(\d+)\]", e.field or "")
@@ -903,7 +905,8 @@ def blade_from_elastodyn(
         twist_deg=cols["StrcTwst"],
         modes=modes,
     )
-    return _construct(_core.Blade, path, kwargs, basis, [head + 3 + i for i in range(n)])
+    lines = [head + 3 + i for i in range(n)]
+    return _construct(_core.Blade, path, kwargs, basis, lines, stacklevel=4)
 
 
 # The SI units of the ElastoDyn columns read, as ElastoDyn's own files spell

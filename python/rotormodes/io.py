@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pathlib
+import warnings
 from importlib import resources
 
 from . import _core
@@ -47,6 +48,24 @@ def read_toml_text(path: pathlib.Path) -> str:
         ) from None
 
 
+def from_file(path, make, stacklevel=3):
+    """``make()``, its plausibility warnings re-issued naming ``path`` and
+    attributed to the caller ``stacklevel`` frames up."""
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always", _core.PlausibilityWarning)
+        out = make()
+    for w in seen:
+        m = w.message
+        if isinstance(m, _core.PlausibilityWarning):
+            again = _core.PlausibilityWarning(f"{path}: {m}")
+            for k in ("field", "value", "unit", "usual"):
+                setattr(again, k, getattr(m, k))
+            warnings.warn(again, stacklevel=stacklevel)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return out
+
+
 def load(path) -> _core.Rotor:
     """Reads a rotor from the TOML input file ``path``. A file that is
     missing, unreadable, not UTF-8 or malformed raises
@@ -55,7 +74,7 @@ def load(path) -> _core.Rotor:
     path = pathlib.Path(path)
     text = read_toml_text(path)
     try:
-        return _core.Rotor.from_toml(text)
+        return from_file(path, lambda: _core.Rotor.from_toml(text))
     except _core.InputError as e:
         err = _core.InputError(f"{path}: {e}")
         err.field, err.value, err.line, err.file = e.field, e.value, e.line, str(path)
