@@ -333,6 +333,7 @@ def test_damaged_chunk_is_recomputed_on_resume(
     _counting(monkeypatch, again)
     with pytest.warns(rmd.StoreDamageWarning, match=r"chunk 4 \(designs 8-9\)") as w:
         ds = rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW)
+    w = [x for x in w if issubclass(x.category, rmd.StoreDamageWarning)]
     assert len(w) == 1 and "recomputing it" in str(w[0].message)
     # Only the damaged chunk was recomputed, and what comes back is the
     # uninterrupted run's.
@@ -356,7 +357,7 @@ def test_damaged_flags_count_as_not_done(zarr_store, tmp_path, whole):
     _damage(_chunk_file(store, "chunk_sha256", 3), "missing")
     with pytest.warns(rmd.StoreDamageWarning) as w:
         ds = rmd.sweep(rotor, _GRID, store=store, resume=True, **_KW)
-    said = " ".join(str(x.message) for x in w)
+    said = " ".join(str(x.message) for x in w if issubclass(x.category, rmd.StoreDamageWarning))
     assert "chunk 1" in said and "chunk 3" in said
     assert ds.attrs["chunks_stored"] == 4
     _same(ds, whole)

@@ -242,8 +242,7 @@ def _flags(z, n_chunks, path):
     done, sha = np.zeros(n_chunks, dtype=bool), np.full(n_chunks, "", dtype=object)
     for i in range(n_chunks):
         try:
-            done[i] = bool(z["chunk_done"][i].values)
-            sha[i] = str(z["chunk_sha256"][i].values)
+            done[i], sha[i] = _flag(z, i)
         except Exception as e:  # noqa: BLE001
             warnings.warn(
                 StoreDamageWarning(
@@ -254,6 +253,13 @@ def _flags(z, n_chunks, path):
             )
             done[i] = False
     return done, sha
+
+
+def _flag(z, i):
+    """Chunk ``i``'s done flag and checksum (read as one-element slices:
+    zarr 2.18 cannot decode a scalar selection of a compressed chunk)."""
+    sl = slice(i, i + 1)
+    return bool(z["chunk_done"][sl].values[0]), str(z["chunk_sha256"][sl].values[0])
 
 
 def _rows(i, per, z):
@@ -348,8 +354,7 @@ def _verified(path, i, per, with_kind, z=None):
     if z is None:
         z = xr.open_zarr(path, consolidated=False, chunks=None)
     try:
-        sha = str(z["chunk_sha256"][i].values)
-        done = bool(z["chunk_done"][i].values)
+        done, sha = _flag(z, i)
     except Exception as e:  # noqa: BLE001
         raise _err(
             path, f"chunk {i}: its flags are unreadable ({type(e).__name__}: {_one_line(e)})"

@@ -25,7 +25,9 @@ pub(crate) fn designs_arg(
     let mut names = vec![];
     let mut cols: Vec<Vec<f64>> = vec![];
     let mut op = operating(0.0, collective_deg, coning_deg)?;
-    if rpm.extract::<f64>().is_ok() && !rpm.is_instance_of::<pyo3::types::PyBool>() {
+    // A number (a 0-d array included), not a 1-element array.
+    let ndim = rpm.getattr("ndim").ok().and_then(|d| d.extract::<usize>().ok()).unwrap_or(0);
+    if ndim == 0 && rpm.extract::<f64>().is_ok() && !rpm.is_instance_of::<pyo3::types::PyBool>() {
         op.rpm = num("rpm", rpm)?;
     } else {
         names.push("rpm".to_string());
