@@ -112,8 +112,8 @@ fn plausible_blades_give_no_notice_and_absurd_ones_name_the_field() {
     assert_eq!(fields(&uniform(5500.0, 5e4, 1e12)), ["radius"]);
     assert_eq!(fields(&uniform(6.1, 14.0, 1e16)), ["ei_flap", "ei_lag", "gj"]);
     let note = &uniform(6.1, 1e4, 1e5).implausible()[0];
-    let lo = MASS_PER_LENGTH_PER_R2.0 * 6.1 * 6.1;
-    assert_eq!(note.usual, (lo, MASS_PER_LENGTH_PER_R2.1 * 6.1 * 6.1));
+    let r2 = 6.1 * 6.1;
+    assert_eq!(note.usual, (MASS_PER_LENGTH_PER_R2.0 * r2, MASS_PER_LENGTH_PER_R2.1 * r2));
     let text = note.to_string();
     assert!(text.starts_with("`mass` = 10000 kg/m (mean over the span") && !text.contains('\n'), "{text}");
     assert!(RADIUS_M.1 >= 300.0 && STIFFNESS.0 < 1e-3);

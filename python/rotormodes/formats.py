@@ -476,12 +476,12 @@ def _construct(ctor, file, kwargs, basis, lines=None, stacklevel=5):
     """``ctor(**kwargs)``, its errors on ``file``; an error on station ``i``
     of a column (``mass[3]``) at ``lines[i]`` when the stations' lines are
     given."""
-    from .io import from_file
+    from .io import _from_file
 
     if basis is not None:
         kwargs["basis"] = basis
     try:
-        return from_file(file, lambda: ctor(**kwargs), stacklevel=stacklevel)
+        return _from_file(file, lambda: ctor(**kwargs), stacklevel=stacklevel)
     except _core.InputError as e:
         line = None
         station = re.fullmatch(r"[A-Za-z_]\w*\[(\d+)\]", e.field or "")

@@ -48,7 +48,7 @@ def read_toml_text(path: pathlib.Path) -> str:
         ) from None
 
 
-def from_file(path, make, stacklevel=3):
+def _from_file(path, make, stacklevel=3):
     """``make()``, its plausibility warnings re-issued naming ``path`` and
     attributed to the caller ``stacklevel`` frames up."""
     with warnings.catch_warnings(record=True) as seen:
@@ -74,7 +74,7 @@ def load(path) -> _core.Rotor:
     path = pathlib.Path(path)
     text = read_toml_text(path)
     try:
-        return from_file(path, lambda: _core.Rotor.from_toml(text))
+        return _from_file(path, lambda: _core.Rotor.from_toml(text))
     except _core.InputError as e:
         err = _core.InputError(f"{path}: {e}")
         err.field, err.value, err.line, err.file = e.field, e.value, e.line, str(path)

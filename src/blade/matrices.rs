@@ -28,14 +28,16 @@ pub(super) struct Quadrature {
 
 impl Quadrature {
     /// Composite 10-point Gauss-Legendre panels of at most 2 rad of the
-    /// wavenumber `kmax / L`, breaking at every table station and point mass.
+    /// wavenumber `kmax / L`, breaking at every table station and point mass
+    /// (fewer points on panels much shorter than that: dense tables,
+    /// [`quadrature::composite_graded`]).
     pub(super) fn new(sections: &Sections, point_masses: &[(f64, f64)], length: f64, kmax: f64) -> Quadrature {
         let max_panel = length / (kmax / 2.0).ceil().max(4.0);
         let mut breaks = sections.span.clone();
         breaks.extend(point_masses.iter().map(|p| p.0).filter(|&s| s > 0.0 && s < length));
         breaks.sort_by(f64::total_cmp);
         breaks.dedup();
-        let (qs, qw) = quadrature::composite(&breaks, max_panel, 10);
+        let (qs, qw) = quadrature::composite_graded(&breaks, max_panel, 10);
         let col = |c: &[f64]| qs.iter().map(|&s| sections.interp(c, s)).collect::<Vec<f64>>();
         let (tail_m0, tail_m1) = tail_moments(sections, &qs);
         Quadrature {
