@@ -559,3 +559,10 @@ def test_chunk_size_and_speeds_are_checked(zarr_store, tmp_path):
     with pytest.raises(rm.InputError, match="n_modes"):
         rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, n_modes=0, store=tmp_path / "s.zarr")
     assert not (tmp_path / "s.zarr").exists()
+
+
+def test_store_in_a_new_directory_is_made_with_its_lock_beside(zarr_store, tmp_path):
+    store = tmp_path / "new" / "dir" / "s.zarr"
+    ds = rmd.sweep(rm.paper.case("I"), {"k_y": [1.7e5, 3e5]}, store=store, **_KW)
+    assert store.is_dir() and (tmp_path / "new" / "dir" / "s.zarr.lock").is_file()
+    assert ds.attrs["chunks_stored"] == 0 and ds.attrs["chunks"] == 1

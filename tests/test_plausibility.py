@@ -128,3 +128,29 @@ def test_files_warn_when_read_and_pickles_do_not(tmp_path):
     assert all(str(x.message).startswith(f"{tmp_path / 'big.toml'}: `") for x in w)
     assert {x.filename for x in w} == {__file__}
     quiet(lambda: pickle.loads(pickle.dumps(rotor)))
+
+
+def test_the_documented_filter_silences_it():
+    import pathlib
+    import re
+
+    doc = pathlib.Path(__file__).resolve().parents[1] / "docs" / "input-format.md"
+    text = doc.read_text()
+    block = re.findall(r"```python\n(.*?)```", text[text.index("## Plausibility") :], re.S)[0]
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        exec(block, {})
+        scaled(10.0, mass=1e6)
+    assert [w for w in seen if issubclass(w.category, rm.PlausibilityWarning)] == []
+
+
+def test_a_deck_that_warns_names_its_file(tmp_path):
+    pytest.importorskip("pybmodes", reason="pybmodes (its decks) is not installed")
+    from test_formats import deck_copy
+
+    bmi = deck_copy(
+        tmp_path, edit_bmi=lambda s: s.replace("1.0       sec_mass_mult", "1e6 sec_mass_mult")
+    )
+    with pytest.warns(rm.PlausibilityWarning, match="uniform_blade_sec_props.dat: `mass`") as w:
+        rm.Blade.from_bmodes(bmi, ignore=("axial_stff",))
+    assert w[0].filename == __file__

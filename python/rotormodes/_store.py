@@ -56,6 +56,7 @@ def locked(path):
     by the OS when its process dies). A second process raises ``InputError``
     at once, naming the one holding it."""
     lock = path.rstrip("/\\") + ".lock"
+    os.makedirs(os.path.dirname(os.path.abspath(lock)), exist_ok=True)
     fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
     try:
         try:
