@@ -37,24 +37,25 @@ def blade(n: int) -> rm.Blade:
     )
 
 
-def best(f, repeat=3) -> float:
-    times = []
+def best(f, repeat=3) -> tuple[float, float]:
+    """The fastest of ``repeat`` runs: (wall time, this process's CPU time)."""
+    runs = []
     for _ in range(repeat):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         f()
-        times.append(time.perf_counter() - t)
-    return min(times)
+        runs.append((time.perf_counter() - t, time.process_time() - c))
+    return min(runs)
 
 
 def main() -> None:
     blade(100)  # warm up
     base = None
     for n in (1_000, 2_000, 4_000, 8_000, 10_000):
-        t = best(lambda n=n: blade(n).matrices(0.0, 0.0))
-        base = base or t / 1_000
+        t, cpu = best(lambda n=n: blade(n).matrices(0.0, 0.0))
+        base = base or cpu / 1_000
         print(
-            f"{n:6d} stations: {t:7.3f} s, {t / n * 1e6:6.1f} us a station "
-            f"({t / n / base:4.2f}x the 1,000-station rate)"
+            f"{n:6d} stations: {t:6.3f} s wall, {cpu:6.3f} s CPU, {cpu / n * 1e6:5.1f} us CPU "
+            f"a station ({cpu / n / base:4.2f}x the 1,000-station rate)"
         )
 
 

@@ -64,7 +64,8 @@ pub fn composite(breaks: &[f64], max_panel: f64, points_per_panel: usize) -> (Ve
 /// fewest points `p` (from 3 up to `points_per_panel`) whose Gauss error
 /// bound for an integrand of wavenumber `k = 4 / max_panel` (a product of
 /// two functions resolved at 2 rad a panel), `(h k / 2)^{2p} / (2p)!`
-/// relative, is below 1e-16; full-length panels keep `points_per_panel`.
+/// relative, is below 1e-15 (the bound is some 40 times the Gauss error term
+/// for such a wave); full-length panels keep `points_per_panel`.
 /// The cost of a table of `n` stations then grows as `n` with a small
 /// constant (3-4 points an interval) instead of `points_per_panel` a
 /// station.
@@ -78,7 +79,7 @@ pub fn composite_graded(breaks: &[f64], max_panel: f64, points_per_panel: usize)
         let mut bound = 1.0; // x^{2p} / (2p)!, built up from p = 0
         for p in 1..=points_per_panel {
             bound *= x * x / ((2 * p - 1) * (2 * p)) as f64;
-            if p >= lo && bound <= 1e-16 {
+            if p >= lo && bound <= 1e-15 {
                 return p;
             }
         }
