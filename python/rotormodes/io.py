@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pathlib
+import warnings
 from importlib import resources
 
 from . import _core
@@ -19,13 +20,61 @@ EXAMPLES = {
 DESIGN_EXAMPLES = {"bearingless": "bearingless.toml"}
 
 
-def load(path) -> _core.Rotor:
-    """Reads a rotor from the TOML input file ``path``. A malformed file raises
-    :class:`rotormodes.InputError` naming the file, the key path and line."""
-    path = pathlib.Path(path)
-    text = path.read_text()
+def read_toml_text(path: pathlib.Path) -> str:
+    """The text of the TOML file ``path`` (UTF-8, as TOML requires); a file
+    that cannot be read or is not UTF-8 raises :class:`rotormodes.InputError`
+    naming the file (and the line and byte that are not UTF-8)."""
+
+    def error(msg, line=None, value=None):
+        err = _core.InputError(f"{path}: " + (f"line {line}: " if line else "") + msg)
+        err.field, err.value, err.line, err.file = "path", value, line, str(path)
+        return err
+
     try:
-        return _core.Rotor.from_toml(text)
+        raw = path.read_bytes()
+    except OSError as e:
+        raise error(f"cannot read the file ({e.strerror})", value=str(path)) from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw.count(b"\n", 0, e.start) + 1
+        col = e.start - (raw.rfind(b"\n", 0, e.start) + 1) + 1
+        byte = f"0x{raw[e.start]:02x}"
+        raise error(
+            f"byte {byte} at column {col} is not UTF-8 text (TOML files are UTF-8; "
+            "re-save the file as UTF-8)",
+            line=line,
+            value=byte,
+        ) from None
+
+
+def _from_file(path, make, stacklevel=3):
+    """``make()``, its plausibility warnings re-issued naming ``path`` and
+    attributed to the caller ``stacklevel`` frames up."""
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always", _core.PlausibilityWarning)
+        out = make()
+    for w in seen:
+        m = w.message
+        if isinstance(m, _core.PlausibilityWarning):
+            again = _core.PlausibilityWarning(f"{path}: {m}")
+            for k in ("field", "value", "unit", "usual"):
+                setattr(again, k, getattr(m, k))
+            warnings.warn(again, stacklevel=stacklevel)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return out
+
+
+def load(path) -> _core.Rotor:
+    """Reads a rotor from the TOML input file ``path``. A file that is
+    missing, unreadable, not UTF-8 or malformed raises
+    :class:`rotormodes.InputError` naming the file (and the key path and
+    line where there is one)."""
+    path = pathlib.Path(path)
+    text = read_toml_text(path)
+    try:
+        return _from_file(path, lambda: _core.Rotor.from_toml(text))
     except _core.InputError as e:
         err = _core.InputError(f"{path}: {e}")
         err.field, err.value, err.line, err.file = e.field, e.value, e.line, str(path)
