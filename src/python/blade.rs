@@ -98,6 +98,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, span, mass, i_yy, i_zz, ei_flap, ei_lag, gj, twist_deg=None, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None, inertia_twist_deg=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         span: &Bound<'_, PyAny>,
@@ -143,6 +144,7 @@ impl Blade {
             modes,
             basis_arg(basis, reference_rpm)?,
         )?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 
@@ -168,6 +170,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None))]
     #[allow(clippy::too_many_arguments)]
     fn uniform(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         mass: &Bound<'_, PyAny>,
@@ -199,6 +202,7 @@ impl Blade {
         let x = scalar_extras(cg_offset, tension_offset, shear_offset, ea)?;
         let inner =
             CoreBlade::from_parts(r, a, sections, x, masses(point_masses)?, modes, basis_arg(basis, reference_rpm)?)?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 
@@ -226,6 +230,7 @@ impl Blade {
     #[pyo3(signature = (*, radius, attachment, mass, i_yy, i_zz, lag_rad_s, flap_rad_s, torsion_rad_s, modes=None, point_masses=None, basis=None, reference_rpm=None, cg_offset=None, tension_offset=None, shear_offset=None, ea=None))]
     #[allow(clippy::too_many_arguments)]
     fn from_frequencies(
+        py: Python<'_>,
         radius: &Bound<'_, PyAny>,
         attachment: &Bound<'_, PyAny>,
         mass: &Bound<'_, PyAny>,
@@ -257,6 +262,7 @@ impl Blade {
         let x = scalar_extras(cg_offset, tension_offset, shear_offset, ea)?;
         let inner =
             CoreBlade::from_parts(r, a, sections, x, masses(point_masses)?, modes, basis_arg(basis, reference_rpm)?)?;
+        super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
     }
 

@@ -6,7 +6,7 @@ use pyo3::types::PyDict;
 
 use super::{InputError, InputTypeError};
 use crate::blade::ModeCounts;
-use crate::rotor::Operating;
+use crate::rotor::{Operating, Rotor as CoreRotor};
 
 pub(crate) fn type_err(field: &str, expected: &str, obj: &Bound<'_, PyAny>) -> PyErr {
     let tn = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
@@ -39,6 +39,25 @@ pub(crate) fn array(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         return Err(InputError::new_err(format!("`{field}`: expected a 1-D array, got {ndim} dimensions")));
     }
     arr.call_method0("tolist")?.extract::<Vec<f64>>().map_err(|_| type_err(field, "a 1-D array of real numbers", obj))
+}
+
+/// A count (`n_modes`; `default` when None): a Python integer >= 0 (what range it must lie in
+/// is the core's to check, naming the field); a negative one is refused here,
+/// where it cannot become a count.
+pub(crate) fn count(field: &str, obj: Option<&Bound<'_, PyAny>>, default: usize) -> PyResult<usize> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(default) };
+    // Integers are what has `__index__` (int, numpy integers), not bool.
+    let index = match obj.is_instance_of::<pyo3::types::PyBool>() {
+        true => None,
+        false => obj.call_method0("__index__").ok(),
+    };
+    let Some(v) = index else { return Err(type_err(field, "an integer", obj)) };
+    let text = v.str()?.to_string();
+    if text.starts_with('-') {
+        return Err(InputError::new_err(format!("invalid value for `{field}`: {text} (a count >= 1)")));
+    }
+    // Beyond usize: the largest count, for the core to refuse by name.
+    Ok(v.extract::<usize>().unwrap_or(usize::MAX))
 }
 
 pub(crate) fn triple(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
@@ -99,6 +118,26 @@ pub(crate) fn operating(
         collective_deg: opt_num("collective_deg", collective_deg)?,
         coning_deg: opt_num("coning_deg", coning_deg)?,
     })
+}
+
+/// A number, or `None` when absent or `None`.
+pub(crate) fn maybe_num(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
+    match obj {
+        Some(o) if !o.is_none() => num(field, o).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// The operating point of a call on `rotor`: each argument given overrides
+/// the rotor's stored operating point, each absent one takes it
+/// ([`CoreRotor::operating_at`]).
+pub(crate) fn operating_on(
+    rotor: &CoreRotor,
+    rpm: Option<f64>,
+    collective_deg: Option<&Bound<'_, PyAny>>,
+    coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Operating> {
+    Ok(rotor.operating_at(rpm, maybe_num("collective_deg", collective_deg)?, maybe_num("coning_deg", coning_deg)?))
 }
 
 pub(crate) fn opt_num(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<f64> {
