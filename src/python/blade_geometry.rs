@@ -55,7 +55,8 @@ pub(crate) fn masses(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PointMass>>
         let f = |k: &str| format!("point_masses[{i}].{k}");
         if let Ok(d) = item.cast::<PyDict>() {
             for k in d.keys() {
-                let k: String = k.extract().map_err(|_| type_err(&format!("point_masses[{i}]"), "string keys", &item))?;
+                let k: String =
+                    k.extract().map_err(|_| type_err(&format!("point_masses[{i}]"), "string keys", &item))?;
                 if !MASS_KEYS.contains(&k.as_str()) {
                     return Err(InputError::new_err(format!(
                         "`point_masses[{i}]`: unknown key `{k}` (expected {})",
