@@ -28,6 +28,7 @@ NREL5MW = SAMPLES / "reference_turbines" / "01_nrel5mw_land" / "01_nrel5mw_land_
 ED_5MW = PKG / "reference_decks" / "nrel5mw_land" / "NRELOffshrBsline5MW_Onshore_ElastoDyn.dat"
 ED_IEA34 = PKG / "reference_decks" / "iea34_land" / "IEA-3.4-130-RWT_Blade.dat"
 AXIAL = ("axial_stff",)
+SECTION_KEYS = ("span", "mass", "i_yy", "i_zz", "ei_flap", "ei_lag", "gj", "twist_deg")
 HI = (16, 16, 10)
 
 
@@ -132,8 +133,16 @@ def test_tip_mass_is_a_point_mass_at_the_tip(tmp_path):
     shutil.copy(UNIFORM.with_name("uniform_blade_sec_props.dat"), tmp_path)
     blade = rm.Blade.from_bmodes(tmp_path / "t.bmi", ignore=AXIAL)
     assert blade.total_mass == pytest.approx(100.0 * 31.623 + 250.0)
+    # Written back as the deck's tip mass, read back the same.
+    back = rm.Blade.from_bmodes(blade.to_bmodes(tmp_path / "back.bmi"))
+    assert back.point_masses == blade.point_masses
     with pytest.raises(rm.InputError) as e:
-        blade.to_bmodes(tmp_path / "back.bmi")
+        rm.Blade(
+            **{k: v for k, v in blade.sections.items() if k in SECTION_KEYS},
+            radius=blade.radius,
+            attachment=blade.attachment,
+            point_masses=[(10.0, 5.0)],
+        ).to_bmodes(tmp_path / "mid.bmi")
     assert e.value.field == "point_masses"
 
 
@@ -241,15 +250,15 @@ def test_negative_mass(tmp_path):
     assert (e.field, e.line, e.value) == ("mass_den", 6, "-100.0")
 
 
-def test_fields_our_model_lacks_are_refused(tmp_path):
-    e = raises(UNIFORM, ignore=())
-    assert (e.field, e.value, e.line) == ("axial_stff", "10000000000.0", 6)
+def test_decks_are_read_whole_and_what_is_left_refused(tmp_path):
+    # The axial stiffness is carried, not refused.
+    assert np.all(rm.Blade.from_bmodes(UNIFORM).sections["ea"] == 1e10)
     bmi = deck_copy(
         tmp_path,
         edit_sec=lambda s: s.replace("0.0       0.0      0.0\n", "0.02      0.0      0.0\n", 1),
     )
-    e = raises(bmi)
-    assert (e.field, e.value, e.line) == ("cg_offst", "0.02", 6)
+    assert rm.Blade.from_bmodes(bmi).sections["cg_offset"][0] == 0.02
+    # Tip-mass geometry without a tip mass is refused, at its line.
     bmi = deck_copy(
         tmp_path, edit_bmi=lambda s: s.replace("0.        cm_axial", "0.3       cm_axial")
     )
