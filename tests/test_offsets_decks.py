@@ -18,6 +18,7 @@ centre; the tip mass is left out of the centrifugal force; and the
 comparison below accounts for these.
 """
 
+import io
 import pathlib
 
 import numpy as np
@@ -30,35 +31,38 @@ import rotormodes as rm
 # BModes CertTest/blade_sec_props.dat: sec_loc, str_tw (= tw_iner), mass_den,
 # flp_iner, edge_iner, flp_stff, edge_stff, tor_stff, axial_stff, cg_offst,
 # sc_offst (tc_offst is 0 throughout).
-CERT_SECTIONS = np.array(
-    [
-        [0.00000, 11.100, 1447.607, 646.044, 646.044, 7681.46e6, 7681.46e6, 2655.23e6, 17152.7e6, 0.000, 0.000],
-        [0.02105, 11.100, 180.333, 80.480, 80.480, 1169.87e6, 1169.87e6, 408.80e6, 2640.8e6, 0.000, 0.000],
-        [0.05263, 11.100, 181.672, 68.241, 80.113, 1020.62e6, 1092.28e6, 343.81e6, 2611.3e6, 0.032, -0.005],
-        [0.10526, 11.100, 183.905, 47.842, 79.502, 771.88e6, 962.97e6, 235.50e6, 2562.1e6, 0.086, -0.014],
-        [0.15789, 11.100, 186.138, 27.444, 78.892, 523.14e6, 833.66e6, 127.19e6, 2512.9e6, 0.140, -0.023],
-        [0.21053, 11.100, 188.370, 7.045, 78.281, 274.40e6, 704.35e6, 18.87e6, 2463.6e6, 0.194, -0.032],
-        [0.26316, 9.500, 178.321, 5.963, 68.302, 234.57e6, 614.65e6, 16.80e6, 2332.8e6, 0.188, -0.020],
-        [0.31579, 7.900, 168.271, 4.881, 58.323, 194.74e6, 524.96e6, 14.72e6, 2202.0e6, 0.182, -0.007],
-        [0.36842, 6.300, 158.222, 3.799, 48.344, 154.90e6, 435.26e6, 12.64e6, 2071.2e6, 0.176, 0.005],
-        [0.42105, 4.700, 148.172, 2.717, 38.366, 115.07e6, 345.57e6, 10.56e6, 1940.4e6, 0.170, 0.018],
-        [0.47368, 3.100, 138.123, 1.635, 28.387, 75.23e6, 255.87e6, 8.48e6, 1809.6e6, 0.164, 0.030],
-        [0.52632, 2.600, 122.896, 1.367, 24.050, 62.49e6, 217.87e6, 7.12e6, 1605.3e6, 0.168, 0.038],
-        [0.57895, 2.100, 107.669, 1.099, 19.714, 49.75e6, 179.86e6, 5.76e6, 1401.1e6, 0.172, 0.047],
-        [0.63158, 1.600, 92.442, 0.831, 15.377, 37.01e6, 141.86e6, 4.40e6, 1196.8e6, 0.176, 0.055],
-        [0.68421, 1.100, 77.215, 0.564, 11.041, 24.27e6, 103.85e6, 3.04e6, 992.6e6, 0.179, 0.063],
-        [0.73684, 0.600, 61.988, 0.296, 6.704, 11.53e6, 65.85e6, 1.68e6, 788.3e6, 0.183, 0.071],
-        [0.78947, 0.480, 51.861, 0.240, 5.513, 9.27e6, 54.25e6, 1.38e6, 654.3e6, 0.190, 0.077],
-        [0.84211, 0.360, 41.734, 0.185, 4.322, 7.01e6, 42.66e6, 1.08e6, 520.4e6, 0.198, 0.082],
-        [0.89474, 0.240, 31.607, 0.130, 3.130, 4.75e6, 31.06e6, 0.78e6, 386.4e6, 0.205, 0.087],
-        [0.94737, 0.120, 21.480, 0.074, 1.939, 2.49e6, 19.47e6, 0.48e6, 252.4e6, 0.212, 0.092],
-        [1.00000, 0.000, 11.353, 0.019, 0.747, 0.23e6, 7.87e6, 0.18e6, 118.5e6, 0.220, 0.098],
-    ]
+CERT_SECTIONS = np.loadtxt(
+    io.StringIO(
+        """
+0.00000 11.100 1447.607 646.044 646.044 7681.46E+06 7681.46E+06 2655.23E+06 17152.7E+06 0.000 0.000
+0.02105 11.100 180.333 80.480 80.480 1169.87E+06 1169.87E+06 408.80E+06 2640.8E+06 0.000 0.000
+0.05263 11.100 181.672 68.241 80.113 1020.62E+06 1092.28E+06 343.81E+06 2611.3E+06 0.032 -0.005
+0.10526 11.100 183.905 47.842 79.502 771.88E+06 962.97E+06 235.50E+06 2562.1E+06 0.086 -0.014
+0.15789 11.100 186.138 27.444 78.892 523.14E+06 833.66E+06 127.19E+06 2512.9E+06 0.140 -0.023
+0.21053 11.100 188.370 7.045 78.281 274.40E+06 704.35E+06 18.87E+06 2463.6E+06 0.194 -0.032
+0.26316 9.500 178.321 5.963 68.302 234.57E+06 614.65E+06 16.80E+06 2332.8E+06 0.188 -0.020
+0.31579 7.900 168.271 4.881 58.323 194.74E+06 524.96E+06 14.72E+06 2202.0E+06 0.182 -0.007
+0.36842 6.300 158.222 3.799 48.344 154.90E+06 435.26E+06 12.64E+06 2071.2E+06 0.176 0.005
+0.42105 4.700 148.172 2.717 38.366 115.07E+06 345.57E+06 10.56E+06 1940.4E+06 0.170 0.018
+0.47368 3.100 138.123 1.635 28.387 75.23E+06 255.87E+06 8.48E+06 1809.6E+06 0.164 0.030
+0.52632 2.600 122.896 1.367 24.050 62.49E+06 217.87E+06 7.12E+06 1605.3E+06 0.168 0.038
+0.57895 2.100 107.669 1.099 19.714 49.75E+06 179.86E+06 5.76E+06 1401.1E+06 0.172 0.047
+0.63158 1.600 92.442 0.831 15.377 37.01E+06 141.86E+06 4.40E+06 1196.8E+06 0.176 0.055
+0.68421 1.100 77.215 0.564 11.041 24.27E+06 103.85E+06 3.04E+06 992.6E+06 0.179 0.063
+0.73684 0.600 61.988 0.296 6.704 11.53E+06 65.85E+06 1.68E+06 788.3E+06 0.183 0.071
+0.78947 0.480 51.861 0.240 5.513 9.27E+06 54.25E+06 1.38E+06 654.3E+06 0.190 0.077
+0.84211 0.360 41.734 0.185 4.322 7.01E+06 42.66E+06 1.08E+06 520.4E+06 0.198 0.082
+0.89474 0.240 31.607 0.130 3.130 4.75E+06 31.06E+06 0.78E+06 386.4E+06 0.205 0.087
+0.94737 0.120 21.480 0.074 1.939 2.49E+06 19.47E+06 0.48E+06 252.4E+06 0.212 0.092
+1.00000 0.000 11.353 0.019 0.747 0.23E+06 7.87E+06 0.18E+06 118.5E+06 0.220 0.098
+"""
+    )
 )
 CERT_MESH = (0.0, 0.08, 0.16, 0.24, 0.32, 0.40, 0.48, 0.56, 0.64, 0.72, 0.80, 0.90, 1.0)
 # Both decks: radius 35 m, hub_rad 1.75 m, 60 rpm (Test02 also has a
-# speed multiplier of 2, which its .out does not apply); Test02's tip mass 40 kg, cm_loc 0.05 m, cm_axial 0, ixx_tip 10,
-# iyy_tip 1.75, izz_tip 2.5 kg·m², no products of inertia.
+# speed multiplier of 2, which its .out does not apply); Test02's tip mass
+# 40 kg, cm_loc 0.05 m, cm_axial 0, ixx_tip 10, iyy_tip 1.75, izz_tip
+# 2.5 kg·m², no products of inertia.
 TIP02 = dict(tip_mass=40.0, cm_loc=0.05, cm_axial=0.0, ixx_tip=10.0, iyy_tip=1.75, izz_tip=2.5)
 # BModes' frequencies on the decks' 12-element meshes (Hz, TestFiles/*.out).
 BMODES_OUT = {
@@ -224,7 +228,9 @@ def test_certification_meshes_reproduce_bmodes_and_their_error(tmp_path):
     for name, kw in cases.items():
         f12 = peer(write_cert_deck(tmp_path, name + "_12", **kw)) / hz
         np.testing.assert_allclose(f12, BMODES_OUT[name], rtol=6e-5)  # 5 printed digits
-        fine = [peer(write_cert_deck(tmp_path, f"{name}_{n}", mesh=even(n), **kw)) for n in (192, 384)]
+        fine = [
+            peer(write_cert_deck(tmp_path, f"{name}_{n}", mesh=even(n), **kw)) for n in (192, 384)
+        ]
         np.testing.assert_allclose(fine[0], fine[1], rtol=5e-4)  # pybmodes converged
         error = f12 * hz / fine[1] - 1
         print(name, "12-element mesh error vs converged:", np.round(error, 4))
@@ -266,7 +272,11 @@ def test_certification_blade_with_cg_offsets_matches_pybmodes_converged(tmp_path
     bare = bmi.with_name("bare.bmi")
     bare.write_text(bmi.read_text().replace("'nosc_sec.dat'", "'bare_sec.dat'"))
     shift_theirs = theirs / peer(bare) - 1
-    print("shift by the c.g. offsets, ours / pybmodes:", np.round(shift_ours, 4), np.round(shift_theirs, 4))
+    print(
+        "shift by the c.g. offsets, ours / pybmodes:",
+        np.round(shift_ours, 4),
+        np.round(shift_theirs, 4),
+    )
     assert np.max(np.abs(shift_ours)) > 1e-2  # the offsets matter
     np.testing.assert_allclose(shift_ours[bending], shift_theirs[bending], atol=2 * (own + 5e-4))
 
@@ -325,7 +335,11 @@ def dokumaci(n, top=300.0):
 
     grid = np.linspace(1.0, top, 3000)
     d = [det(w) for w in grid]
-    roots = [brentq(det, a, b, xtol=1e-12) for a, b, da, db in zip(grid, grid[1:], d, d[1:]) if da * db < 0]
+    roots = [
+        brentq(det, a, b, xtol=1e-12)
+        for a, b, da, db in zip(grid[:-1], grid[1:], d[:-1], d[1:], strict=True)
+        if da * db < 0
+    ]
     return np.array(roots[:n])
 
 
@@ -353,8 +367,12 @@ def test_offsets_as_tables_and_point_mass_dicts():
     kw = dict(radius=6.0, attachment=0.0, span=span, mass=np.full(7, 10.0))
     kw |= dict(i_yy=np.full(7, 0.05), i_zz=np.full(7, 0.5), ei_flap=np.full(7, 2e5))
     kw |= dict(ei_lag=np.full(7, 1e7), gj=np.full(7, 5e4))
-    b = rm.Blade(**kw, cg_offset=np.linspace(0, 0.1, 7), tension_offset=0.02,
-                 point_masses=[{"s": 6.0, "mass": 2.0, "chordwise": 0.05, "inertia": (0.1, 0.2, 0.3)}])
+    b = rm.Blade(
+        **kw,
+        cg_offset=np.linspace(0, 0.1, 7),
+        tension_offset=0.02,
+        point_masses=[{"s": 6.0, "mass": 2.0, "chordwise": 0.05, "inertia": (0.1, 0.2, 0.3)}],
+    )
     s = b.sections
     np.testing.assert_allclose(s["cg_offset"], np.linspace(0, 0.1, 7))
     np.testing.assert_array_equal(s["tension_offset"], 0.02)

@@ -28,6 +28,7 @@ __all__ = [
     "InputError",
     "InputTypeError",
     "SolverError",
+    "PlausibilityWarning",
     "__version__",
 ]
 
@@ -38,6 +39,10 @@ class InputError(ValueError):
     field: str | None
     value: str | None
     line: int | None
+    file: str | None
+    # Set when one error lists several refused fields: dicts with `file`,
+    # `line`, `field`, `value` and `reason`.
+    refused: list[dict[str, Any]]
 
 class InputTypeError(TypeError): ...
 class SolverError(RuntimeError): ...
@@ -64,9 +69,14 @@ class Blade:
         gj: _ArrayLike,
         twist_deg: _ArrayLike | None = None,
         modes: _Modes3 | None = None,
-        point_masses: Iterable[tuple[float, float]] | None = None,
+        point_masses: Iterable[tuple[float, float] | dict[str, Any]] | None = None,
         basis: str | None = None,
         reference_rpm: float | None = None,
+        cg_offset: _ArrayLike | None = None,
+        tension_offset: _ArrayLike | None = None,
+        shear_offset: _ArrayLike | None = None,
+        ea: _ArrayLike | None = None,
+        inertia_twist_deg: _ArrayLike | None = None,
     ) -> Blade: ...
     @staticmethod
     def uniform(
@@ -80,9 +90,13 @@ class Blade:
         ei_lag: float,
         gj: float,
         modes: _Modes3 | None = None,
-        point_masses: Iterable[tuple[float, float]] | None = None,
+        point_masses: Iterable[tuple[float, float] | dict[str, Any]] | None = None,
         basis: str | None = None,
         reference_rpm: float | None = None,
+        cg_offset: float | None = None,
+        tension_offset: float | None = None,
+        shear_offset: float | None = None,
+        ea: float | None = None,
     ) -> Blade: ...
     @staticmethod
     def from_frequencies(
@@ -96,9 +110,13 @@ class Blade:
         flap_rad_s: float,
         torsion_rad_s: float,
         modes: _Modes3 | None = None,
-        point_masses: Iterable[tuple[float, float]] | None = None,
+        point_masses: Iterable[tuple[float, float] | dict[str, Any]] | None = None,
         basis: str | None = None,
         reference_rpm: float | None = None,
+        cg_offset: float | None = None,
+        tension_offset: float | None = None,
+        shear_offset: float | None = None,
+        ea: float | None = None,
     ) -> Blade: ...
     @staticmethod
     def from_bmodes(
@@ -111,9 +129,9 @@ class Blade:
     def from_elastodyn(
         path: str | PathLike[str],
         *,
-        gj: _ArrayLike,
-        i_yy: _ArrayLike,
-        i_zz: _ArrayLike,
+        gj: _ArrayLike | None = None,
+        i_yy: _ArrayLike | None = None,
+        i_zz: _ArrayLike | None = None,
         radius: float | None = None,
         attachment: float | None = None,
         modes: _Modes3 | None = None,
@@ -139,6 +157,8 @@ class Blade:
     def reference_rpm(self) -> float | None: ...
     @property
     def sections(self) -> dict[str, npt.NDArray[np.float64]]: ...
+    @property
+    def point_masses(self) -> list[dict[str, Any]]: ...
     def matrices(self, collective_deg: float = 0.0, coning_deg: float = 0.0) -> dict[str, Any]: ...
     @property
     def radius(self) -> float: ...
@@ -297,6 +317,10 @@ class Modes:
     @property
     def rpm(self) -> float: ...
     @property
+    def collective_deg(self) -> float: ...
+    @property
+    def coning_deg(self) -> float: ...
+    @property
     def vectors(self) -> npt.NDArray[np.complex128]: ...
     @property
     def energy_fractions(self) -> npt.NDArray[np.float64]: ...
@@ -346,7 +370,7 @@ class Rotor:
         self,
         rpm: float | _ArrayLike,
         params: dict[str, _ArrayLike] | None = None,
-        n_modes: int = 8,
+        n_modes: int | None = None,
         vectors: bool = False,
         collective_deg: float | None = None,
         coning_deg: float | None = None,
@@ -372,8 +396,8 @@ class Rotor:
         self,
         rpm: float,
         parameters: Sequence[str] | str,
-        collective_deg: float = 0.0,
-        coning_deg: float = 0.0,
+        collective_deg: float | None = None,
+        coning_deg: float | None = None,
         method: str = "lagrange",
     ) -> Sensitivities: ...
     def solve_for(
@@ -386,8 +410,8 @@ class Rotor:
         *,
         rpm: float,
         bounds: tuple[float, float],
-        collective_deg: float = 0.0,
-        coning_deg: float = 0.0,
+        collective_deg: float | None = None,
+        coning_deg: float | None = None,
         method: str = "lagrange",
     ) -> Solved: ...
     def campbell(
@@ -403,7 +427,7 @@ class Rotor:
     def _campbell(
         self,
         rpm: _ArrayLike,
-        n_modes: int = 8,
+        n_modes: int | None = None,
         collective_deg: float | None = None,
         coning_deg: float | None = None,
         method: str = "lagrange",
@@ -427,7 +451,7 @@ class Rotor:
         parameter: str,
         values: _ArrayLike,
         rpm: float | None = None,
-        n_modes: int = 8,
+        n_modes: int | None = None,
         parameter2: str | None = None,
         values2: _ArrayLike | None = None,
         collective_deg: float | None = None,
@@ -464,7 +488,7 @@ class Rotor:
         self,
         modes: Iterable[_Modes3],
         rpm: float,
-        n_modes: int = 6,
+        n_modes: int | None = None,
         collective_deg: float | None = None,
         coning_deg: float | None = None,
         method: str = "lagrange",

@@ -590,10 +590,7 @@ def blade_to_bmodes(self: _core.Blade, path, rpm=0.0, hub_conn=1, n_el=40) -> pa
     ea_col = np.where(np.isfinite(s["ea"]), s["ea"], big)
     sec = path.with_name(path.stem + "_sec_props.dat")
     rows = "\n".join(
-        " ".join(
-            f"{x:.10e}"
-            for x in (sp / length, tw, twi, m, iy, iz, ef, el, gj, ea, cg, sc, tc)
-        )
+        " ".join(f"{x:.10e}" for x in (sp / length, tw, twi, m, iy, iz, ef, el, gj, ea, cg, sc, tc))
         for sp, tw, twi, m, iy, iz, ef, el, gj, ea, cg, sc, tc in zip(
             s["span"],
             s["twist_deg"],
@@ -859,7 +856,7 @@ def blade_from_elastodyn(
         if value is None and name not in extra:
             raise _error(
                 f"`{name}` is needed: this ElastoDyn file has no "
-                f"{ {'gj': 'GJStff', 'i_yy': 'FlpIner', 'i_zz': 'EdgIner'}[name]} column",
+                f"{ {'gj': 'GJStff', 'i_yy': 'FlpIner', 'i_zz': 'EdgIner'}[name] } column",
                 file=path,
                 field=name,
             )
