@@ -380,3 +380,94 @@ def test_offsets_as_tables_and_point_mass_dicts():
     assert b.point_masses[0]["inertia"] == (0.1, 0.2, 0.3)
     with pytest.raises(rm.InputError, match="point_masses\\[0\\]"):
         rm.Blade(**kw, point_masses=[{"s": 6.0, "mass": 2.0, "offset": 0.1}])
+
+
+# --- ElastoDyn blade files with FAST v7's property columns -------------------
+
+
+def elastodyn_v7(tmp_path, flp_cg=None, ea_unit="(N)"):
+    """The NREL 5-MW ElastoDyn blade file pybmodes ships, with FAST v7's
+    torsion, axial, inertia and offset columns added (values made up here,
+    scaled from the file's own stiffnesses)."""
+    pybmodes = pytest.importorskip("pybmodes")
+    src = (
+        pathlib.Path(pybmodes.__file__).parent
+        / "_examples/reference_decks/nrel5mw_land/NRELOffshrBsline5MW_Blade.dat"
+    )
+    lines = src.read_text().splitlines()
+    head = next(i for i, x in enumerate(lines) if x.split()[:1] == ["BlFract"])
+    n = int(lines[3].split()[0])
+    names = ["GJStff", "EAStff", "FlpIner", "EdgIner", "EdgcgOf", "EdgEAOf", "FlpcgOf"]
+    units = ["(Nm^2)", ea_unit, "(kg-m)", "(kg-m)", "(m)", "(m)", "(m)"]
+    lines[head] += "  " + "  ".join(names)
+    lines[head + 1] += "  " + "  ".join(units)
+    rows = []
+    for i in range(n):
+        t = [float(x) for x in lines[head + 2 + i].split()]
+        frac, mass, flp, edg = t[0], t[2], t[3], t[4]
+        cg = 0.0 if flp_cg is None or i not in flp_cg else 0.01
+        extra = (0.2 * flp, 50.0 * edg / 4.0, 0.02 * mass, 0.3 * mass, 0.1 * (1 - frac), 0.02, cg)
+        rows.append(extra)
+        lines[head + 2 + i] += "  " + "  ".join(f"{x:.6e}" for x in extra)
+    path = tmp_path / "blade_v7.dat"
+    path.write_text("\n".join(lines) + "\n")
+    return path, np.array(rows), head
+
+
+def test_elastodyn_v7_columns_are_read_by_default(tmp_path):
+    path, rows, _ = elastodyn_v7(tmp_path)
+    damping = ("BldFlDmp(1)", "BldFlDmp(2)", "BldEdDmp(1)")
+    blade = rm.Blade.from_elastodyn(path, radius=63.0, attachment=1.5, ignore=damping)
+    s = blade.sections
+    for key, col in (("gj", 0), ("ea", 1), ("i_yy", 2), ("i_zz", 3), ("cg_offset", 4)):
+        np.testing.assert_allclose(s[key], rows[:, col], rtol=1e-6)
+    # ElastoDyn's elastic axis is both the shear and the tension centre.
+    np.testing.assert_allclose(s["shear_offset"], rows[:, 5], rtol=1e-6)
+    np.testing.assert_allclose(s["tension_offset"], rows[:, 5], rtol=1e-6)
+    with pytest.raises(rm.InputError, match="given twice"):
+        rm.Blade.from_elastodyn(path, radius=63.0, attachment=1.5, gj=1e6, ignore=damping)
+
+
+def test_elastodyn_refusals_come_in_one_error(tmp_path):
+    path, _, head = elastodyn_v7(tmp_path, flp_cg={3, 7})
+    with pytest.raises(rm.InputError) as e:
+        rm.Blade.from_elastodyn(path, radius=63.0, attachment=1.5)
+    got = [(r["field"], r["line"]) for r in e.value.refused]
+    assert got == [
+        ("BldFlDmp(1)", 5),
+        ("BldFlDmp(2)", 6),
+        ("BldEdDmp(1)", 7),
+        ("FlpcgOf", head + 2 + 3 + 1),
+        ("FlpcgOf", head + 2 + 7 + 1),
+    ]
+    assert all(str(path) == r["file"] for r in e.value.refused)
+
+
+def test_elastodyn_v7_units_are_checked(tmp_path):
+    path, _, head = elastodyn_v7(tmp_path, ea_unit="(lbf)")
+    with pytest.raises(rm.InputError) as e:
+        rm.Blade.from_elastodyn(path, radius=63.0, attachment=1.5)
+    assert (e.value.field, e.value.line) == ("EAStff", head + 2)
+
+
+def test_offsets_and_tip_geometry_round_trip_through_toml(tmp_path):
+    kw = dict(radius=6.0, attachment=0.3, mass=10.0, i_yy=0.05, i_zz=0.5)
+    kw |= dict(ei_flap=2e5, ei_lag=1e7, gj=5e4, modes=(3, 3, 2))
+    tip = {"s": 5.7, "mass": 2.0, "chordwise": 0.05, "normal": 0.01, "axial": 0.1}
+    tip["inertia"] = (0.1, 0.2, 0.3)
+    blade = rm.Blade.uniform(
+        **kw, cg_offset=0.1, tension_offset=0.02, shear_offset=-0.03, ea=1e9, point_masses=[tip]
+    )
+    rotor = rm.Rotor(blade)
+    path = tmp_path / "r.toml"
+    path.write_text(rotor.to_toml())
+    text = path.read_text()
+    for key in ("cg_offset", "tension_offset", "shear_offset", "ea", "chordwise", "inertia"):
+        assert key in text
+    back = rm.load(path)
+    for key in ("cg_offset", "tension_offset", "shear_offset", "ea"):
+        np.testing.assert_allclose(back.blade.sections[key], blade.sections[key])
+    assert back.blade.point_masses == blade.point_masses
+    np.testing.assert_allclose(
+        back.modes(rpm=300.0).frequency, rotor.modes(rpm=300.0).frequency, rtol=1e-12
+    )

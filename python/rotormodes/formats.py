@@ -894,6 +894,15 @@ _ED_UNITS = {
     "BMassDen": "(kg/m)",
     "FlpStff": "(Nm^2)",
     "EdgStff": "(Nm^2)",
+    # FAST v7's further columns, read when present.
+    "GJStff": "(Nm^2)",
+    "EAStff": "(N)",
+    "FlpIner": "(kg m)",
+    "EdgIner": "(kg m)",
+    "EdgcgOf": "(m)",
+    "EdgEAOf": "(m)",
+    "FlpcgOf": "(m)",
+    "FlpEAOf": "(m)",
 }
 
 
