@@ -249,21 +249,22 @@ def test_certification_blade_with_cg_offsets_matches_pybmodes_converged(tmp_path
     np.testing.assert_allclose(
         theirs, peer(write_cert_deck(tmp_path, "nosc192", sc=False, mesh=even(192))), rtol=5e-4
     )
-    mine = ours(bmi, 60.0, (20, 20, 12))
-    # Our own convergence at (20, 20, 12) shapes: the change from (14, 14, 8).
+    mine = ours(bmi, 60.0, (20, 20, 20))
+    # Our own convergence at (20, 20, 20) shapes: the change from (14, 14, 8).
     own = np.max(np.abs(ours(bmi, 60.0, (14, 14, 8)) / mine - 1))
     assert own < 1.5e-3
     gap = mine / theirs - 1
     print("c.g. offsets kept, ours / pybmodes - 1:", np.round(gap, 5))
     # Each side's residual discretization error (ours below its last
     # change, pybmodes' 5e-4) bounds the gap, but for the torsion-dominated
-    # sixth mode (10.23 Hz), where ours is 1.5e-3 below pybmodes: more than
-    # the two discretization errors, not explained yet (measured, held here).
+    # sixth mode, where pybmodes' own torsion error on this blade (its
+    # rigidity falls 140-fold over the inner fifth) is larger: measured
+    # against the torsion FE model written here (test below), 1.9e-3.
     bending = [0, 1, 2, 3, 4, 6, 7]
     assert np.max(np.abs(gap[bending])) < own + 5e-4
-    assert abs(gap[5]) < 2e-3
+    assert abs(gap[5]) < own + pybmodes_torsion_error(tmp_path)
     # The offsets move the modes the same way in both programs.
-    no_cg = rm.Rotor.from_bmodes(bmi, modes=(20, 20, 12), ignore=("cg_offst",))
+    no_cg = rm.Rotor.from_bmodes(bmi, modes=(20, 20, 20), ignore=("cg_offst",))
     shift_ours = mine / np.asarray(no_cg.modes(rpm=60.0).frequency[:8]) - 1
     txt = bmi.with_name("nosc_sec.dat").read_text().splitlines()
     rows = [" ".join(r.split()[:10] + ["0", "0", "0"]) for r in txt[5:]]
@@ -294,12 +295,14 @@ def test_certification_blade_with_tip_mass_matches_pybmodes_converged(tmp_path):
     theirs = peer(theirs_deck)
     coarse = write_cert_deck(tmp_path, "tipp192", sc=False, rpm=0.0, tip=swapped, mesh=even(192))
     np.testing.assert_allclose(theirs, peer(coarse), rtol=5e-4)
-    mine = ours(mine_deck, 0.0, (20, 20, 12))
+    mine = ours(mine_deck, 0.0, (20, 20, 20))
     own = np.max(np.abs(ours(mine_deck, 0.0, (14, 14, 8)) / mine - 1))
     assert own < 1.5e-3
     gap = mine / theirs - 1
     print("tip mass, ours / pybmodes - 1:", np.round(gap, 5))
-    assert np.max(np.abs(gap)) < own + 5e-4
+    bending = [0, 1, 2, 3, 4, 6, 7]
+    assert np.max(np.abs(gap[bending])) < own + 5e-4
+    assert abs(gap[5]) < own + pybmodes_torsion_error(tmp_path)  # as above
 
 
 @pytest.mark.peer
@@ -313,6 +316,57 @@ def test_full_certification_deck_differs_from_pybmodes_by_the_shear_centre_only(
     print("full deck (shear-centre offsets kept), ours / pybmodes - 1:", np.round(gap, 4))
     assert np.max(np.abs(gap)) > 5e-3
     assert np.max(np.abs(gap)) < 3e-2
+
+
+def torsion_fe(n=2000):
+    """First torsion frequency (rad/s) of the nonrotating certification
+    blade without offsets: -(GJ φ')' = ω² I_p φ, clamped-free, on linear
+    elements (the stations among the nodes, 4-point Gauss on the linearly
+    interpolated GJ and I_p = flp_iner + edge_iner), written here."""
+    from scipy.linalg import eigh
+
+    x, gj, ip = CERT_SECTIONS[:, 0] * 33.25, CERT_SECTIONS[:, 7], CERT_SECTIONS[:, 3:5].sum(1)
+    nodes = np.unique(np.concatenate([np.linspace(0.0, 33.25, n + 1), x]))
+    k, m = np.zeros((nodes.size,) * 2), np.zeros((nodes.size,) * 2)
+    xi, wt = np.polynomial.legendre.leggauss(4)
+    for e, (a, b) in enumerate(zip(nodes[:-1], nodes[1:], strict=True)):
+        h = b - a
+        for q, w in zip(xi, wt, strict=True):
+            s = a + (q + 1) * h / 2
+            shape, slope = np.array([b - s, s - a]) / h, np.array([-1.0, 1.0]) / h
+            k[e : e + 2, e : e + 2] += w * h / 2 * np.interp(s, x, gj) * np.outer(slope, slope)
+            m[e : e + 2, e : e + 2] += w * h / 2 * np.interp(s, x, ip) * np.outer(shape, shape)
+    return float(np.sqrt(eigh(k[1:, 1:], m[1:, 1:], eigvals_only=True, subset_by_index=[0, 0])[0]))
+
+
+def bare_deck(tmp_path, name):
+    """The certification deck, nonrotating, without offsets."""
+    bmi = write_cert_deck(tmp_path, name, sc=False, rpm=0.0, mesh=even(384))
+    sec = bmi.with_name(f"{name}_sec.dat")
+    txt = sec.read_text().splitlines()
+    sec.write_text("\n".join(txt[:5] + [" ".join(r.split()[:10] + ["0"] * 3) for r in txt[5:]]))
+    return bmi
+
+
+def pybmodes_torsion_error(tmp_path):
+    f = peer(bare_deck(tmp_path, "bare_torsion"))
+    return float(np.min(np.abs(f / torsion_fe() - 1)))
+
+
+@pytest.mark.peer
+def test_torsion_of_the_certification_blade_against_a_torsion_fe_model(tmp_path):
+    """Without offsets and nonrotating the torsion mode is uncoupled: ours
+    and pybmodes against the torsion FE model written here (converged:
+    1000 and 2000 elements agree to 1e-5)."""
+    exact = torsion_fe()
+    assert abs(torsion_fe(1000) / exact - 1) < 1e-5
+    bmi = bare_deck(tmp_path, "bare")
+    f = ours(bmi, 0.0, (20, 20, 20))
+    mine = f[np.argmin(np.abs(f / exact - 1))]
+    print("torsion FE", exact / 2 / np.pi, "Hz; ours - 1:", mine / exact - 1)
+    print("pybmodes - 1:", pybmodes_torsion_error(tmp_path))
+    assert abs(mine / exact - 1) < 3e-4
+    assert pybmodes_torsion_error(tmp_path) < 2.5e-3
 
 
 # --- Dokumaci's exact solution, written here --------------------------------
