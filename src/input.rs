@@ -51,6 +51,9 @@ struct FileIn {
     operating: Option<OperatingSpec>,
     #[serde(default)]
     retention: Vec<toml::Value>,
+    /// Read by [`crate::aero::Aerodynamics::from_toml`].
+    #[serde(default)]
+    aerodynamics: Option<toml::Value>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -282,6 +285,9 @@ impl Rotor {
     pub fn from_toml(text: &str) -> Result<Rotor> {
         let spec: FileIn = parse(text)?;
         let at = Located::new(text);
+        if spec.aerodynamics.is_some() {
+            crate::aero::Aerodynamics::from_toml(text)?;
+        }
         let b = spec.blade;
         let modes = ModeCounts::new(b.modes[0], b.modes[1], b.modes[2]);
         let pm: Vec<(f64, f64)> = b.point_masses.iter().map(|p| (p.s, p.mass)).collect();

@@ -21,6 +21,7 @@
 // deliberately catch NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod aero;
 pub mod analysis;
 pub mod assembly;
 pub mod batch;
@@ -28,6 +29,7 @@ pub mod blade;
 pub mod eigen;
 pub mod error;
 pub mod ground_resonance;
+pub mod hover;
 pub mod hqr;
 pub mod input;
 pub mod modes;

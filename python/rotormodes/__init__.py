@@ -32,16 +32,20 @@ from ._core import (
 )
 from .energy import EnergyByPart
 from .ground_resonance import GroundResonance
+from .hover import Aerodynamics, Hover, HoverSweep
 from .io import load, save
 from .placement import Placement
 from .results import Campbell, Sweep
 from .sensitivity import Sensitivities, Solved
 
 __all__ = [
+    "Aerodynamics",
     "Blade",
     "Campbell",
     "EnergyByPart",
     "GroundResonance",
+    "Hover",
+    "HoverSweep",
     "InputError",
     "InputTypeError",
     "Modes",

@@ -14,6 +14,12 @@ from .sensitivity import Sensitivities, Solved
 
 __version__: str
 __all__ = [
+    "Aerodynamics",
+    "Hover",
+    "HoverSweep",
+    "_hover",
+    "_hover_sweep",
+    "_hover_sensitivities",
     "Blade",
     "Retention",
     "Rotor",
@@ -384,6 +390,37 @@ class Rotor:
         coning_deg: float = 0.0,
         method: str = "lagrange",
     ) -> Solved: ...
+    def hover(
+        self,
+        rpm: float,
+        collective_deg: float,
+        aerodynamics: Aerodynamics,
+        precone_deg: float = 0.0,
+    ) -> Hover: ...
+    def hover_stability(
+        self,
+        rpm: float,
+        collective_deg: _ArrayLike,
+        aerodynamics: Aerodynamics,
+        n_modes: int = 6,
+        precone_deg: float = 0.0,
+    ) -> HoverSweep: ...
+    def hover_campbell(
+        self,
+        rpm: _ArrayLike,
+        collective_deg: float,
+        aerodynamics: Aerodynamics,
+        n_modes: int = 6,
+        precone_deg: float = 0.0,
+    ) -> HoverSweep: ...
+    def hover_sensitivities(
+        self,
+        rpm: float,
+        collective_deg: float,
+        aerodynamics: Aerodynamics,
+        parameters: Sequence[str] | str,
+        precone_deg: float = 0.0,
+    ) -> Sensitivities: ...
     def campbell(
         self,
         rpm: _ArrayLike,
@@ -564,3 +601,127 @@ class _GroundResonance:
     def rotor(self) -> Rotor: ...
     @staticmethod
     def hub_from_toml(text: str) -> dict[str, float]: ...
+
+@final
+class Aerodynamics:
+    """Quasi-steady strip-theory aerodynamics of a hovering rotor
+    (docs/theory.md §9)."""
+
+    def __new__(
+        cls,
+        blades: int | None = None,
+        *,
+        chord: float | _ArrayLike,
+        lift_slope: float | None = None,
+        drag_coefficient: float | None = None,
+        air_density: float | None = None,
+        root_cutout: float | None = None,
+    ) -> Aerodynamics: ...
+    @property
+    def blades(self) -> int: ...
+    @property
+    def chord(self) -> float | npt.NDArray[np.float64]: ...
+    @property
+    def lift_slope(self) -> float: ...
+    @property
+    def drag_coefficient(self) -> float: ...
+    @property
+    def air_density(self) -> float: ...
+    @property
+    def root_cutout(self) -> float | None: ...
+    def solidity(self, blade: Blade) -> float: ...
+    def lock_number(self, blade: Blade) -> float: ...
+    def with_params(self, **params: float) -> Aerodynamics: ...
+    @staticmethod
+    def from_toml(text: str) -> Aerodynamics | None: ...
+    def to_toml(self) -> str: ...
+
+@final
+class Hover:
+    """Hover modes about the steady hover state."""
+
+    @property
+    def frequency(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def kind(self) -> list[str]: ...
+    @property
+    def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+    @property
+    def real_roots(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def stable(self) -> list[bool]: ...
+    @property
+    def is_stable(self) -> bool: ...
+    @property
+    def equilibrium(self) -> dict[str, Any]: ...
+    @property
+    def modes(self) -> Modes: ...
+    @property
+    def rpm(self) -> float: ...
+    @property
+    def collective_deg(self) -> float: ...
+    def table(self, n_modes: int | None = None) -> str: ...
+    def __len__(self) -> int: ...
+
+@final
+class HoverSweep:
+    """Hover modes over collective or rotor speed, followed by shape."""
+
+    @property
+    def swept(self) -> str: ...
+    @property
+    def collective_deg(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def rpm(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def frequency(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+    @property
+    def kind(self) -> list[str]: ...
+    @property
+    def kind_at(self) -> list[list[str]]: ...
+    @property
+    def stable(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def equilibrium(self) -> dict[str, npt.NDArray[np.float64]]: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    def crossings(self, k: int) -> list[float]: ...
+    def plot(
+        self,
+        modes: Sequence[int] | None = None,
+        ax: Any = None,
+        path: str | PathLike[str] | None = None,
+        title: str | None = None,
+    ) -> Any: ...
+    def __len__(self) -> int: ...
+
+def _hover(
+    rotor: Rotor,
+    rpm: float,
+    collective_deg: float,
+    aerodynamics: Aerodynamics,
+    precone_deg: float = 0.0,
+) -> Hover: ...
+def _hover_sweep(
+    rotor: Rotor,
+    swept: str,
+    values: _ArrayLike,
+    fixed: float,
+    aerodynamics: Aerodynamics,
+    n_modes: int = 6,
+    precone_deg: float = 0.0,
+) -> HoverSweep: ...
+def _hover_sensitivities(
+    rotor: Rotor,
+    rpm: float,
+    collective_deg: float,
+    aerodynamics: Aerodynamics,
+    parameters: Sequence[str] | str,
+    precone_deg: float = 0.0,
+) -> dict[str, Any]: ...

@@ -17,7 +17,7 @@ import warnings
 
 import numpy as np
 
-from . import _core, paper
+from . import _core, cli_hover, paper
 from ._output import write_csv as _write_csv
 from .io import DESIGN_EXAMPLES, load, load_example
 
@@ -224,6 +224,8 @@ def build_parser() -> argparse.ArgumentParser:
         default=0.0,
         help="damping-ratio margin for --required-damping (default 0)",
     )
+
+    cli_hover.add_parser(sub, _add_source, parse_values)
 
     e = sub.add_parser(
         "example",
@@ -602,6 +604,12 @@ def _cmd_ground_resonance(args) -> None:
             print(f"{r:5.0f}  " + "  ".join(cells))
 
 
+def _cmd_hover(args) -> None:
+    rotor = _rotor(args)
+    text = open(args.file).read() if args.file else None
+    cli_hover.run(args, rotor, text, CliError)
+
+
 def _cmd_paper(args) -> None:
     from .report import write_paper_report
 
@@ -625,6 +633,7 @@ def main(argv: list[str] | None = None) -> int:
             "divergence": _cmd_divergence,
             "paper": _cmd_paper,
             "ground-resonance": _cmd_ground_resonance,
+            "hover": _cmd_hover,
         }[args.command](args)
     except (_core.InputError, _core.InputTypeError, _core.SolverError, CliError, OSError) as e:
         print(f"rotormodes: error: {e}", file=sys.stderr)

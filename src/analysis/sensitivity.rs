@@ -493,7 +493,7 @@ pub const MATCH_MAC: f64 = 0.9;
 
 /// A mode's own validity: repeated, at an exceptional point or nearly
 /// defective (condition number `kappa`), or valid.
-fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
+pub(crate) fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
     let lam = modes.eigenvalues[k];
     let repeated = modes
         .eigenvalues
@@ -513,7 +513,7 @@ fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
 
 /// The frequency and damping-ratio rates from `dλ`, the warnings of the
 /// masked entries, and the result.
-fn finish(
+pub(crate) fn finish(
     params: &[&str],
     values: Vec<f64>,
     modes: &Modes,
@@ -654,7 +654,7 @@ fn left_vector(
 }
 
 /// `pinv(Gᵀ)` (`n_rows × 5`) of raw constraint rows `G`, and the rank.
-fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
+pub(crate) fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
     if g.is_empty() {
         return Ok((vec![], 0));
     }
@@ -672,7 +672,7 @@ fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
 }
 
 /// `−pinv(Gᵀ) r`: the multipliers of `P x + Gᵀμ = 0`.
-fn mult(pinv: &[[f64; 5]], r: &[c64; 5]) -> Vec<c64> {
+pub(crate) fn mult(pinv: &[[f64; 5]], r: &[c64; 5]) -> Vec<c64> {
     pinv.iter().map(|row| -(0..5).map(|t| r[t] * row[t]).sum::<c64>()).collect()
 }
 

@@ -4,6 +4,7 @@
 mod blade;
 mod convert;
 mod ground_resonance;
+mod hover;
 mod modes;
 mod paper_data;
 mod placement;
@@ -92,6 +93,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
+    hover::register(m)?;
     placement::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.

@@ -11,7 +11,7 @@ use super::rotor::Rotor;
 use crate::rotor::Operating;
 use crate::Method;
 
-fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+pub(crate) fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     if let Ok(s) = obj.extract::<String>() {
         return Ok(vec![s]);
     }
@@ -49,6 +49,18 @@ pub(crate) fn _sensitivities<'py>(
         let refs: Vec<&str> = params.iter().map(String::as_str).collect();
         inner.sensitivities(&op, &refs, method)
     })?;
+    sensitivities_dict(py, &s, op.rpm, op.collective_deg, op.coning_deg)
+}
+
+/// The arrays of a [`crate::analysis::Sensitivities`] at an operating point
+/// (what `rotormodes.Sensitivities` is built from).
+pub(crate) fn sensitivities_dict<'py>(
+    py: Python<'py>,
+    s: &crate::analysis::Sensitivities,
+    rpm: f64,
+    collective_deg: f64,
+    coning_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
     let (m, p) = (s.eigenvalues.len(), s.params.len());
     let grid = |v: &Vec<Vec<f64>>| Array2::from_shape_fn((m, p), |(i, j)| v[i][j]).into_pyarray(py);
     let (nf, nz) = s.normalized();
@@ -73,9 +85,9 @@ pub(crate) fn _sensitivities<'py>(
     d.set_item("warnings", s.warnings.clone())?;
     d.set_item("residual", s.residual)?;
     d.set_item("table", s.table())?;
-    d.set_item("rpm", op.rpm)?;
-    d.set_item("collective_deg", op.collective_deg)?;
-    d.set_item("coning_deg", op.coning_deg)?;
+    d.set_item("rpm", rpm)?;
+    d.set_item("collective_deg", collective_deg)?;
+    d.set_item("coning_deg", coning_deg)?;
     Ok(d)
 }
 

@@ -1,0 +1,160 @@
+"""Hover aeroelastic stability (docs/theory.md §9) against references we
+did not write into the solver: closed forms of the rigid blade (W. Johnson,
+*Helicopter Theory*, 1980, §§5.1, 9.x; Ormiston & Hodges, J. AHS 17(2),
+1972), the rigid flap-lag model of Ormiston & Hodges derived and solved
+independently in ``tests/hover_reference.py``, and their paper's
+qualitative result for a stiff-inplane rotor."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hover_reference import RigidFlapLag, spring_matrix
+
+import rotormodes as rm
+
+INF = float("inf")
+RPM = 300.0
+OMEGA = RPM * math.pi / 30.0
+# Rotor of the comparisons: R = 6 m, 4 blades, γ = 5, σ = 0.05 with a = 5.73
+# (m = 0.05·3πρaR²/(4γ), c = γm/(3ρaR)), c_d0 = 0.01, sea level.
+R, NB, GAMMA, SIGMA, A, CD, RHO = 6.0, 4, 5.0, 0.05, 5.73, 0.01, 1.225
+MASS = SIGMA * 3 * math.pi * RHO * A * R**2 / (NB * GAMMA)
+CHORD = GAMMA * MASS / (3 * RHO * A * R)
+
+
+def near_rigid(offset=0.0, modes=(2, 2, 1)):
+    """The issue's near-rigid blade: EI 1e11, GJ 1e9, negligible inertias."""
+    return rm.Blade.uniform(
+        radius=R, attachment=offset, mass=MASS, i_yy=1e-6, i_zz=1e-6,
+        ei_flap=1e11, ei_lag=1e11, gj=1e9, modes=modes,
+    )
+
+
+def air(drag=CD):
+    return rm.Aerodynamics(blades=NB, chord=CHORD, lift_slope=A, drag_coefficient=drag, air_density=RHO)
+
+
+def springs(nu_flap, nu_lag, offset=0.0):
+    """Hinge springs giving rotating frequencies ν (per rev) of a rigid blade
+    hinged at ``offset`` (Johnson §9: ν_β² = 1 + 3e/2L + K/IΩ², ν_ζ² = 3e/2L + K/IΩ²)."""
+    L = R - offset
+    inertia = MASS * L**3 / 3
+    ratio = 1.5 * offset / L
+    return (nu_lag**2 - ratio) * inertia * OMEGA**2, (nu_flap**2 - 1 - ratio) * inertia * OMEGA**2
+
+
+def rotor_with(k, offset=0.0, delta3=0.0):
+    """Hinge at the attachment, springs ``k`` (2×2 over lag, flap), rigid pitch link."""
+    kk = np.zeros((5, 5))
+    kk[1, 1], kk[1, 3], kk[3, 1], kk[3, 3] = k[0, 0], k[0, 1], k[1, 0], k[1, 1]
+    ret = rm.Retention().hinge(at=0.0, kind="both").pitch_link(
+        k_c=INF, e_theta=0.2, delta3_deg=delta3, hinge=0.0
+    )
+    if np.any(kk):
+        ret = ret.root_stiffness(kk)
+    return rm.Rotor(near_rigid(offset), ret)
+
+
+def reference(k, offset=0.0, delta3=0.0, drag=CD):
+    return RigidFlapLag(
+        radius=R, offset=offset, mass=MASS, blades=NB, chord=CHORD, lift_slope=A, drag=drag,
+        density=RHO, omega=OMEGA, k=k, delta3_deg=delta3,
+    )
+
+
+def pick(h, family):
+    k = [i for i, name in enumerate(h.kind) if name == f"{family} 1"]
+    assert len(k) == 1, h.kind
+    return h.eigenvalues[k[0]]
+
+
+def test_flap_alone_matches_the_closed_form():
+    """Rigid flap hinged at the rotor centre, lag held, λ = 0 (θ = 0), no
+    drag: λ/Ω = −γ/16 ± i√(ν² − (γ/16)²) (Johnson, Helicopter Theory §9.2)."""
+    for nu in (1.0, 1.15):
+        k_beta = (nu**2 - 1) * MASS * R**3 / 3 * OMEGA**2
+        ret = rm.Retention().hinge(at=0.0, kind="both").root_springs(k_xi=INF, k_beta=k_beta)
+        ret = ret.pitch_link(k_c=INF, e_theta=0.2)
+        h = rm.Rotor(near_rigid(), ret).hover(rpm=RPM, collective_deg=0.0, aerodynamics=air(0.0))
+        assert h.equilibrium["inflow"] == 0.0 or abs(h.equilibrium["inflow"]) < 1e-12
+        lam = pick(h, "flap") / OMEGA
+        g = air(0.0).lock_number(near_rigid())
+        assert abs(g - GAMMA) < 1e-9 * GAMMA
+        want = complex(-g / 16, math.sqrt(nu**2 - (g / 16) ** 2))
+        assert abs(lam - want) < 2e-5 * abs(want), (lam, want)
+
+
+def test_lag_alone_matches_the_closed_form():
+    """Rigid lag hinged at the rotor centre, flap held: ζ = (γ/4)(λθ/3 +
+    c_d0/2a)/ν_ζ (Johnson). Exact at θ = 0 (drag alone); the λθ term is the
+    small-angle limit, so the difference from it falls like λ²."""
+    nu = 0.7
+    k_xi = nu**2 * MASS * R**3 / 3 * OMEGA**2
+    ret = rm.Retention().hinge(at=0.0, kind="both").root_springs(k_xi=k_xi, k_beta=INF)
+    rotor = rm.Rotor(near_rigid(), ret.pitch_link(k_c=INF, e_theta=0.2))
+    closed = lambda lam, th: GAMMA / 4 * (lam * th / 3 + CD / (2 * A)) / nu  # noqa: E731
+    h = rotor.hover(rpm=RPM, collective_deg=0.0, aerodynamics=air())
+    z = -pick(h, "lag").real / abs(pick(h, "lag"))
+    assert abs(z - closed(0.0, 0.0)) < 2e-6 * z
+    errors = []
+    for th in (2.0, 4.0, 8.0):
+        h = rotor.hover(rpm=RPM, collective_deg=th, aerodynamics=air())
+        lam = h.equilibrium["inflow"]
+        z = -pick(h, "lag").real / abs(pick(h, "lag"))
+        induced = z - closed(0.0, 0.0)
+        errors.append((lam, abs(induced / (GAMMA / 4 * lam * math.radians(th) / 3 / nu) - 1)))
+    # The relative error of the induced-drag part is O(λ) or smaller and
+    # falls with the collective.
+    assert errors[0][1] < errors[1][1] < errors[2][1] < 0.2, errors
+
+
+ROTORS = {
+    # articulated: hinge offset 5 %, no springs
+    "articulated": dict(offset=0.3, nu=None),
+    # soft-inplane hingeless (springs at the centre), R_s = 0
+    "soft-inplane": dict(offset=0.0, nu=(1.15, 0.7)),
+    # stiff-inplane hingeless, R_s = 0
+    "stiff-inplane": dict(offset=0.0, nu=(1.15, 1.4)),
+}
+
+
+def case_k(name, theta):
+    c = ROTORS[name]
+    if c["nu"] is None:
+        return np.zeros((2, 2)), c["offset"]
+    kl, kf = springs(*c["nu"], c["offset"])
+    return spring_matrix(kl, kf, theta, 0.0), c["offset"]
+
+
+@pytest.mark.parametrize("name", list(ROTORS))
+def test_rigid_flap_lag_model_over_collective(name):
+    """The near-rigid blade on hinges and springs against the rigid flap-lag
+    model derived in tests/hover_reference.py, 0-12 deg: flap and lag
+    frequencies and damping, coning, lag angle, inflow, C_T."""
+    worst = dict(freq=0.0, zeta=0.0, coning=0.0, lag=0.0, inflow=0.0, ct=0.0)
+    guess = (0.0, 0.0, 0.0)
+    for th in np.linspace(0.0, 12.0, 7):
+        k, e = case_k(name, 0.0)
+        ref = reference(k, e)
+        y, lamb, flap = ref.modes(math.radians(th), guess)
+        guess = tuple(y)
+        h = rotor_with(k, e).hover(rpm=RPM, collective_deg=th, aerodynamics=air())
+        eq = h.equilibrium
+        for fam, want in (("flap", lamb[flap > 0.5][0]), ("lag", lamb[flap < 0.5][0])):
+            got = pick(h, fam)
+            worst["freq"] = max(worst["freq"], abs(abs(got) / abs(want) - 1))
+            zg, zw = -got.real / abs(got), -want.real / abs(want)
+            worst["zeta"] = max(worst["zeta"], abs(zg - zw) / max(abs(zw), 1e-3))
+        worst["coning"] = max(worst["coning"], abs(eq["coning_deg"] - math.degrees(y[1])) / 10)
+        worst["lag"] = max(worst["lag"], abs(eq["lag_deg"] - math.degrees(y[0])) / 10)
+        worst["inflow"] = max(worst["inflow"], abs(eq["inflow"] - y[2]))
+        ct = ref.ct_scale() * ref.loads(y[:2], np.zeros(2), y[2], math.radians(th))[1]
+        worst["ct"] = max(worst["ct"], abs(eq["thrust_coefficient"] - ct) / max(abs(ct), 1e-4))
+    print(name, worst)
+    assert worst["freq"] < 2e-5, worst
+    assert worst["zeta"] < 2e-4, worst
+    assert worst["coning"] < 2e-5 and worst["lag"] < 2e-5, worst
+    assert worst["inflow"] < 1e-6 and worst["ct"] < 2e-5, worst
