@@ -116,10 +116,24 @@ class RigidFlapLag:
             ct = self.ct_scale() * thrust
             return np.concatenate([self.grad_v(x) - q, [lam * abs(lam) - 0.5 * ct]])
 
-        y, _, ok, msg = fsolve(res, guess, xtol=1e-14, full_output=True)
+        y = np.array(guess, float)
+        if y[2] == 0.0 and theta0 > 0.0:
+            y[2] = 0.01
+        for _ in range(50):
+            r = res(y)
+            jm = np.empty((3, 3))
+            for j in range(3):
+                e = np.zeros(3)
+                e[j] = 1e-8
+                jm[:, j] = (res(y + e) - res(y - e)) / 2e-8
+            dy = np.linalg.solve(jm, -r)
+            y = y + dy
+            if np.max(np.abs(dy)) < 1e-14:
+                return y
+        y2, _, ok, msg = fsolve(res, y, xtol=1e-13, full_output=True)
         if ok != 1:
             raise RuntimeError(msg)
-        return y
+        return y2
 
     def modes(self, theta0, guess=(0.0, 0.0, 0.05)):
         """Eigenvalues (Im > 0) and the flap share of each mode's kinetic

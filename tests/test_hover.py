@@ -90,7 +90,8 @@ def test_flap_alone_matches_the_closed_form():
 def test_lag_alone_matches_the_closed_form():
     """Rigid lag hinged at the rotor centre, flap held: ζ = (γ/4)(λθ/3 +
     c_d0/2a)/ν_ζ (Johnson). Exact at θ = 0 (drag alone); the λθ term is the
-    small-angle limit, so the difference from it falls like λ²."""
+    small-angle limit (φ ≈ U_P/U_T, U ≈ U_T), whose neglected terms are of
+    relative order φ² ~ λ²: measured 1.1e-4, 7.1e-5, 8.8e-4 at 2, 4, 8 deg."""
     nu = 0.7
     k_xi = nu**2 * MASS * R**3 / 3 * OMEGA**2
     ret = rm.Retention().hinge(at=0.0, kind="both").root_springs(k_xi=k_xi, k_beta=INF)
@@ -106,9 +107,8 @@ def test_lag_alone_matches_the_closed_form():
         z = -pick(h, "lag").real / abs(pick(h, "lag"))
         induced = z - closed(0.0, 0.0)
         errors.append((lam, abs(induced / (GAMMA / 4 * lam * math.radians(th) / 3 / nu) - 1)))
-    # The relative error of the induced-drag part is O(λ) or smaller and
-    # falls with the collective.
-    assert errors[0][1] < errors[1][1] < errors[2][1] < 0.2, errors
+    # The induced-drag part within the small-angle theory's own order, λ².
+    assert all(err < lam**2 for lam, err in errors), errors
 
 
 ROTORS = {
@@ -148,13 +148,71 @@ def test_rigid_flap_lag_model_over_collective(name):
             worst["freq"] = max(worst["freq"], abs(abs(got) / abs(want) - 1))
             zg, zw = -got.real / abs(got), -want.real / abs(want)
             worst["zeta"] = max(worst["zeta"], abs(zg - zw) / max(abs(zw), 1e-3))
-        worst["coning"] = max(worst["coning"], abs(eq["coning_deg"] - math.degrees(y[1])) / 10)
-        worst["lag"] = max(worst["lag"], abs(eq["lag_deg"] - math.degrees(y[0])) / 10)
+        worst["coning"] = max(worst["coning"], abs(eq["coning_deg"] - math.degrees(y[1])))
+        worst["lag"] = max(worst["lag"], abs(eq["lag_deg"] - math.degrees(y[0])))
         worst["inflow"] = max(worst["inflow"], abs(eq["inflow"] - y[2]))
         ct = ref.ct_scale() * ref.loads(y[:2], np.zeros(2), y[2], math.radians(th))[1]
         worst["ct"] = max(worst["ct"], abs(eq["thrust_coefficient"] - ct) / max(abs(ct), 1e-4))
+    # Measured (docs/hover.md): frequencies 8e-9 / 1.5e-6 / 5.9e-6, damping
+    # 2e-7 / 2e-6 / 5e-5 (relative), coning and lag within 5e-6 deg; the
+    # near-rigid blade's own flexibility (EI 1e11) sets the level.
     print(name, worst)
     assert worst["freq"] < 2e-5, worst
     assert worst["zeta"] < 2e-4, worst
-    assert worst["coning"] < 2e-5 and worst["lag"] < 2e-5, worst
+    assert worst["coning"] < 2e-5 and worst["lag"] < 2e-5, worst  # degrees
     assert worst["inflow"] < 1e-6 and worst["ct"] < 2e-5, worst
+
+
+def test_flexible_blade_against_a_finite_element_model():
+    """A cantilevered elastic blade in hover at 8 deg against the
+    finite-element model of tests/hover_fe.py (cubic Hermite elements, the
+    same kinematics and aerodynamics on a discretization of its own,
+    linearized by central differences): steady coning, lag and inflow, and
+    the lowest three modes (frequency and damping). The FE model converges
+    as h⁴ (flap 1 moves 1.4e-4 from 8 to 16 elements, so 16 are within
+    about 1e-5); the modal side uses the enriched (8, 10, 4) basis. Its
+    exact steady tip twist under the propeller moment is checked against
+    the torsion equation GJφ'' = ½Ω²(I_zz − I_yy) sin 2(θ₀ + φ), solved by
+    scipy's solve_bvp."""
+    from scipy.integrate import solve_bvp
+
+    from hover_fe import FEBlade
+
+    props = dict(mass=6.0, i_yy=0.001, i_zz=0.02, ei_flap=3e4, ei_lag=4e5, gj=2e4)
+    theta = 8.0
+    fe = FEBlade(radius=R, attachment=0.3, theta0=math.radians(theta), omega=OMEGA, blades=NB,
+                 chord=0.24, lift_slope=A, drag=CD, density=RHO, n_el=16, **props)
+    # The FE gradient is the complex-step derivative of its own potential.
+    x = np.random.default_rng(1).normal(size=fe.ndof) * 0.01
+    xc = x.astype(complex)
+    xc[7] += 1e-30j
+    assert abs(fe.potential(xc).imag / 1e-30 - fe.grad(x)[7]) < 1e-12 * abs(fe.grad(x)[7])
+    y = fe.solve()
+    lamb, fam, xs, lam = fe.modes(y)
+    tip = xs[-6:]
+    # u at the tip: the whole span's ∫(v'² + w'²).
+    u_tip = -0.5 * np.sum(fe.w * ((fe.v1 @ xs) ** 2 + (fe.w1 @ xs) ** 2))
+    length = R - 0.3
+    c = OMEGA**2 * (props["i_zz"] - props["i_yy"]) / props["gj"]
+    th = math.radians(theta)
+    s = np.linspace(0.0, R - 0.3, 100)
+    bvp = solve_bvp(lambda s, y: np.vstack([y[1], 0.5 * c * np.sin(2 * (th + y[0]))]),
+                    lambda a, b: np.array([a[0], b[1]]), s, np.zeros((2, 100)), tol=1e-10)
+    assert abs(tip[4] - bvp.y[0, -1]) < 1e-6 * abs(bvp.y[0, -1])
+    blade = rm.Blade.uniform(radius=R, attachment=0.3, modes=(8, 10, 4), basis="enriched", **props)
+    h = rm.Rotor(blade).hover(rpm=RPM, collective_deg=theta,
+                               aerodynamics=rm.Aerodynamics(blades=NB, chord=0.24))
+    eq = h.equilibrium
+    assert abs(eq["inflow"] - lam) < 1e-6 * lam, (eq["inflow"], lam)
+    coning = math.degrees(math.atan2(tip[2], length + u_tip))
+    lag = math.degrees(math.atan2(tip[0], math.hypot(length + u_tip, tip[2])))
+    assert abs(eq["coning_deg"] - coning) < 1e-4 * abs(coning), (eq["coning_deg"], coning)
+    assert abs(eq["lag_deg"] - lag) < 1e-3 * abs(lag), (eq["lag_deg"], lag)
+    # (Flap 3, the fourth mode, moves 4.5e-4 from 8 to 16 elements: the FE's
+    # own error there is 3e-5, the size of the difference.)
+    for k in range(3):
+        got = h.eigenvalues[k]
+        assert h.kind[k].split()[0] == fam[k], (h.kind, fam)
+        assert abs(abs(got) / abs(lamb[k]) - 1) < 3e-5, (k, got, lamb[k])
+        zg, zw = -got.real / abs(got), -lamb[k].real / abs(lamb[k])
+        assert abs(zg - zw) < 3e-5, (k, zg, zw)

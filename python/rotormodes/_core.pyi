@@ -396,6 +396,7 @@ class Rotor:
         collective_deg: float,
         aerodynamics: Aerodynamics,
         precone_deg: float = 0.0,
+        steady_lag: bool = True,
     ) -> Hover: ...
     def hover_stability(
         self,
@@ -707,6 +708,7 @@ def _hover(
     collective_deg: float,
     aerodynamics: Aerodynamics,
     precone_deg: float = 0.0,
+    steady_lag: bool = True,
 ) -> Hover: ...
 def _hover_sweep(
     rotor: Rotor,

@@ -29,14 +29,18 @@ from .sensitivity import Sensitivities
 __all__ = ["Aerodynamics", "Hover", "HoverSweep"]
 
 
-def _hover(self, rpm, collective_deg, aerodynamics, precone_deg=0.0) -> Hover:
+def _hover(self, rpm, collective_deg, aerodynamics, precone_deg=0.0, steady_lag=True) -> Hover:
     """Hover modes at ``rpm`` (> 0) and collective ``collective_deg`` (the
     root pitch at zero flap, degrees) with ``aerodynamics`` (an
     :class:`Aerodynamics`); ``precone_deg`` cones the root body. The steady
     state is in ``.equilibrium``; the modes (``.frequency`` ``|λ|``,
     ``.damping_ratio``, ``.kind``, ``.eigenvalues``, ``.stable``) are those
-    of the equations linearized about it, inflow frozen (docs/theory.md §9)."""
-    return _core._hover(self, rpm, collective_deg, aerodynamics, float(precone_deg))
+    of the equations linearized about it, inflow frozen (docs/theory.md §9).
+    ``steady_lag=False`` linearizes as if the steady lag deflection were
+    zero (the same equilibrium), to measure what the lag lean is worth."""
+    return _core._hover(
+        self, rpm, collective_deg, aerodynamics, float(precone_deg), bool(steady_lag)
+    )
 
 
 def _hover_stability(

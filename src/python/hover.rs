@@ -400,7 +400,7 @@ impl HoverSweep {
 
 /// Data of `Rotor.hover`.
 #[pyfunction]
-#[pyo3(signature = (rotor, rpm, collective_deg, aerodynamics, precone_deg=0.0))]
+#[pyo3(signature = (rotor, rpm, collective_deg, aerodynamics, precone_deg=0.0, steady_lag=true))]
 pub(crate) fn _hover(
     py: Python<'_>,
     rotor: &Bound<'_, PyAny>,
@@ -408,13 +408,15 @@ pub(crate) fn _hover(
     collective_deg: &Bound<'_, PyAny>,
     aerodynamics: &Bound<'_, PyAny>,
     precone_deg: f64,
+    steady_lag: bool,
 ) -> PyResult<Hover> {
     let rotor = rotor_of(rotor)?;
     let point =
         HoverPoint { rpm: num("rpm", rpm)?, collective_deg: num("collective_deg", collective_deg)?, precone_deg };
     let air = aero_of(aerodynamics)?;
     let inner = &rotor.get().inner;
-    let h = py.detach(|| inner.hover(&point, &air))?;
+    let perturb = hover::Perturb { drop_lag: !steady_lag };
+    let h = py.detach(|| inner.hover_perturbed(&point, &air, &perturb))?;
     Ok(Hover { inner: h })
 }
 

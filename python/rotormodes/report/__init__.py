@@ -6,7 +6,7 @@ this package only chooses the studies, writes files and draws.
 One module per group of figures (:mod:`.cases`, :mod:`.convergence`,
 :mod:`.coupling`, :mod:`.campbell`, :mod:`.divergence`, :mod:`.unreproduced`, and
 beyond the paper
-:mod:`.ground_resonance`) adds its sections
+:mod:`.ground_resonance`, :mod:`.hover`) adds its sections
 to one :class:`~.document.Document`, rendered to Markdown and HTML.
 """
 
@@ -16,14 +16,32 @@ import pathlib
 import warnings
 
 from .._output import Progress
-from . import campbell, cases, convergence, coupling, divergence, ground_resonance, unreproduced
+from . import (
+    campbell,
+    cases,
+    convergence,
+    coupling,
+    divergence,
+    ground_resonance,
+    hover,
+    unreproduced,
+)
 from .common import Output
 from .document import Document, to_html, to_markdown
 
 __all__ = ["FIGURES", "write_paper_report"]
 
 #: The groups of studies, in report order.
-_MODULES = (cases, convergence, coupling, campbell, divergence, unreproduced, ground_resonance)
+_MODULES = (
+    cases,
+    convergence,
+    coupling,
+    campbell,
+    divergence,
+    unreproduced,
+    ground_resonance,
+    hover,
+)
 
 #: Files ``rotormodes paper`` promises (figures need matplotlib).
 FIGURES = [
@@ -37,6 +55,8 @@ FIGURES = [
     "fig10_campbell.png",
     "fig11_divergence.png",
     "ground_resonance.png",
+    "hover_lag_damping.png",
+    "hover_couplings.png",
 ]
 
 
