@@ -20,8 +20,25 @@ import numpy as np
 def hermite(xi, h):
     """Cubic Hermite functions on ``[0, h]`` at ``xi ∈ [0, 1]``: values,
     first and second derivatives (4 each: u0, u0', u1, u1')."""
-    n = np.stack([1 - 3 * xi**2 + 2 * xi**3, h * (xi - 2 * xi**2 + xi**3), 3 * xi**2 - 2 * xi**3, h * (-(xi**2) + xi**3)])
-    d1 = np.stack([-6 * xi + 6 * xi**2, h * (1 - 4 * xi + 3 * xi**2), 6 * xi - 6 * xi**2, h * (-2 * xi + 3 * xi**2)]) / h
+    n = np.stack(
+        [
+            1 - 3 * xi**2 + 2 * xi**3,
+            h * (xi - 2 * xi**2 + xi**3),
+            3 * xi**2 - 2 * xi**3,
+            h * (-(xi**2) + xi**3),
+        ]
+    )
+    d1 = (
+        np.stack(
+            [
+                -6 * xi + 6 * xi**2,
+                h * (1 - 4 * xi + 3 * xi**2),
+                6 * xi - 6 * xi**2,
+                h * (-2 * xi + 3 * xi**2),
+            ]
+        )
+        / h
+    )
     d2 = np.stack([-6 + 12 * xi, h * (-4 + 6 * xi), 6 - 12 * xi, h * (-2 + 6 * xi)]) / h**2
     return n, d1, d2
 
@@ -30,8 +47,27 @@ class FEBlade:
     """Uniform cantilever blade of ``n_el`` elements from the attachment
     ``e_a`` to the radius ``R``."""
 
-    def __init__(self, *, radius, attachment, mass, i_yy, i_zz, ei_flap, ei_lag, gj, theta0,
-                 omega, blades, chord, lift_slope, drag, density, n_el=8, n_gauss=6):
+    def __init__(
+        self,
+        *,
+        radius,
+        attachment,
+        mass,
+        i_yy,
+        i_zz,
+        ei_flap,
+        ei_lag,
+        gj,
+        theta0,
+        omega,
+        blades,
+        chord,
+        lift_slope,
+        drag,
+        density,
+        n_el=8,
+        n_gauss=6,
+    ):
         self.R, self.ea, self.m = radius, attachment, mass
         self.idiff, self.ip = i_zz - i_yy, i_yy + i_zz
         self.theta0, self.omega = theta0, omega
@@ -69,12 +105,20 @@ class FEBlade:
             self.prefix.append(parts)
         # Elastic stiffness (section principal axes at θ₀).
         c, sn = np.cos(theta0), np.sin(theta0)
-        evv, eww, evw = ei_lag * c * c + ei_flap * sn * sn, ei_lag * sn * sn + ei_flap * c * c, (ei_lag - ei_flap) * sn * c
+        evv, eww, evw = (
+            ei_lag * c * c + ei_flap * sn * sn,
+            ei_lag * sn * sn + ei_flap * c * c,
+            (ei_lag - ei_flap) * sn * c,
+        )
         k = np.zeros((self.ndof, self.ndof))
-        for r, wq in zip(rows, self.w):
+        for r, wq in zip(rows, self.w, strict=True):
             dv2, dw2, dp1 = r["v"][2], r["w"][2], r["p"][1]
-            k += wq * (evv * np.outer(dv2, dv2) + evw * (np.outer(dv2, dw2) + np.outer(dw2, dv2))
-                       + eww * np.outer(dw2, dw2) + gj * np.outer(dp1, dp1))
+            k += wq * (
+                evv * np.outer(dv2, dv2)
+                + evw * (np.outer(dv2, dw2) + np.outer(dw2, dv2))
+                + eww * np.outer(dw2, dw2)
+                + gj * np.outer(dp1, dp1)
+            )
         self.k_e = k
         # Row arrays and the foreshortening matrices P_i = ∫₀^{s_i} (v'v'ᵀ + w'w'ᵀ).
         self.v0 = np.array([r["v"][0] for r in rows])
@@ -82,10 +126,15 @@ class FEBlade:
         self.w0 = np.array([r["w"][0] for r in rows])
         self.w1 = np.array([r["w"][1] for r in rows])
         self.p0 = np.array([r["p"][0] for r in rows])
-        self.pmat = np.array([
-            sum(wq * (np.outer(rr["v"][1], rr["v"][1]) + np.outer(rr["w"][1], rr["w"][1])) for rr, wq in parts)
-            for parts in self.prefix
-        ])
+        self.pmat = np.array(
+            [
+                sum(
+                    wq * (np.outer(rr["v"][1], rr["v"][1]) + np.outer(rr["w"][1], rr["w"][1]))
+                    for rr, wq in parts
+                )
+                for parts in self.prefix
+            ]
+        )
 
     def _rows(self, e, xi, h):
         """Rows over the free DOFs of v, w, φ (value, slope, curvature) at a point."""
@@ -118,7 +167,10 @@ class FEBlade:
         r = self.positions(x)
         phi = self.p0 @ x
         om2 = self.omega**2
-        v = (-0.5 * om2 * self.m * (r[0] ** 2 + r[1] ** 2) + 0.5 * om2 * self.idiff * np.sin(self.theta0 + phi) ** 2) @ self.w
+        v = (
+            -0.5 * om2 * self.m * (r[0] ** 2 + r[1] ** 2)
+            + 0.5 * om2 * self.idiff * np.sin(self.theta0 + phi) ** 2
+        ) @ self.w
         return v + 0.5 * x @ self.k_e @ x
 
     def grad(self, x):
@@ -127,7 +179,13 @@ class FEBlade:
         om2 = self.omega**2
         g = -om2 * np.einsum("p,pj->j", self.m * self.w * r[0], jac[0])
         g -= om2 * np.einsum("p,pj->j", self.m * self.w * r[1], jac[1])
-        g += 0.5 * om2 * np.einsum("p,pj->j", self.idiff * self.w * np.sin(2 * (self.theta0 + self.p0 @ x)), self.p0)
+        g += (
+            0.5
+            * om2
+            * np.einsum(
+                "p,pj->j", self.idiff * self.w * np.sin(2 * (self.theta0 + self.p0 @ x)), self.p0
+            )
+        )
         return g + self.k_e @ x
 
     # --- aerodynamics -----------------------------------------------------
@@ -161,7 +219,9 @@ class FEBlade:
 
         def residual(y):
             q, thrust = self.loads(y[:-1], np.zeros(self.ndof), y[-1])
-            return np.concatenate([q - self.grad(y[:-1]), [y[-1] * abs(y[-1]) - 0.5 * self.ct_scale() * thrust]])
+            return np.concatenate(
+                [q - self.grad(y[:-1]), [y[-1] * abs(y[-1]) - 0.5 * self.ct_scale() * thrust]]
+            )
 
         y = np.concatenate([x, [lam]])
         for _ in range(iters):

@@ -39,8 +39,22 @@ class RigidFlapLag:
     """Rigid uniform blade, hinges at the offset ``e`` (m) of a rotor of
     radius ``R`` (m), mass per length ``m`` (kg/m)."""
 
-    def __init__(self, *, radius, offset, mass, blades, chord, lift_slope, drag, density,
-                 omega, k=None, delta3_deg=0.0, n_gauss=80):
+    def __init__(
+        self,
+        *,
+        radius,
+        offset,
+        mass,
+        blades,
+        chord,
+        lift_slope,
+        drag,
+        density,
+        omega,
+        k=None,
+        delta3_deg=0.0,
+        n_gauss=80,
+    ):
         self.R, self.e, self.m = radius, offset, mass
         L = radius - offset
         self.S, self.I = mass * L**2 / 2.0, mass * L**3 / 3.0
@@ -55,17 +69,20 @@ class RigidFlapLag:
     # --- structure -------------------------------------------------------
     def grad_v(self, x):
         z, b = x
-        om2, eS, I = self.omega**2, self.e * self.S, self.I
-        gz = om2 * (eS * np.cos(b) * np.sin(z) - I * np.sin(b) ** 2 * np.sin(z) * np.cos(z))
-        gb = om2 * (eS * np.sin(b) * np.cos(z) + I * np.sin(b) * np.cos(b) * np.cos(z) ** 2)
+        om2, eS, inertia = self.omega**2, self.e * self.S, self.I
+        gz = om2 * (eS * np.cos(b) * np.sin(z) - inertia * np.sin(b) ** 2 * np.sin(z) * np.cos(z))
+        gb = om2 * (eS * np.sin(b) * np.cos(z) + inertia * np.sin(b) * np.cos(b) * np.cos(z) ** 2)
         return np.array([gz, gb]) + self.K @ np.asarray(x)
 
     def hess_v(self, x):
         z, b = x
-        om2, eS, I = self.omega**2, self.e * self.S, self.I
-        hzz = om2 * (eS * np.cos(b) * np.cos(z) - I * np.sin(b) ** 2 * np.cos(2 * z))
-        hbb = om2 * (eS * np.cos(b) * np.cos(z) + I * np.cos(2 * b) * np.cos(z) ** 2)
-        hzb = om2 * (-eS * np.sin(b) * np.sin(z) - 2 * I * np.sin(b) * np.cos(b) * np.cos(z) * np.sin(z))
+        om2, eS, inertia = self.omega**2, self.e * self.S, self.I
+        hzz = om2 * (eS * np.cos(b) * np.cos(z) - inertia * np.sin(b) ** 2 * np.cos(2 * z))
+        hbb = om2 * (eS * np.cos(b) * np.cos(z) + inertia * np.cos(2 * b) * np.cos(z) ** 2)
+        hzb = om2 * (
+            -eS * np.sin(b) * np.sin(z)
+            - 2 * inertia * np.sin(b) * np.cos(b) * np.cos(z) * np.sin(z)
+        )
         return np.array([[hzz, hzb], [hzb, hbb]]) + self.K
 
     def mass(self, x):
@@ -146,9 +163,13 @@ class RigidFlapLag:
         for j in range(2):
             e = np.zeros(2)
             e[j] = h
-            dq[:, j] = (self.loads(x + e, np.zeros(2), lam, theta0)[0]
-                        - self.loads(x - e, np.zeros(2), lam, theta0)[0]) / (2 * h)
-            dqd[:, j] = (self.loads(x, e, lam, theta0)[0] - self.loads(x, -e, lam, theta0)[0]) / (2 * h)
+            dq[:, j] = (
+                self.loads(x + e, np.zeros(2), lam, theta0)[0]
+                - self.loads(x - e, np.zeros(2), lam, theta0)[0]
+            ) / (2 * h)
+            dqd[:, j] = (self.loads(x, e, lam, theta0)[0] - self.loads(x, -e, lam, theta0)[0]) / (
+                2 * h
+            )
         m = self.mass(x)
         c = self.gyro(x) - dqd
         k = self.hess_v(x) - dq
@@ -157,5 +178,9 @@ class RigidFlapLag:
         lamb, vec = np.linalg.eig(a)
         keep = lamb.imag > 0
         lamb, vec = lamb[keep], vec[:2, keep]
-        flap = np.abs(vec[1]) ** 2 * m[1, 1] / (np.abs(vec[0]) ** 2 * m[0, 0] + np.abs(vec[1]) ** 2 * m[1, 1])
+        flap = (
+            np.abs(vec[1]) ** 2
+            * m[1, 1]
+            / (np.abs(vec[0]) ** 2 * m[0, 0] + np.abs(vec[1]) ** 2 * m[1, 1])
+        )
         return y, lamb, flap

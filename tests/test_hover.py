@@ -11,7 +11,9 @@ import math
 
 import numpy as np
 import pytest
+from hover_fe import FEBlade
 from hover_reference import RigidFlapLag, spring_matrix
+from scipy.integrate import solve_bvp
 
 import rotormodes as rm
 
@@ -28,13 +30,22 @@ CHORD = GAMMA * MASS / (3 * RHO * A * R)
 def near_rigid(offset=0.0, modes=(2, 2, 1)):
     """The issue's near-rigid blade: EI 1e11, GJ 1e9, negligible inertias."""
     return rm.Blade.uniform(
-        radius=R, attachment=offset, mass=MASS, i_yy=1e-6, i_zz=1e-6,
-        ei_flap=1e11, ei_lag=1e11, gj=1e9, modes=modes,
+        radius=R,
+        attachment=offset,
+        mass=MASS,
+        i_yy=1e-6,
+        i_zz=1e-6,
+        ei_flap=1e11,
+        ei_lag=1e11,
+        gj=1e9,
+        modes=modes,
     )
 
 
 def air(drag=CD):
-    return rm.Aerodynamics(blades=NB, chord=CHORD, lift_slope=A, drag_coefficient=drag, air_density=RHO)
+    return rm.Aerodynamics(
+        blades=NB, chord=CHORD, lift_slope=A, drag_coefficient=drag, air_density=RHO
+    )
 
 
 def springs(nu_flap, nu_lag, offset=0.0):
@@ -50,8 +61,10 @@ def rotor_with(k, offset=0.0, delta3=0.0):
     """Hinge at the attachment, springs ``k`` (2×2 over lag, flap), rigid pitch link."""
     kk = np.zeros((5, 5))
     kk[1, 1], kk[1, 3], kk[3, 1], kk[3, 3] = k[0, 0], k[0, 1], k[1, 0], k[1, 1]
-    ret = rm.Retention().hinge(at=0.0, kind="both").pitch_link(
-        k_c=INF, e_theta=0.2, delta3_deg=delta3, hinge=0.0
+    ret = (
+        rm.Retention()
+        .hinge(at=0.0, kind="both")
+        .pitch_link(k_c=INF, e_theta=0.2, delta3_deg=delta3, hinge=0.0)
     )
     if np.any(kk):
         ret = ret.root_stiffness(kk)
@@ -60,8 +73,17 @@ def rotor_with(k, offset=0.0, delta3=0.0):
 
 def reference(k, offset=0.0, delta3=0.0, drag=CD):
     return RigidFlapLag(
-        radius=R, offset=offset, mass=MASS, blades=NB, chord=CHORD, lift_slope=A, drag=drag,
-        density=RHO, omega=OMEGA, k=k, delta3_deg=delta3,
+        radius=R,
+        offset=offset,
+        mass=MASS,
+        blades=NB,
+        chord=CHORD,
+        lift_slope=A,
+        drag=drag,
+        density=RHO,
+        omega=OMEGA,
+        k=k,
+        delta3_deg=delta3,
     )
 
 
@@ -174,14 +196,22 @@ def test_flexible_blade_against_a_finite_element_model():
     exact steady tip twist under the propeller moment is checked against
     the torsion equation GJφ'' = ½Ω²(I_zz − I_yy) sin 2(θ₀ + φ), solved by
     scipy's solve_bvp."""
-    from scipy.integrate import solve_bvp
-
-    from hover_fe import FEBlade
 
     props = dict(mass=6.0, i_yy=0.001, i_zz=0.02, ei_flap=3e4, ei_lag=4e5, gj=2e4)
     theta = 8.0
-    fe = FEBlade(radius=R, attachment=0.3, theta0=math.radians(theta), omega=OMEGA, blades=NB,
-                 chord=0.24, lift_slope=A, drag=CD, density=RHO, n_el=16, **props)
+    fe = FEBlade(
+        radius=R,
+        attachment=0.3,
+        theta0=math.radians(theta),
+        omega=OMEGA,
+        blades=NB,
+        chord=0.24,
+        lift_slope=A,
+        drag=CD,
+        density=RHO,
+        n_el=16,
+        **props,
+    )
     # The FE gradient is the complex-step derivative of its own potential.
     x = np.random.default_rng(1).normal(size=fe.ndof) * 0.01
     xc = x.astype(complex)
@@ -196,12 +226,18 @@ def test_flexible_blade_against_a_finite_element_model():
     c = OMEGA**2 * (props["i_zz"] - props["i_yy"]) / props["gj"]
     th = math.radians(theta)
     s = np.linspace(0.0, R - 0.3, 100)
-    bvp = solve_bvp(lambda s, y: np.vstack([y[1], 0.5 * c * np.sin(2 * (th + y[0]))]),
-                    lambda a, b: np.array([a[0], b[1]]), s, np.zeros((2, 100)), tol=1e-10)
+    bvp = solve_bvp(
+        lambda s, y: np.vstack([y[1], 0.5 * c * np.sin(2 * (th + y[0]))]),
+        lambda a, b: np.array([a[0], b[1]]),
+        s,
+        np.zeros((2, 100)),
+        tol=1e-10,
+    )
     assert abs(tip[4] - bvp.y[0, -1]) < 1e-6 * abs(bvp.y[0, -1])
     blade = rm.Blade.uniform(radius=R, attachment=0.3, modes=(8, 10, 4), basis="enriched", **props)
-    h = rm.Rotor(blade).hover(rpm=RPM, collective_deg=theta,
-                               aerodynamics=rm.Aerodynamics(blades=NB, chord=0.24))
+    h = rm.Rotor(blade).hover(
+        rpm=RPM, collective_deg=theta, aerodynamics=rm.Aerodynamics(blades=NB, chord=0.24)
+    )
     eq = h.equilibrium
     assert abs(eq["inflow"] - lam) < 1e-6 * lam, (eq["inflow"], lam)
     coning = math.degrees(math.atan2(tip[2], length + u_tip))
@@ -216,3 +252,44 @@ def test_flexible_blade_against_a_finite_element_model():
         assert abs(abs(got) / abs(lamb[k]) - 1) < 3e-5, (k, got, lamb[k])
         zg, zw = -got.real / abs(got), -lamb[k].real / abs(lamb[k])
         assert abs(zg - zw) < 3e-5, (k, zg, zw)
+
+
+def test_stiff_inplane_rotor_of_ormiston_and_hodges():
+    """Their paper's qualitative result: a stiff-inplane hingeless rotor,
+    ν_β = ν_ζ = 1.15, γ = 5 (σ = 0.05, c_d0 = 0.01), loses lag stability
+    at high collective when the flexibility is inboard of the pitch bearing
+    (R_s = 0) and is stable when it is outboard (R_s = 1). The stability
+    boundary of the near-rigid blade (Rotor.hover_stability's crossing)
+    matches the rigid reference model's to 1e-3 deg."""
+    kl, kf = springs(1.15, 1.15)
+    coll = np.linspace(0.0, 20.0, 11)
+    # R_s = 0: the springs do not turn with pitch (root_springs).
+    ret = rm.Retention().hinge(at=0.0, kind="both").root_springs(k_xi=kl, k_beta=kf)
+    rotor = rm.Rotor(near_rigid(), ret.pitch_link(k_c=INF, e_theta=0.2))
+    s = rotor.hover_stability(rpm=RPM, collective_deg=coll, aerodynamics=air())
+    lag = s.kind.index("lag 1")
+    z = s.damping_ratio[:, lag]
+    assert z[0] > 0 and z[-1] < 0 and not s.stable[-1]
+    (edge,) = s.crossings(lag)
+    ref = reference(spring_matrix(kl, kf, 0.0, 0.0))
+    zr = []
+    guess = (0.0, 0.0, 0.0)
+    for th in coll:
+        y, lamb, flap = ref.modes(math.radians(th), guess)
+        guess = tuple(y)
+        lagr = lamb[flap < 0.5][0]
+        zr.append(-lagr.real / abs(lagr))
+    zr = np.array(zr)
+    assert np.max(np.abs(z - zr)) < 1e-6, np.max(np.abs(z - zr))
+    i = int(np.argmax(zr < 0))
+    edge_ref = coll[i - 1] + (coll[i] - coll[i - 1]) * zr[i - 1] / (zr[i - 1] - zr[i])
+    assert abs(edge - edge_ref) < 1e-3, (edge, edge_ref)
+    assert 8.0 < edge < 14.0
+    # R_s = 1: the springs turn with the pitch θ (a root stiffness per point).
+    for th in coll:
+        h = rotor_with(spring_matrix(kl, kf, math.radians(th), 1.0)).hover(
+            rpm=RPM, collective_deg=th, aerodynamics=air()
+        )
+        lagh = pick(h, "lag")
+        assert -lagh.real / abs(lagh) > 0.0, th
+        assert h.is_stable

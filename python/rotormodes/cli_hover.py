@@ -62,7 +62,10 @@ def run(args, rotor, text, error) -> None:
         print(json.dumps(out, indent=1))
     else:
         print(f"hover at {rpm:g} rpm: damping ratio of each mode over collective")
-        print(f"{'coll':>6} {'coning':>7} {'lag':>7} {'C_T':>9}  " + " ".join(f"{k:>10}" for k in s.kind))
+        print(
+            f"{'coll':>6} {'coning':>7} {'lag':>7} {'C_T':>9}  "
+            + " ".join(f"{k:>10}" for k in s.kind)
+        )
         for i, c in enumerate(s.collective_deg):
             zs = " ".join(f"{_cell(z):>10}" for z in s.damping_ratio[i])
             print(
@@ -82,4 +85,3 @@ def _num(x):
 
 def _cell(z) -> str:
     return "-" if not math.isfinite(z) else f"{z:.5f}"
-

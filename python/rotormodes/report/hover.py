@@ -30,7 +30,9 @@ def aerodynamics() -> Aerodynamics:
 def lag_damping(rotor, air=None, collective=COLLECTIVE, rpm=RPM):
     """The first lag mode's damping ratio over ``collective`` in hover, and
     the sweep."""
-    s = rotor.hover_stability(rpm=rpm, collective_deg=collective, aerodynamics=air or aerodynamics())
+    s = rotor.hover_stability(
+        rpm=rpm, collective_deg=collective, aerodynamics=air or aerodynamics()
+    )
     k = next(i for i, n in enumerate(s.kind) if n.startswith("lag"))
     return s.damping_ratio[:, k], s
 
@@ -62,9 +64,14 @@ def couplings_study(modes):
     """Lag damping over collective without the damper: δ3 of the pitch link,
     and the lag snubber's offset h (its α2 = lever/h)."""
     air = aerodynamics()
-    d3 = {n: [lag_damping(case(n, modes, c_xi=0.0, delta3_deg=d), air)[0] for d in DELTA3] for n in CASES}
+    d3 = {
+        n: [lag_damping(case(n, modes, c_xi=0.0, delta3_deg=d), air)[0] for d in DELTA3]
+        for n in CASES
+    }
     sn = {
-        n: [lag_damping(case(n, modes, c_xi=0.0, **{"lag_snubber.h": h}), air)[0] for h in SNUBBER_H]
+        n: [
+            lag_damping(case(n, modes, c_xi=0.0, **{"lag_snubber.h": h}), air)[0] for h in SNUBBER_H
+        ]
         for n in CASES
     }
     return d3, sn
@@ -75,9 +82,17 @@ def _draw_cases(res):
         fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.0))
         for name, r in res.items():
             (line,) = axes[0].plot(COLLECTIVE, r["damper"], marker="o", ms=3, label=f"Case {name}")
-            axes[1].plot(COLLECTIVE, r["no_damper"], marker="o", ms=3, color=line.get_color(),
-                         label=f"Case {name}")
-        for ax, t in zip(axes, ("with the lag damper (Table 1)", "without the lag damper"), strict=True):
+            axes[1].plot(
+                COLLECTIVE,
+                r["no_damper"],
+                marker="o",
+                ms=3,
+                color=line.get_color(),
+                label=f"Case {name}",
+            )
+        for ax, t in zip(
+            axes, ("with the lag damper (Table 1)", "without the lag damper"), strict=True
+        ):
             ax.axhline(0.0, color="k", lw=0.8)
             ax.set_xlabel("collective (deg)")
             ax.set_ylabel("lag 1 damping ratio")
@@ -122,16 +137,36 @@ def add_sections(out: Output, doc: Document, prog) -> None:
     ]
     name = out.csv("hover_lag_damping.csv", header, rows)
     fig = out.figure("hover_lag_damping.png", _draw_cases(res))
-    table = [["case", "γ", "σ", "C_T at 8°", "coning at 8° (deg)", "lag at 8° (deg)",
-              "ζ lag, 0° / 12°, damper", "ζ lag, 0° / 12°, no damper"]]
+    table = [
+        [
+            "case",
+            "γ",
+            "σ",
+            "C_T at 8°",
+            "coning at 8° (deg)",
+            "lag at 8° (deg)",
+            "ζ lag, 0° / 12°, damper",
+            "ζ lag, 0° / 12°, no damper",
+        ]
+    ]
     for n, r in res.items():
-        table.append([n, fmt(r["gamma"]), fmt(r["sigma"]), fmt(r["ct8"]), fmt(r["coning8"]),
-                      fmt(r["lag8"]), f"{fmt(r['damper'][0])} / {fmt(r['damper'][-1])}",
-                      f"{fmt(r['no_damper'][0])} / {fmt(r['no_damper'][-1])}"])
+        table.append(
+            [
+                n,
+                fmt(r["gamma"]),
+                fmt(r["sigma"]),
+                fmt(r["ct8"]),
+                fmt(r["coning8"]),
+                fmt(r["lag8"]),
+                f"{fmt(r['damper'][0])} / {fmt(r['damper'][-1])}",
+                f"{fmt(r['no_damper'][0])} / {fmt(r['no_damper'][-1])}",
+            ]
+        )
     doc.section(
         "Beyond the paper: the three cases in hover",
         [
-            f"The paper's cases in the air (docs/theory.md §9): {BLADES} blades of {CHORD} m chord, "
+            f"The paper's cases in the air (docs/theory.md §9): {BLADES} blades of {CHORD} m "
+            "chord, "
             "lift from the attachment to the tip, a = 5.73, c_d0 = 0.01, sea level, "
             f"{RPM:g} rpm, uniform momentum inflow; the lag damping of the linearized modes about "
             "the steady hover state, with Table 1's lag damper and without it."
@@ -142,9 +177,11 @@ def add_sections(out: Output, doc: Document, prog) -> None:
     )
     d3, sn = couplings_study(out.modes)
     prog.step("hover: couplings")
-    header = ["collective_deg"] + [f"case_{n}_delta3_{d:g}" for n in CASES for d in DELTA3] + [
-        f"case_{n}_h_{h:g}" for n in CASES for h in SNUBBER_H
-    ]
+    header = (
+        ["collective_deg"]
+        + [f"case_{n}_delta3_{d:g}" for n in CASES for d in DELTA3]
+        + [f"case_{n}_h_{h:g}" for n in CASES for h in SNUBBER_H]
+    )
     rows = [
         [float(c)]
         + [float(d3[n][j][i]) for n in CASES for j in range(len(DELTA3))]
