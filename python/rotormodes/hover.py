@@ -47,7 +47,8 @@ def _hover_stability(
     self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=0.0
 ) -> HoverSweep:
     """Hover modes over the collectives ``collective_deg`` (degrees) at
-    ``rpm``: ``.collective_deg``, ``.frequency`` and ``.damping_ratio``
+    ``rpm`` with ``aerodynamics`` (and ``precone_deg``, as :meth:`hover`):
+    ``.collective_deg``, ``.frequency`` and ``.damping_ratio``
     (n_collective x n_modes, the lowest ``n_modes`` modes of the first
     point followed by shape), ``.kind``; ``.plot()`` draws the lag damping
     with the stability boundary."""
@@ -61,8 +62,9 @@ def _hover_stability(
 def _hover_campbell(
     self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=0.0
 ) -> HoverSweep:
-    """Hover modes over the rotor speeds ``rpm`` at ``collective_deg``:
-    as :meth:`hover_stability` with ``.rpm`` the swept values."""
+    """Hover modes over the rotor speeds ``rpm`` at ``collective_deg`` with
+    ``aerodynamics``: as :meth:`hover_stability` (``n_modes`` curves,
+    ``precone_deg``) with ``.rpm`` the swept values."""
     out = _core._hover_sweep(
         self, "rpm", rpm, collective_deg, aerodynamics, n_modes, float(precone_deg)
     )
@@ -73,8 +75,9 @@ def _hover_campbell(
 def _hover_sensitivities(
     self, rpm, collective_deg, aerodynamics, parameters, precone_deg=0.0
 ) -> Sensitivities:
-    """First derivatives of every hover mode (the order of
-    :meth:`hover`) with respect to ``parameters``: retention parameter
+    """First derivatives of every hover mode (the order of :meth:`hover` at
+    ``rpm``, ``collective_deg``, ``precone_deg`` with ``aerodynamics``)
+    with respect to ``parameters``: retention parameter
     names, ``rpm``, ``collective_deg``, ``precone_deg``, ``chord`` (a
     constant chord), ``lift_slope``, ``drag_coefficient``,
     ``air_density``. The retention rows are differentiated analytically,
@@ -95,8 +98,8 @@ def _lag_curves(sweep: HoverSweep) -> list[int]:
 def _plot(self: HoverSweep, modes=None, ax=None, path=None, title=None):
     """The damping ratio of the lag curves (or of ``modes``: curve indices)
     against the swept value, the zero line and each crossing of it (the
-    stability boundary) marked. Returns the matplotlib Axes; ``path``
-    saves the figure (PNG)."""
+    stability boundary) marked, on ``ax`` (a new figure when None) with
+    ``title``. Returns the matplotlib Axes; ``path`` saves the figure (PNG)."""
     import matplotlib
 
     if ax is None:

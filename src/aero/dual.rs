@@ -77,12 +77,16 @@ impl<const N: usize> Sub for Dual<N> {
 }
 impl<const N: usize> Mul for Dual<N> {
     type Output = Self;
+    // The product rule: d(xy) = dx y + x dy.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn mul(self, o: Self) -> Self {
         Dual { x: self.x * o.x, d: std::array::from_fn(|i| self.d[i] * o.x + self.x * o.d[i]) }
     }
 }
 impl<const N: usize> Div for Dual<N> {
     type Output = Self;
+    // The quotient rule: d(x/y) = (dx − (x/y) dy)/y.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn div(self, o: Self) -> Self {
         let inv = 1.0 / o.x;
         let q = self.x * inv;

@@ -6,19 +6,23 @@
 //! ```
 //! use rotormodes::aero::{Aerodynamics, Chord};
 //! use rotormodes::hover::HoverPoint;
-//! use rotormodes::retention::{Hinge, PitchLink};
+//! use rotormodes::retention::{Hinge, PitchLink, RootSprings};
 //! use rotormodes::{Blade, HingeKind, ModeCounts, Retention, Rotor};
-//! // A stiff blade on a flap and lag hinge at the rotor centre: the flap
-//! // mode's damping ratio is about γ/16 (Lock number γ).
+//! // A stiff blade on a flap hinge at the rotor centre, lag held, no drag:
+//! // at zero collective its flap roots are −γ/16 ± i√(1 − (γ/16)²) per rev
+//! // (W. Johnson, Helicopter Theory, §9.2), γ the Lock number.
 //! let blade = Blade::uniform(6.0, 0.0, 10.0, 1e-6, 1e-6, 1e11, 1e11, 1e9, vec![], ModeCounts::new(2, 2, 1))?;
+//! let inf = f64::INFINITY;
 //! let mut ret = Retention::free();
 //! ret.add(None, Hinge { at: 0.0, kind: HingeKind::Both })?;
-//! ret.add(None, PitchLink { k_c: f64::INFINITY, e_theta: 0.2, delta3_deg: 0.0, hinge: 0.0 })?;
-//! let air = Aerodynamics::new(4, Chord::Constant(0.4))?;
+//! ret.add(None, RootSprings { k_y: 0.0, k_z: 0.0, k_xi: inf, k_beta: 0.0, k_theta: 0.0 })?;
+//! ret.add(None, PitchLink { k_c: inf, e_theta: 0.2, delta3_deg: 0.0, hinge: 0.0 })?;
+//! let mut air = Aerodynamics::new(4, Chord::Constant(0.4))?;
+//! air.drag_coefficient = 0.0;
 //! let h = Rotor::new(blade.clone(), ret).hover(&HoverPoint::new(300.0, 0.0), &air)?;
 //! let flap = h.modes.kinds.iter().position(|k| k.to_string() == "flap 1").unwrap();
 //! let gamma = air.lock_number(&blade);
-//! assert!((h.modes.damping_ratio()[flap] - gamma / 16.0).abs() < 0.02);
+//! assert!((h.modes.damping_ratio()[flap] - gamma / 16.0).abs() < 1e-4);
 //! # Ok::<(), rotormodes::Error>(())
 //! ```
 

@@ -127,7 +127,7 @@ impl Rotor {
                     .iter()
                     .zip(&prev_l)
                     .map(|(&k, l0)| {
-                        let v = vecs[k].as_ref().map(|v| v.as_slice()).unwrap_or(&[]);
+                        let v = vecs[k].as_deref().unwrap_or(&[]);
                         (0..m.len())
                             .map(|c| {
                                 let d = (m.eigenvalues[c] - l0).norm() / l0.norm().max(f64::MIN_POSITIVE);
@@ -139,7 +139,7 @@ impl Rotor {
                 let pick = assign(&cost);
                 for (r, &k) in live.iter().enumerate() {
                     let c = pick[r];
-                    let v = vecs[k].as_ref().map(|v| v.as_slice()).unwrap_or(&[]);
+                    let v = vecs[k].as_deref().unwrap_or(&[]);
                     if mac(v, m.vectors.col_as_slice(c), &mass) >= FOLLOW_MAC {
                         row[k] = Some(m.eigenvalues[c]);
                         names[k] = labels[c].clone();

@@ -126,7 +126,8 @@ impl Aerodynamics {
     fn lock_number(&self, blade: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(self.inner.lock_number(&blade_of(blade)?))
     }
-    /// A copy with aerodynamic parameters changed by name.
+    /// A copy with aerodynamic parameters changed by name: ``params`` of
+    /// ``chord``, ``lift_slope``, ``drag_coefficient``, ``air_density``.
     #[pyo3(signature = (**params))]
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Aerodynamics> {
         let mut out = self.inner.clone();
@@ -135,8 +136,8 @@ impl Aerodynamics {
         }
         Ok(Aerodynamics { inner: out })
     }
-    /// The ``[aerodynamics]`` table of an input file (TOML), or None
-    /// when the file has none.
+    /// The ``[aerodynamics]`` table of an input file's ``text`` (TOML), or
+    /// None when the file has none.
     #[staticmethod]
     fn from_toml(text: &str) -> PyResult<Option<Aerodynamics>> {
         Ok(aero::Aerodynamics::from_toml(text)?.map(|inner| Aerodynamics { inner }))
@@ -173,7 +174,7 @@ fn aero_of(obj: &Bound<'_, PyAny>) -> PyResult<aero::Aerodynamics> {
 }
 
 fn rotor_of<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, Rotor>> {
-    obj.cast::<Rotor>().map(|r| r.clone()).map_err(|_| type_err("rotor", "a rotormodes.Rotor", obj))
+    obj.cast::<Rotor>().cloned().map_err(|_| type_err("rotor", "a rotormodes.Rotor", obj))
 }
 
 fn equilibrium_dict<'py>(py: Python<'py>, e: &hover::Equilibrium) -> PyResult<Bound<'py, PyDict>> {
@@ -259,7 +260,8 @@ impl Hover {
     fn collective_deg(&self) -> f64 {
         self.inner.point.collective_deg
     }
-    /// A printable table of the modes and the steady state.
+    /// A printable table of the steady state and the lowest ``n_modes``
+    /// modes (all when None).
     #[pyo3(signature = (n_modes=None))]
     fn table(&self, n_modes: Option<usize>) -> String {
         let e = &self.inner.equilibrium;
