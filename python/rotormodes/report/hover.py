@@ -173,7 +173,7 @@ def add_sections(out: Output, doc: Document, prog) -> None:
         ],
         fig,
         [name],
-        table=table,
+        table=(table[0], table[1:]),
     )
     d3, sn = couplings_study(out.modes)
     prog.step("hover: couplings")
