@@ -140,6 +140,8 @@ ROTORS = {
     "soft-inplane": dict(offset=0.0, nu=(1.15, 0.7)),
     # stiff-inplane hingeless, R_s = 0
     "stiff-inplane": dict(offset=0.0, nu=(1.15, 1.4)),
+    # soft-inplane with δ3 = 30° on the rigid pitch link
+    "soft-inplane, delta3 30": dict(offset=0.0, nu=(1.15, 0.7), delta3=30.0),
 }
 
 
@@ -160,10 +162,11 @@ def test_rigid_flap_lag_model_over_collective(name):
     guess = (0.0, 0.0, 0.0)
     for th in np.linspace(0.0, 12.0, 7):
         k, e = case_k(name, 0.0)
-        ref = reference(k, e)
+        d3 = ROTORS[name].get("delta3", 0.0)
+        ref = reference(k, e, d3)
         y, lamb, flap = ref.modes(math.radians(th), guess)
         guess = tuple(y)
-        h = rotor_with(k, e).hover(rpm=RPM, collective_deg=th, aerodynamics=air())
+        h = rotor_with(k, e, d3).hover(rpm=RPM, collective_deg=th, aerodynamics=air())
         eq = h.equilibrium
         for fam, want in (("flap", lamb[flap > 0.5][0]), ("lag", lamb[flap < 0.5][0])):
             got = pick(h, fam)
