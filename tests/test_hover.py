@@ -28,8 +28,7 @@ CHORD = GAMMA * MASS / (3 * RHO * A * R)
 
 
 def near_rigid(offset=0.0, modes=(2, 2, 1)):
-    """A near-rigid blade: EI 1e11, GJ 1e9, negligible inertias (in vacuo it matches
-    the rigid model to 5.5e-6)."""
+    """A near-rigid blade: EI 1e11, GJ 1e9, negligible inertias."""
     return rm.Blade.uniform(
         radius=R,
         attachment=offset,
