@@ -1,0 +1,269 @@
+//! One blade as the ground-resonance model sees it: its lowest rotating lag
+//! modes as modal oscillators with their in-plane first moments.
+
+use faer::{c64, Mat};
+
+use crate::assembly::Method;
+use crate::error::{Error, Result};
+use crate::modes::Family;
+use crate::retention::point_row;
+use crate::rotor::{Operating, Rotor};
+
+/// One blade in its rotating frame as the coupled model sees it:
+/// `M η̈ + D η̇ + K η = −s_r a_r − s_t a_t`, with `a_r`, `a_t` the hub's
+/// acceleration along the blade's radial and lead directions, and
+/// `S = s_rᵀη` (radial), `s_tᵀη` (lead) the blade's in-plane first moments
+/// (docs/theory.md §7).
+#[derive(Debug, Clone)]
+pub struct BladeModel {
+    /// Rotor speed (rad/s).
+    pub omega: f64,
+    /// Mass matrix (identity for a modal model: mass-normalized shapes).
+    pub mass: Mat<f64>,
+    /// Damping (with the gyroscopic terms of a coned blade).
+    pub damping: Mat<f64>,
+    /// Stiffness (with the centrifugal terms).
+    pub stiffness: Mat<f64>,
+    /// Radial first moment per coordinate (kg·m per unit `η`; nonzero only when coned).
+    pub s_r: Vec<f64>,
+    /// In-plane (lead) first moment per coordinate, `∫ m v ds` (kg·m per unit `η`).
+    pub s_t: Vec<f64>,
+    /// Each blade mode's rotating-frame roots (the root with `Im λ ≥ 0`
+    /// and its partner: the conjugate, or the other root of a real pair).
+    /// Empty for the full model.
+    pub roots: Vec<(c64, c64)>,
+    /// The blade modes' names in the blade solve ("lag 1", …).
+    pub names: Vec<String>,
+    /// The part of each complex mode the real shape leaves out,
+    /// `‖Im(e^{iα}u)‖²_A / ‖u‖²_A` at the best phase `α` (0 for a real mode).
+    pub imag_fraction: Vec<f64>,
+    /// One blade's mass (kg), added to the hub's.
+    pub blade_mass: f64,
+}
+
+impl BladeModel {
+    /// Number of blade coordinates.
+    pub fn len(&self) -> usize {
+        self.s_t.len()
+    }
+    /// True when there is no coordinate.
+    pub fn is_empty(&self) -> bool {
+        self.s_t.is_empty()
+    }
+
+    /// The blade's `n_modes` lowest rotating lag modes at `op` (docs/theory.md
+    /// §7, "Blade modes"), each a modal oscillator with the mode's exact
+    /// roots and its best real shape, mass-normalized.
+    pub fn modal(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<BladeModel> {
+        if n_modes == 0 {
+            return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
+        }
+        let m = rotor.modes(op, method)?;
+        let (_, sys) = rotor.system(op, method)?;
+        let (st_q, sr_q, moving_mass) = first_moment_rows(rotor, op)?;
+        // Over every coordinate: the blade's and the retention's own (a
+        // flexbeam with mass), the root hardware's mass included.
+        let a = &sys.a;
+        let n = a.nrows();
+        let col = |v: &Mat<c64>, extra: &Mat<c64>, k: usize| -> Vec<c64> {
+            let mut x = v.col_as_slice(k).to_vec();
+            if extra.ncols() > k {
+                x.extend_from_slice(extra.col_as_slice(k));
+            }
+            x
+        };
+        // Candidates: (natural frequency, roots, vector, name).
+        let mut cand: Vec<Candidate> = vec![];
+        for (k, kind) in m.kinds.iter().enumerate() {
+            if kind.family == Family::Lag {
+                let l = m.eigenvalues[k];
+                cand.push((l.norm(), (l, l.conj()), col(&m.vectors, &m.attached_vectors, k), kind.to_string()));
+            }
+        }
+        // Lag-dominated real roots with a vector (the second root of a zero
+        // pair of an undamped solve has none).
+        let lagish = |e: &[f64; 3]| e[0] > 0.0 && e[0] >= e[1] && e[0] >= e[2];
+        let mut real: Vec<(f64, Vec<c64>)> = (0..m.real_roots.len())
+            .filter(|&k| m.real_energy_fractions.get(k).is_some_and(lagish))
+            .map(|k| (m.real_roots[k], col(&m.real_vectors, &m.attached_real_vectors, k)))
+            .collect();
+        real.sort_by(|x, y| x.0.abs().total_cmp(&y.0.abs()));
+        let mut n_real = 0;
+        while !real.is_empty() {
+            let (l0, v0) = real.remove(0);
+            let best = (0..real.len()).max_by(|&i, &j| {
+                let mi = crate::analysis::mac(&v0, &real[i].1, a);
+                let mj = crate::analysis::mac(&v0, &real[j].1, a);
+                mi.total_cmp(&mj)
+            });
+            let Some(b) = best else {
+                // No partner in the basis's reach (a free lag mode's second zero
+                // root, or the fast root of a very strong damper): the partner
+                // of the 1-DOF projection on this root's vector, whose roots
+                // are the exact one and `−uᵀBu/uᵀAu − λ₀` (Vieta).
+                let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
+                let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
+                let partner = if mu > 0.0 { -c / mu - l0 } else { 0.0 };
+                n_real += 1;
+                let (slow, fast) = if l0 >= partner { (l0, partner) } else { (partner, l0) };
+                cand.push((
+                    (slow * fast).abs().sqrt(),
+                    (c64::new(slow, 0.0), c64::new(fast, 0.0)),
+                    v0,
+                    format!("lag (real pair {n_real})"),
+                ));
+                continue;
+            };
+            let (l1, _) = real.remove(b);
+            n_real += 1;
+            // The slower root (larger real part) first: its vector is the shape.
+            let (slow, fast) = if l0 >= l1 { (l0, l1) } else { (l1, l0) };
+            cand.push((
+                (slow * fast).abs().sqrt(),
+                (c64::new(slow, 0.0), c64::new(fast, 0.0)),
+                v0,
+                format!("lag (real pair {n_real})"),
+            ));
+        }
+        cand.sort_by(|x, y| x.0.total_cmp(&y.0));
+        if cand.len() < n_modes {
+            return Err(Error::invalid(
+                "blade_modes",
+                n_modes,
+                format!("at most {} (the blade's lag modes at {} rpm in this basis)", cand.len(), op.rpm),
+            ));
+        }
+        cand.truncate(n_modes);
+        let mut out = BladeModel {
+            omega: op.omega(),
+            mass: Mat::identity(n_modes, n_modes),
+            damping: Mat::zeros(n_modes, n_modes),
+            stiffness: Mat::zeros(n_modes, n_modes),
+            s_r: vec![0.0; n_modes],
+            s_t: vec![0.0; n_modes],
+            roots: vec![],
+            names: vec![],
+            imag_fraction: vec![],
+            blade_mass: moving_mass,
+        };
+        for (j, (_, (l1, l2), u, name)) in cand.into_iter().enumerate() {
+            let (phi, lost) = real_shape(&u, a);
+            let mu: f64 = quad_form(&phi, a);
+            if !(mu > 0.0) {
+                return Err(Error::Numerical(format!("blade mode {name} has no kinetic energy")));
+            }
+            let scale = 1.0 / mu.sqrt();
+            let mut st: f64 = scale * (0..n).map(|i| st_q[i] * phi[i]).sum::<f64>();
+            let mut sr: f64 = scale * (0..n).map(|i| sr_q[i] * phi[i]).sum::<f64>();
+            // A fixed sign of the shape: positive lead first moment (else
+            // positive radial).
+            if st < 0.0 || (st == 0.0 && sr < 0.0) {
+                st = -st;
+                sr = -sr;
+            }
+            out.damping[(j, j)] = -(l1 + l2).re + 0.0;
+            out.stiffness[(j, j)] = (l1 * l2).re + 0.0;
+            out.s_t[j] = st;
+            out.s_r[j] = sr;
+            out.roots.push((l1, l2));
+            out.names.push(name);
+            out.imag_fraction.push(lost);
+        }
+        Ok(out)
+    }
+
+    /// The whole blade, every coordinate of the constrained blade model (no
+    /// modal truncation): the reference the modal model converges to.
+    pub fn full(rotor: &Rotor, op: &Operating, method: Method) -> Result<BladeModel> {
+        let (_, sys) = rotor.system(op, method)?;
+        let (a, b, c) = sys.reduced();
+        let (st_q, sr_q, moving_mass) = first_moment_rows(rotor, op)?;
+        let z = &sys.z;
+        let proj = |f: &[f64]| -> Vec<f64> {
+            (0..z.ncols()).map(|j| (0..z.nrows()).map(|i| z[(i, j)] * f[i]).sum()).collect()
+        };
+        Ok(BladeModel {
+            omega: op.omega(),
+            mass: a,
+            damping: b,
+            stiffness: c,
+            s_r: proj(&sr_q),
+            s_t: proj(&st_q),
+            roots: vec![],
+            names: vec![],
+            imag_fraction: vec![],
+            blade_mass: moving_mass,
+        })
+    }
+}
+
+/// A blade mode candidate: natural frequency, roots, vector, name.
+type Candidate = (f64, (c64, c64), Vec<c64>, String);
+
+/// First-moment rows over every coordinate of the assembled system (the
+/// blade's, then the retention's own): lead `∫ m v ds` and radial
+/// `−sin β_c ∫ m w ds` of the blade, the root hardware (its point's lead and
+/// vertical displacement) and a flexbeam with mass (docs/theory.md §7);
+/// with the mass they move, the blade's plus the hardware's and flexbeams'.
+fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64>, f64)> {
+    let lay = rotor.blade().layout();
+    let (fv, fw) = rotor.blade().first_moment_rows();
+    let sb = op.coning().sin();
+    let bm = rotor.blade_matrices(op.collective(), op.coning())?;
+    let mut rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
+    rows.check()?;
+    rows.keep_resolved(crate::assembly::blade_top(&bm, op.omega()));
+    let n = lay.n() + rows.attached_len();
+    let mut st = vec![0.0; n];
+    let mut sw = vec![0.0; n];
+    // Over the bending coordinates (lag and flap; a twisted blade's coupled
+    // shapes move both).
+    st[..fv.len()].copy_from_slice(&fv);
+    sw[..fw.len()].copy_from_slice(&fw);
+    let idx = lay.root();
+    let mut mass = rotor.blade().total_mass();
+    for p in rotor.retention().parts() {
+        if let crate::PartKind::Mass(h) = &p.kind {
+            let (gv, gw) = (point_row(h.at, [0.0, 1.0, 0.0]), point_row(h.at, [0.0, 0.0, 1.0]));
+            for t in 0..5 {
+                st[idx[t]] += h.mass * gv[t];
+                sw[idx[t]] += h.mass * gw[t];
+            }
+            mass += h.mass;
+        }
+    }
+    let mut offset = lay.n();
+    for at in &rows.attached {
+        for k in 0..5 + at.len() {
+            let i = if k < 5 { idx[k] } else { offset + k - 5 };
+            st[i] += at.first_moments[0][k];
+            sw[i] += at.first_moments[1][k];
+        }
+        offset += at.len();
+        mass += at.total_mass;
+    }
+    Ok((st, sw.into_iter().map(|x| -sb * x).collect(), mass))
+}
+
+fn quad_form(x: &[f64], a: &Mat<f64>) -> f64 {
+    let n = x.len();
+    (0..n).map(|i| x[i] * (0..n).map(|j| a[(i, j)] * x[j]).sum::<f64>()).sum()
+}
+
+/// The real vector `Re(e^{iα}u)` of largest `A`-norm, and the fraction of
+/// `‖u‖²_A` it leaves in the imaginary part.
+fn real_shape(u: &[c64], a: &Mat<f64>) -> (Vec<f64>, f64) {
+    let re: Vec<f64> = u.iter().map(|x| x.re).collect();
+    let im: Vec<f64> = u.iter().map(|x| x.im).collect();
+    let (p, q) = (quad_form(&re, a), quad_form(&im, a));
+    let n = u.len();
+    let r: f64 = (0..n).map(|i| re[i] * (0..n).map(|j| a[(i, j)] * im[j]).sum::<f64>()).sum();
+    // f(α) = ‖a cos α − b sin α‖² = (P+Q)/2 + (P−Q)/2 cos 2α − R sin 2α.
+    let two_alpha = (-r).atan2(0.5 * (p - q));
+    let (s, c) = (0.5 * two_alpha).sin_cos();
+    let phi: Vec<f64> = (0..n).map(|i| re[i] * c - im[i] * s).collect();
+    let total = p + q;
+    let kept = quad_form(&phi, a);
+    let lost = if total > 0.0 { ((total - kept) / total).max(0.0) } else { 0.0 };
+    (phi, lost)
+}

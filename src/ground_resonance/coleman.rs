@@ -1,0 +1,280 @@
+//! Coleman diagrams: fixed-frame modes tracked over rotor speed, and the
+//! unstable bands.
+
+use super::multiblade::{GrMode, GrModes, Group};
+use super::{brent_max, check_rpms, GrKind, GroundResonance};
+use crate::analysis::assign;
+use crate::error::Result;
+
+/// A rotor speed band where some mode is unstable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    /// Lower edge (rpm); the first speed of the range when `open_lo`.
+    pub lo: f64,
+    /// Upper edge (rpm); the last speed of the range when `open_hi`.
+    pub hi: f64,
+    /// The band starts at or below the range's first speed.
+    pub open_lo: bool,
+    /// The band reaches the range's last speed.
+    pub open_hi: bool,
+    /// The speed of the largest growth rate found in the band (rpm).
+    pub worst_rpm: f64,
+    /// That growth rate `Re λ` (1/s).
+    pub max_real_part: f64,
+    /// Labels of the unstable modes at `worst_rpm`.
+    pub modes: Vec<String>,
+}
+
+/// A Coleman diagram: fixed-frame modes tracked over rotor speed, with the
+/// unstable bands.
+#[derive(Debug, Clone)]
+pub struct Coleman {
+    /// Rotor speeds (rpm), increasing.
+    pub rpm: Vec<f64>,
+    /// Each curve's label (its mode's label at the reference speed).
+    pub labels: Vec<String>,
+    /// Each curve's kind at the reference speed.
+    pub kinds: Vec<GrKind>,
+    /// Each curve's blade mode (1-based; 0 for the hub).
+    pub blade_mode: Vec<usize>,
+    /// Multiblade harmonic of each curve.
+    pub harmonic: Vec<usize>,
+    /// `Im λ` (rad/s), `[rpm][curve]`; NaN where a curve has no root.
+    pub frequency: Vec<Vec<f64>>,
+    /// Damping ratio, `[rpm][curve]`.
+    pub damping_ratio: Vec<Vec<f64>>,
+    /// `Re λ` (1/s), `[rpm][curve]`.
+    pub real_part: Vec<Vec<f64>>,
+    /// The label of each curve's mode at each speed (by its energy there).
+    pub label_at: Vec<Vec<String>>,
+    /// The rotating-frame damped frequency `Im λ` of each blade mode
+    /// (rad/s), `[rpm][blade mode]`.
+    pub rotating: Vec<Vec<f64>>,
+    /// The blade modes' names at the reference speed.
+    pub blade_names: Vec<String>,
+    /// Uncoupled hub frequencies `√(k/M)` in `x` and `y` with the blades'
+    /// mass in `M` (rad/s).
+    pub hub_frequencies: (f64, f64),
+    /// Unstable speed bands, in order.
+    pub bands: Vec<Band>,
+    /// Index of the reference speed (curves chosen and named there).
+    pub reference: usize,
+    /// Number of blades.
+    pub blades: usize,
+}
+
+impl GroundResonance {
+    /// A Coleman diagram over `rpms` (strictly increasing, ≥ 0): every
+    /// fixed-frame mode tracked, named at the reference speed (the speed with
+    /// the fewest real roots, the highest of those), and the unstable bands
+    /// with their edges refined.
+    pub fn coleman(&self, rpms: &[f64]) -> Result<Coleman> {
+        check_rpms(rpms)?;
+        let steps: Vec<GrModes> = rpms.iter().map(|&r| self.modes(r)).collect::<Result<_>>()?;
+        let n_real = |s: &GrModes| s.modes.iter().filter(|m| m.eigenvalue.im == 0.0).count();
+        let reference = (0..steps.len()).rev().min_by_key(|&i| n_real(&steps[i])).unwrap_or(0);
+        let curves: Vec<&GrMode> = steps[reference].modes.iter().collect();
+        let nc = curves.len();
+        let mut pick: Vec<Vec<Option<usize>>> = vec![vec![None; nc]; steps.len()];
+        pick[reference] = (0..nc).map(Some).collect();
+        let order: Vec<(usize, usize)> = ((reference + 1)..steps.len())
+            .map(|i| (i - 1, i))
+            .chain((0..reference).rev().map(|i| (i + 1, i)))
+            .collect();
+        for (from, to) in order {
+            let linked = self.link_refined(&steps[from], &pick[from], &steps[to], &curves, 0)?;
+            pick[to] = linked;
+        }
+        let nb = steps[reference].blade.len();
+        let mut c = Coleman {
+            rpm: rpms.to_vec(),
+            labels: curves.iter().map(|m| m.label.clone()).collect(),
+            kinds: curves.iter().map(|m| m.kind).collect(),
+            blade_mode: curves.iter().map(|m| m.blade_mode).collect(),
+            harmonic: curves.iter().map(|m| m.harmonic).collect(),
+            frequency: vec![],
+            damping_ratio: vec![],
+            real_part: vec![],
+            label_at: vec![],
+            rotating: vec![],
+            blade_names: steps[reference].blade.names.clone(),
+            hub_frequencies: self.hub_frequencies(),
+            bands: vec![],
+            reference,
+            blades: self.blades,
+        };
+        for (s, p) in steps.iter().zip(&pick) {
+            let get = |f: &dyn Fn(&GrMode) -> f64| -> Vec<f64> {
+                p.iter().map(|k| k.map_or(f64::NAN, |k| f(&s.modes[k]))).collect()
+            };
+            c.frequency.push(get(&|m| m.frequency()));
+            c.damping_ratio.push(get(&|m| m.damping_ratio()));
+            c.real_part.push(get(&|m| m.real_part()));
+            c.label_at.push(p.iter().map(|k| k.map_or_else(String::new, |k| s.modes[k].label.clone())).collect());
+            c.rotating.push((0..nb).map(|j| s.blade.roots.get(j).map_or(f64::NAN, |r| r.0.im)).collect());
+        }
+        c.bands = self.bands(rpms, &steps)?;
+        Ok(c)
+    }
+
+    /// [`link`], with the step halved (up to six times) where some curve's
+    /// shape correlation with its previous mode falls below 0.8.
+    fn link_refined(
+        &self,
+        from: &GrModes,
+        pick: &[Option<usize>],
+        to: &GrModes,
+        curves: &[&GrMode],
+        depth: usize,
+    ) -> Result<Vec<Option<usize>>> {
+        let (next, worst) = link(from, pick, to, curves);
+        if worst >= 0.8 || depth >= 6 {
+            return Ok(next);
+        }
+        let mid = self.modes(0.5 * (from.rpm + to.rpm))?;
+        let p_mid = self.link_refined(from, pick, &mid, curves, depth + 1)?;
+        self.link_refined(&mid, &p_mid, to, curves, depth + 1)
+    }
+
+    /// Unstable bands from the solves on a grid, edges refined by bisection
+    /// and narrow bands between grid points found by maximizing the growth
+    /// rate around every local maximum.
+    fn bands(&self, rpms: &[f64], steps: &[GrModes]) -> Result<Vec<Band>> {
+        let g = |s: &GrModes| s.max_real_part() - s.tolerance;
+        let eval = |r: f64| -> Result<f64> { self.modes(r).map(|s| g(&s)) };
+        let gs: Vec<f64> = steps.iter().map(g).collect();
+        let raw: Vec<f64> = steps.iter().map(|s| s.max_real_part()).collect();
+        let n = rpms.len();
+        // Candidate unstable points: grid points, or refined maxima.
+        let mut peaks: Vec<(f64, f64)> = vec![]; // (rpm, g)
+        for i in 0..n {
+            let left = if i > 0 { raw[i - 1] } else { f64::NEG_INFINITY };
+            let right = if i + 1 < n { raw[i + 1] } else { f64::NEG_INFINITY };
+            // A genuine peak of the growth rate (not round-off on neutral
+            // modes) is refined.
+            let rise = raw[i] - left.max(right);
+            if gs[i] > 0.0 {
+                peaks.push((rpms[i], gs[i]));
+            } else if n > 1 && rise > steps[i].tolerance {
+                let lo = rpms[i.saturating_sub(1)];
+                let hi = rpms[(i + 1).min(n - 1)];
+                let (r, v) = brent_max(&eval, lo, hi, rpms[i], gs[i])?;
+                if v > 0.0 {
+                    peaks.push((r, v));
+                }
+            }
+        }
+        peaks.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut bands: Vec<Band> = vec![];
+        let (first, last) = (rpms[0], rpms[n - 1]);
+        for (r, v) in peaks {
+            if let Some(b) = bands.last_mut() {
+                if r <= b.hi {
+                    if v > b.max_real_part {
+                        b.max_real_part = v;
+                        b.worst_rpm = r;
+                    }
+                    continue;
+                }
+            }
+            // Edges: the nearest stable grid points on each side, then bisection.
+            let below = (0..n).rev().find(|&i| rpms[i] < r && gs[i] <= 0.0);
+            let above = (0..n).find(|&i| rpms[i] > r && gs[i] <= 0.0);
+            // Edge between a stable speed `s` and an unstable one `u`, by
+            // bisection (the growth rate rises from 0 like a square root at
+            // the edge of an undamped band: no interpolation helps).
+            let edge = |s: usize, u: f64| -> Result<f64> {
+                let (mut a, mut b) = (rpms[s], u);
+                while (b - a).abs() > 1e-10 * a.abs().max(b.abs()).max(1.0) {
+                    let m = 0.5 * (a + b);
+                    if eval(m)? > 0.0 {
+                        b = m;
+                    } else {
+                        a = m;
+                    }
+                }
+                Ok(0.5 * (a + b))
+            };
+            let (lo, open_lo) = match below {
+                Some(i) => (edge(i, r)?, false),
+                None => (first, true),
+            };
+            let (hi, open_hi) = match above {
+                Some(i) => (edge(i, r)?, false),
+                None => (last, true),
+            };
+            // The worst grid point inside, if larger.
+            let (mut wr, mut wv) = (r, v);
+            for i in 0..n {
+                if rpms[i] >= lo && rpms[i] <= hi && gs[i] > wv {
+                    (wr, wv) = (rpms[i], gs[i]);
+                }
+            }
+            bands.push(Band { lo, hi, open_lo, open_hi, worst_rpm: wr, max_real_part: wv, modes: vec![] });
+        }
+        for b in &mut bands {
+            let s = self.modes(b.worst_rpm)?;
+            b.max_real_part = s.max_real_part();
+            b.modes = s.modes.iter().filter(|m| m.real_part() > s.tolerance).map(|m| m.label.clone()).collect();
+        }
+        Ok(bands)
+    }
+}
+
+/// Links the tracked curves of one speed to the modes of the next: a
+/// Hungarian assignment on `(1 − MAC) + (1 − share of the curve's name)`
+/// (plus 1e-3 of the relative eigenvalue distance), so curves follow the
+/// modes' character and, where two modes share it (a coalescence), their
+/// shapes.
+/// Returns the assignment and the lowest shape correlation (MAC) of a
+/// followed curve with its previous mode.
+fn link(from: &GrModes, pick: &[Option<usize>], to: &GrModes, curves: &[&GrMode]) -> (Vec<Option<usize>>, f64) {
+    let nc = curves.len();
+    let nm = to.modes.len();
+    let width = nm.max(nc);
+    let cost: Vec<Vec<f64>> = (0..nc)
+        .map(|c| {
+            let name_idx = curve_name_index(curves[c], &to.groups);
+            (0..width)
+                .map(|j| {
+                    if j >= nm {
+                        return 10.0;
+                    }
+                    let m = &to.modes[j];
+                    if m.group != curves[c].group {
+                        return 5.0;
+                    }
+                    let share = name_idx.map_or(0.0, |k| m.shares[k]);
+                    let (mac, dist) = match pick[c] {
+                        Some(p) => {
+                            let prev = &from.modes[p];
+                            let g = &to.groups[m.group];
+                            let mac = crate::analysis::mac(&prev.vector, &m.vector, &g.m);
+                            let (a, b) = (prev.eigenvalue, m.eigenvalue);
+                            (mac, (a - b).norm() / a.norm().max(b.norm()).max(1e-300))
+                        }
+                        None => (0.0, 0.0),
+                    };
+                    (1.0 - mac) + (1.0 - share) + 1e-3 * dist
+                })
+                .collect()
+        })
+        .collect();
+    let a = assign(&cost);
+    let mut worst = 1.0f64;
+    for (c, &j) in a.iter().enumerate() {
+        if let (Some(p), true) = (pick[c], j < nm) {
+            let (prev, m) = (&from.modes[p], &to.modes[j]);
+            if prev.group == m.group {
+                worst = worst.min(crate::analysis::mac(&prev.vector, &m.vector, &to.groups[m.group].m));
+            }
+        }
+    }
+    (a.into_iter().map(|j| (j < nm).then_some(j)).collect(), worst)
+}
+
+/// The position of a curve's name among its group's names (at another speed
+/// the group's names are the same).
+fn curve_name_index(curve: &GrMode, groups: &[Group]) -> Option<usize> {
+    groups.get(curve.group)?.names.iter().position(|n| n.3 == curve.label)
+}
