@@ -166,7 +166,7 @@ fn omega2(rotor: &Rotor, op: &Operating) -> Result<Vec<f64>, rotormodes::Error> 
         }
     }
     let k = &l_inv * &c;
-    let k = k * (&l_inv).transpose();
+    let k = k * l_inv.transpose();
     let k = faer::Mat::<f64>::from_fn(k.nrows(), k.ncols(), |i, j| 0.5 * (k[(i, j)] + k[(j, i)]));
     let evd = k.self_adjoint_eigen(faer::Side::Lower).map_err(|e| rotormodes::Error::Numerical(format!("{e:?}")))?;
     let mut w: Vec<f64> = (0..k.nrows()).map(|i| evd.S().column_vector()[i]).collect();

@@ -16,6 +16,10 @@
 
 use super::{RootRows, Wrt};
 
+/// The rigid directions of a block as constraint rows, and the rest of it
+/// ([`RigidLimit::split`]).
+pub type Split = (Vec<[f64; 5]>, [[f64; 5]; 5]);
+
 /// The blade's scale for rigid limits at one operating point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidLimit {
@@ -73,7 +77,7 @@ impl RigidLimit {
     /// accurate as that, which is why rank-one parts keep their rows
     /// exactly, [`RootRows::add_element`]). `None` when no direction is
     /// rigid.
-    pub fn split(&self, k: &[[f64; 5]; 5]) -> Option<(Vec<[f64; 5]>, [[f64; 5]; 5])> {
+    pub fn split(&self, k: &[[f64; 5]; 5]) -> Option<Split> {
         let half = sqrt_spd(self.mobility)?;
         let inv_half = invert_spd(half)?;
         let scaled = mul3(&half, k, &half);
