@@ -75,7 +75,7 @@ impl RigidLimit {
     /// others `Σ ω² r rᵀ` (those above the decomposition's round-off,
     /// `1e-13` of the largest: a rigid part's other directions are only as
     /// accurate as that, which is why rank-one parts keep their rows
-    /// exactly, [`RootRows::add_element`]). `None` when no direction is
+    /// exactly, `RootRows::add_element`). `None` when no direction is
     /// rigid.
     pub fn split(&self, k: &[[f64; 5]; 5]) -> Option<Split> {
         let half = sqrt_spd(self.mobility)?;

@@ -1,0 +1,92 @@
+//! Design parameters by name: bare Table-1 names and `part.param`.
+
+use super::{Part, PartKind, Retention};
+use crate::error::{Error, Result};
+
+impl Retention {
+    /// Names of every design parameter: the bare Table-1 names of the named
+    /// helpers (`k_c`, `delta3_deg`, `h`, `k_y`, …) and `part.param` for all.
+    pub fn param_names(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for p in &self.parts {
+            for (n, _) in p.kind.element().params() {
+                if p.kind.element().shares(n) {
+                    out.push(n.to_string());
+                }
+                out.push(format!("{}.{}", p.name, n));
+            }
+        }
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    /// The value of a named parameter (the first part that has it).
+    pub fn param(&self, name: &str) -> Result<f64> {
+        for p in &self.parts {
+            for (n, v) in p.kind.element().params() {
+                if matches_name(p, n, name) {
+                    return Ok(v);
+                }
+            }
+        }
+        Err(self.unknown(name))
+    }
+
+    /// The values of a named parameter in every part it addresses (more
+    /// than one for a bare name several parts share).
+    pub fn param_values(&self, name: &str) -> Vec<f64> {
+        let mut out = Vec::new();
+        for p in &self.parts {
+            for (n, v) in p.kind.element().params() {
+                if matches_name(p, n, name) {
+                    out.push(v);
+                }
+            }
+        }
+        out
+    }
+
+    pub(super) fn unknown(&self, name: &str) -> Error {
+        Error::UnknownName {
+            what: "retention parameter".into(),
+            name: name.into(),
+            expected: self.param_names().join(", "),
+        }
+    }
+
+    /// A copy with the named parameters changed in every part that has
+    /// them; an unknown name is an error.
+    pub fn with_params(&self, changes: &[(&str, f64)]) -> Result<Retention> {
+        let mut out = self.clone();
+        for &(name, value) in changes {
+            let mut hit = false;
+            for p in out.parts.iter_mut() {
+                let names: Vec<&str> = p.kind.element().params().iter().map(|x| x.0).collect();
+                for n in names {
+                    if matches_name(p, n, name) {
+                        p.kind.element_mut().set(n, value);
+                        hit = true;
+                    }
+                }
+            }
+            if !hit {
+                return Err(self.unknown(name));
+            }
+        }
+        for p in &out.parts {
+            p.kind.element().validate(&p.name)?;
+        }
+        Ok(out)
+    }
+}
+
+pub(super) fn matches_name(p: &Part, param: &str, name: &str) -> bool {
+    (p.kind.element().shares(param) && name == param)
+        || name.strip_prefix(p.name.as_str()).and_then(|r| r.strip_prefix('.')) == Some(param)
+}
+
+/// The design parameters of a part, by name.
+pub fn params(kind: &PartKind) -> Vec<(&'static str, f64)> {
+    kind.element().params()
+}
