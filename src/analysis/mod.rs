@@ -8,6 +8,7 @@ pub(crate) mod energy;
 mod placement;
 mod references;
 pub mod sensitivity;
+mod solve_for;
 mod tracking;
 
 pub use convergence::convergence;
@@ -18,7 +19,8 @@ pub use references::{
     effective_alpha2, effective_delta3, first_of, lag_sdof_ratio, restraint_ratios, rigid_divergence_2dof,
     rigid_divergence_rpm, rigid_lag_sdof, root_stiffness, Coupling,
 };
-pub use sensitivity::{Sensitivities, Solved, Target, Validity};
+pub use sensitivity::{Sensitivities, Validity};
+pub use solve_for::{Solved, Target};
 pub use tracking::{assign, campbell, mac, sweep, with_param, Tracked, OPERATING_PARAMS};
 
 /// rpm from rad/s.
