@@ -1,0 +1,210 @@
+//! One solved point of a tracked path: its candidate modes and their
+//! vectors (in `q`, or mass-orthonormal on a cached reduction).
+
+use std::borrow::Cow;
+use std::sync::Arc;
+
+use faer::{c64, Mat};
+
+use crate::blade::BladeMatrices;
+use crate::eigen::{classify, RootKind};
+use crate::modes::{dominant, ModeKind, Modes};
+use crate::rotor::{Light, Reduced};
+
+pub(super) struct Candidate {
+    pub(super) lambda: c64,
+    /// `|λ|`.
+    pub(super) abs: f64,
+    /// `vectorᴴ A vector`.
+    pub(super) norm: f64,
+    /// The mode's name; `None` on a real root.
+    pub(super) kind: Option<ModeKind>,
+    pub(super) energy: [f64; 3],
+    pub(super) real: bool,
+}
+
+impl Candidate {
+    /// The name tracking reports ("real" on a real root).
+    pub(super) fn name(&self) -> String {
+        self.kind.map_or_else(|| "real".to_string(), |k| k.to_string())
+    }
+}
+
+/// Candidates' vectors in the full coordinates `q` (columns): real and
+/// imaginary parts and `A` times them.
+#[derive(Clone)]
+pub(super) struct Full {
+    pub(super) re: Mat<f64>,
+    pub(super) im: Mat<f64>,
+    pub(super) are: Mat<f64>,
+    pub(super) aim: Mat<f64>,
+}
+
+/// The candidates' vectors of a step.
+pub(super) enum Vectors {
+    /// In `q` ([`Full`]).
+    Full(Full),
+    /// Real, in the mass-orthonormal coordinates `y` of one cached
+    /// reduction ([`Light`]): on the same reduction `qᴴAq' = yᵀy'`, so the
+    /// MAC of two such steps is a plain dot product. `bm` and `reduced`
+    /// map them to `q` against a step on another reduction.
+    Light { y: Mat<f64>, yt: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
+}
+
+/// One solved point of the path.
+pub(super) struct Step {
+    pub(super) x: Vec<f64>,
+    pub(super) omega: f64,
+    pub(super) cands: Vec<Candidate>,
+    pub(super) vectors: Vectors,
+}
+
+impl Step {
+    /// The candidates of a solve: its lowest `keep` oscillatory modes (all
+    /// with `keep = usize::MAX`) and every real root, with their mass
+    /// products formed as two real matrix products.
+    pub(super) fn new(x: Vec<f64>, m: &Modes, mass: &Mat<f64>, keep: usize) -> Step {
+        let n = m.vectors.nrows();
+        let n_osc = m.len().min(keep);
+        let cols: Vec<(&Mat<c64>, usize)> =
+            (0..n_osc).map(|k| (&m.vectors, k)).chain((0..m.real_roots.len()).map(|k| (&m.real_vectors, k))).collect();
+        let re = Mat::<f64>::from_fn(n, cols.len(), |r, k| cols[k].0[(r, cols[k].1)].re);
+        let im = Mat::<f64>::from_fn(n, cols.len(), |r, k| cols[k].0[(r, cols[k].1)].im);
+        let (are, aim) = (mass * &re, mass * &im);
+        let cands = cols
+            .iter()
+            .enumerate()
+            .map(|(k, &(_, c))| {
+                let d = |x: &Mat<f64>, y: &Mat<f64>| -> f64 {
+                    x.col_as_slice(k).iter().zip(y.col_as_slice(k)).map(|(a, b)| a * b).sum()
+                };
+                let norm = d(&re, &are) + d(&im, &aim);
+                let real = k >= n_osc;
+                let (lambda, kind, energy) = if real {
+                    (c64::new(m.real_roots[c], 0.0), None, m.real_energy_fractions[c])
+                } else {
+                    (m.eigenvalues[c], Some(m.kinds[c]), m.energy_fractions[c])
+                };
+                Candidate { lambda, abs: lambda.norm(), norm, kind, energy, real }
+            })
+            .collect();
+        Step { x, omega: m.omega, cands, vectors: Vectors::Full(Full { re, im, are, aim }) }
+    }
+
+    /// The candidates of a symmetric solve on a cached reduction, sorted,
+    /// classified and named exactly as [`Modes`] sorts, classifies and
+    /// names the spectrum [`crate::eigen::symmetric_quadratic`] gives
+    /// (oscillatory modes by `|λ|`, named by their dominant kinetic-energy
+    /// family and counted per family; real and static roots ascending),
+    /// without forming the modes in `q`.
+    pub(super) fn from_light(x: Vec<f64>, light: Light, keep: usize) -> Step {
+        let lambda: Vec<c64> = light.roots().map(|r| r.0).collect();
+        // Root i belongs to mode i / 2; the conjugate of an oscillatory
+        // root has no vector.
+        let vector = |i: usize| (i % 2 == 0 || light.w2[i / 2] < 0.0).then_some(i / 2);
+        let kinds = classify(&lambda, light.omega_ref);
+        // |λ| once per root (the sort would take it per comparison).
+        let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
+        let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+        let mut real: Vec<(f64, usize)> = Vec::new();
+        for (i, k) in kinds.iter().enumerate() {
+            match k {
+                RootKind::Real => real.push((lambda[i].re, i)),
+                RootKind::Zero => real.push((0.0, i)),
+                _ => {}
+            }
+        }
+        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let energy = |v: Option<usize>| v.map_or([0.0; 3], |k| light.energy[k]);
+        let n_osc = osc.len().min(keep);
+        let m = light.y.nrows();
+        let mut y = Mat::<f64>::zeros(m, n_osc + real.len());
+        let mut cands = Vec::with_capacity(n_osc + real.len());
+        // Names counted per family in the order of |λ|, as Modes counts
+        // them (the kept modes are the lowest, so the count over them is
+        // the count over all).
+        let mut count = [0usize; 3];
+        let picked =
+            osc[..n_osc].iter().map(|&i| (i, lambda[i])).chain(real.iter().map(|&(v, i)| (i, c64::new(v, 0.0))));
+        for (c, (i, lam)) in picked.enumerate() {
+            let v = vector(i);
+            let mut norm = 0.0;
+            if let Some(k) = v {
+                let (src, dst) = (light.y.col_as_slice(k), y.col_as_slice_mut(c));
+                dst.copy_from_slice(src);
+                norm = src.iter().map(|a| a * a).sum();
+            }
+            let kind = (c < n_osc).then(|| {
+                let family = dominant(energy(v));
+                let n = &mut count[family as usize];
+                *n += 1;
+                ModeKind { family, index: *n }
+            });
+            cands.push(Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: energy(v), real: c >= n_osc });
+        }
+        let root = light.bm.layout.root();
+        let yt = y.transpose().to_owned();
+        Step {
+            x,
+            omega: light.omega,
+            cands,
+            vectors: Vectors::Light { y, yt, bm: light.bm, reduced: light.reduced, root },
+        }
+    }
+
+    /// The candidates' vectors in `q`.
+    pub(super) fn full(&self) -> Cow<'_, Full> {
+        match &self.vectors {
+            Vectors::Full(f) => Cow::Borrowed(f),
+            Vectors::Light { y, bm, reduced, root, .. } => {
+                let mut re = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
+                for c in 0..y.ncols() {
+                    reduced.full(*root, y.col_as_slice(c), re.col_as_slice_mut(c));
+                }
+                let im = Mat::<f64>::zeros(re.nrows(), re.ncols());
+                let are = &bm.a * &re;
+                let aim = im.clone();
+                Cow::Owned(Full { re, im, are, aim })
+            }
+        }
+    }
+
+    /// Every candidate's MAC with every candidate of `other`: `[i][j]`. On
+    /// the same reduction one real product of the `y`; otherwise four real
+    /// matrix products in `q`.
+    pub(super) fn macs(&self, other: &Step) -> Mat<f64> {
+        let (na, nb) = (self.cands.len(), other.cands.len());
+        let mac = |x: f64, a: f64, b: f64| if a <= 0.0 || b <= 0.0 { 0.0 } else { x / (a * b) };
+        if let (Vectors::Light { yt: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
+            (&self.vectors, &other.vectors)
+        {
+            if Arc::ptr_eq(ra, rb) {
+                // Gᵢⱼ = yᵢ·yⱼ as Yₐᵀ Y_b.
+                let mut g = crate::rotor::product(ya, yb);
+                for j in 0..nb {
+                    for (i, x) in g.col_as_slice_mut(j).iter_mut().enumerate() {
+                        *x = mac(*x * *x, self.cands[i].norm, other.cands[j].norm);
+                    }
+                }
+                return g;
+            }
+        }
+        let (a, b) = (self.full(), other.full());
+        let re = a.re.transpose() * &b.are + a.im.transpose() * &b.aim;
+        let im = a.re.transpose() * &b.aim - a.im.transpose() * &b.are;
+        Mat::from_fn(na, nb, |i, j| {
+            mac(re[(i, j)].powi(2) + im[(i, j)].powi(2), self.cands[i].norm, other.cands[j].norm)
+        })
+    }
+
+    /// The `n`-th lowest oscillatory natural frequency (or the highest):
+    /// the oscillatory candidates come first, ascending in `|λ|`.
+    pub(super) fn nth_frequency(&self, n: usize) -> f64 {
+        let n_osc = self.cands.iter().take_while(|c| !c.real).count();
+        match n_osc {
+            0 => 0.0,
+            _ => self.cands[n.saturating_sub(1).min(n_osc - 1)].abs,
+        }
+    }
+}
