@@ -30,6 +30,9 @@ pub struct RigidLimit {
     pub omega_ref: f64,
 }
 
+/// A block's rigid directions (constraint rows) and its remaining stiffness.
+pub type Split = (Vec<[f64; 5]>, [[f64; 5]; 5]);
+
 impl RigidLimit {
     /// `ω_k²/ω_ref²` above which a finite stiffness is its constraint.
     pub const STIFFNESS_RATIO: f64 = 1e5;
