@@ -16,10 +16,6 @@
 
 use super::{RootRows, Wrt};
 
-/// The rigid directions of a block as constraint rows, and the rest of it
-/// ([`RigidLimit::split`]).
-pub type Split = (Vec<[f64; 5]>, [[f64; 5]; 5]);
-
 /// The blade's scale for rigid limits at one operating point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidLimit {
