@@ -34,6 +34,7 @@ pub mod modes;
 pub mod paper;
 pub mod quadrature;
 pub mod retention;
+mod roots;
 pub mod rotor;
 
 #[cfg(feature = "python")]

@@ -267,38 +267,28 @@ pub fn placement(
 }
 
 /// Refines the root of `ω(r) − factor·Ω(r)` bracketed by two grid speeds
-/// `(rpm, h, ω)` by the Illinois method; `None` when a solve has no
-/// frequency near the interpolated curve.
+/// `(rpm, h, ω)` by the Illinois method ([`crate::roots::illinois`]);
+/// `None` when a solve has no frequency near the interpolated curve.
 fn refine_crossing(solve: &Refiner<'_>, factor: f64, a: (f64, f64, f64), b: (f64, f64, f64)) -> Result<Option<f64>> {
     let omega = |r: f64| r * std::f64::consts::PI / 30.0;
-    let (mut ra, mut ha) = (a.0, a.1);
-    let (mut rb, mut hb) = (b.0, b.1);
     // The curve near r: the solve's frequency nearest the straight line
     // between the grid values, accepted within the grid step's change (and
     // 1 % of the frequency) of it.
     let slope = (b.2 - a.2) / (b.0 - a.0);
     let tol = (b.2 - a.2).abs() + 1e-2 * a.2.max(b.2);
-    for _ in 0..MAX_ITER {
-        let r = (ra * hb - rb * ha) / (hb - ha);
+    let h = |r: f64| -> Result<Option<(f64, f64)>> {
         let guess = a.2 + slope * (r - a.0);
-        let freqs = solve(r)?;
-        let Some(w) = freqs.into_iter().min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs())) else {
-            return Ok(None);
-        };
-        if (w - guess).abs() > tol {
-            return Ok(None);
-        }
-        let h = w - factor * omega(r);
-        if h.abs() <= 1e-13 * w || (rb - ra).abs() <= 1e-10 * r.max(1.0) {
-            return Ok(Some(r));
-        }
-        // Illinois: keep the bracket; halve the stale end's value.
-        if (h > 0.0) != (hb > 0.0) {
-            (ra, ha) = (rb, hb);
-        } else {
-            ha *= 0.5;
-        }
-        (rb, hb) = (r, h);
-    }
-    Ok(Some((ra * hb - rb * ha) / (hb - ha)))
+        let nearest = solve(r)?.into_iter().min_by(|x, y| (x - guess).abs().total_cmp(&(y - guess).abs()));
+        Ok(nearest.filter(|w| (w - guess).abs() <= tol).map(|w| (w - factor * omega(r), w)))
+    };
+    let (neg, pos) = if a.1 > 0.0 { ((b.0, b.1), (a.0, a.1)) } else { ((a.0, a.1), (b.0, b.1)) };
+    let found = crate::roots::illinois(
+        h,
+        neg,
+        pos,
+        |x, y| (y - x).abs() <= 1e-10 * x.abs().max(y.abs()).max(1.0),
+        |_, h, w| h.abs() <= 1e-13 * w,
+        MAX_ITER,
+    )?;
+    Ok(found.map(|r| r.last))
 }

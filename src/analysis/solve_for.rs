@@ -146,48 +146,29 @@ impl Rotor {
                 ),
             ));
         }
-        // Bracket (a, b) with f(a) < 0 < f(b) in orientation.
-        let (mut a, mut b) = if flo < 0.0 { (lo, hi) } else { (hi, lo) };
+        // The bracket's ends where f < 0 and f > 0.
+        let (neg, pos) = if flo < 0.0 { (lo, hi) } else { (hi, lo) };
         let start = match op_value(self, op, param) {
             Some(v) if v > lo && v < hi => v,
             _ => 0.5 * (lo + hi),
         };
-        let mut x = start;
-        let (mut bisections, mut iterations) = (0, 0);
-        loop {
-            let (f, d) = eval(x)?;
-            iterations += 1;
-            if f.abs() <= tol {
-                return Ok(Solved {
-                    parameter: param.into(),
-                    value: x,
-                    achieved: f + want,
-                    iterations,
-                    solves: iterations + 2,
-                    bisections,
-                });
-            }
-            if f < 0.0 {
-                a = x;
-            } else {
-                b = x;
-            }
-            if iterations >= 100 || (a - b).abs() <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
-                return Err(Error::Numerical(format!(
-                    "solve_for {param}: no convergence after {iterations} steps (|f| = {:.3e} at {x})",
-                    f.abs()
-                )));
-            }
-            let newton = d.filter(|d| *d != 0.0).map(|d| x - f / d);
-            let (l, h) = (a.min(b), a.max(b));
-            x = match newton {
-                Some(n) if n > l && n < h => n,
-                _ => {
-                    bisections += 1;
-                    0.5 * (a + b)
-                }
-            };
+        let n = crate::roots::newton(eval, neg, pos, start, tol, 100)?;
+        if !n.converged {
+            return Err(Error::Numerical(format!(
+                "solve_for {param}: no convergence after {} steps (|f| = {:.3e} at {})",
+                n.iterations,
+                n.f.abs(),
+                n.x
+            )));
         }
+        Ok(Solved {
+            parameter: param.into(),
+            value: n.x,
+            achieved: n.f + want,
+            iterations: n.iterations,
+            solves: n.iterations + 2,
+            bisections: n.bisections,
+        })
     }
 }
 

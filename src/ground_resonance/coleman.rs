@@ -2,9 +2,10 @@
 //! unstable bands.
 
 use super::multiblade::{GrMode, GrModes, Group};
-use super::{brent_max, check_rpms, GrKind, GroundResonance};
+use super::{check_rpms, GrKind, GroundResonance};
 use crate::analysis::assign;
 use crate::error::Result;
+use crate::roots::{bisect, brent_max};
 
 /// A rotor speed band where some mode is unstable.
 #[derive(Debug, Clone, PartialEq)]
@@ -184,16 +185,12 @@ impl GroundResonance {
             // bisection (the growth rate rises from 0 like a square root at
             // the edge of an undamped band: no interpolation helps).
             let edge = |s: usize, u: f64| -> Result<f64> {
-                let (mut a, mut b) = (rpms[s], u);
-                while (b - a).abs() > 1e-10 * a.abs().max(b.abs()).max(1.0) {
-                    let m = 0.5 * (a + b);
-                    if eval(m)? > 0.0 {
-                        b = m;
-                    } else {
-                        a = m;
-                    }
-                }
-                Ok(0.5 * (a + b))
+                bisect(
+                    |m| Ok(eval(m)? > 0.0),
+                    rpms[s],
+                    u,
+                    |a, b| (b - a).abs() <= 1e-10 * a.abs().max(b.abs()).max(1.0),
+                )
             };
             let (lo, open_lo) = match below {
                 Some(i) => (edge(i, r)?, false),

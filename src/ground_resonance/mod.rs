@@ -260,12 +260,22 @@ impl GroundResonance {
                 })?;
                 fail = f;
             }
-            let mut g = |c: f64| -> Result<(f64, (f64, f64, String))> {
-                let w = worst(c)?;
-                Ok((h(&w), w))
-            };
-            let (_, xb, pb) = illinois(&mut g, fail, pass, 1e-6)?;
-            (xb, pb)
+            let (xp, fp, wp) = pass;
+            let found = crate::roots::illinois(
+                |c| {
+                    let w = worst(c)?;
+                    Ok(Some((h(&w), w)))
+                },
+                fail,
+                (xp, fp),
+                |a, b| (b - a).abs() <= 1e-6 * a.abs().max(b.abs()) || (b - a).abs() <= 1e-300,
+                |_, _, _| false,
+                200,
+            )?;
+            match found {
+                Some(r) => (r.pos, r.pos_value.unwrap_or(wp)),
+                None => (xp, wp),
+            }
         };
         let rate = |c: f64| -> Result<f64> {
             let (r, _) = with_param(&self.rotor, &self.op(0.0), parameter, c)?;
@@ -334,7 +344,7 @@ fn least_damping_of(
         // A genuine dip (not round-off on neutral modes) is refined.
         if n > 1 && left.min(right) - vals[i].0 > 1e-12 {
             let (a, b) = (grid[i.saturating_sub(1)], grid[(i + 1).min(n - 1)]);
-            let (r, v) = brent_max(&neg, a, b, grid[i], -vals[i].0)?;
+            let (r, v) = crate::roots::brent_max(&neg, a, b, grid[i], -vals[i].0)?;
             if -v < best.0 {
                 let (z, l) = at(r)?;
                 best = (z, r, l);
@@ -342,112 +352,4 @@ fn least_damping_of(
         }
     }
     Ok((best.0, best.1, best.2, evals.get()))
-}
-
-/// Maximizes `f` on `[a, b]` by Brent's method (parabolic steps with
-/// golden-section fallback) from a known interior point `(x0, f0)`, to a
-/// relative 1e-7 in `x`. Returns the best point found.
-fn brent_max(f: &dyn Fn(f64) -> Result<f64>, a: f64, b: f64, x0: f64, f0: f64) -> Result<(f64, f64)> {
-    const CGOLD: f64 = 0.381_966_011_250_105;
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    if !(b > a) {
-        return Ok((x0, f0));
-    }
-    // Minimize h = −f.
-    let (mut x, mut w, mut v) = (x0, x0, x0);
-    let (mut fx, mut fw, mut fv) = (-f0, -f0, -f0);
-    let (mut d, mut e) = (0.0f64, 0.0f64);
-    for _ in 0..100 {
-        let xm = 0.5 * (a + b);
-        let tol1 = 1e-7 * x.abs().max(1e-3 * (b - a)) + 1e-12;
-        let tol2 = 2.0 * tol1;
-        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
-            break;
-        }
-        let mut golden = true;
-        if e.abs() > tol1 {
-            let r = (x - w) * (fx - fv);
-            let mut q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            }
-            q = q.abs();
-            let etemp = e;
-            e = d;
-            if !(p.abs() >= (0.5 * q * etemp).abs() || p <= q * (a - x) || p >= q * (b - x)) {
-                d = p / q;
-                let u = x + d;
-                if u - a < tol2 || b - u < tol2 {
-                    d = tol1.copysign(xm - x);
-                }
-                golden = false;
-            }
-        }
-        if golden {
-            e = if x >= xm { a - x } else { b - x };
-            d = CGOLD * e;
-        }
-        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
-        let fu = -f(u)?;
-        if fu <= fx {
-            if u >= x {
-                a = x;
-            } else {
-                b = x;
-            }
-            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv, w, fw) = (w, fw, u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-    }
-    Ok((x, -fx))
-}
-
-/// Root of `f` between `a` (where `f ≤ 0`) and `b` (where `f > 0`) by the
-/// Illinois variant of regula falsi, to a relative `rtol`. Returns the
-/// final bracket `(a, b, payload at b)`: `f(a) ≤ 0 < f(b)`.
-fn illinois<T>(
-    f: &mut dyn FnMut(f64) -> Result<(f64, T)>,
-    a: (f64, f64),
-    b: (f64, f64, T),
-    rtol: f64,
-) -> Result<(f64, f64, T)> {
-    let (mut xa, mut fa) = a;
-    let (mut xb, mut fb, mut pb) = b;
-    let mut side = 0i8;
-    for _ in 0..200 {
-        if (xb - xa).abs() <= rtol * xa.abs().max(xb.abs()) || (xb - xa).abs() <= 1e-300 {
-            break;
-        }
-        let mut c = (xa * fb - xb * fa) / (fb - fa);
-        if !(c.is_finite()) || c <= xa.min(xb) || c >= xa.max(xb) {
-            c = 0.5 * (xa + xb);
-        }
-        let (fc, pc) = f(c)?;
-        if fc > 0.0 {
-            (xb, fb, pb) = (c, fc, pc);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        } else {
-            (xa, fa) = (c, fc);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    Ok((xa, xb, pb))
 }
