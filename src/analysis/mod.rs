@@ -9,7 +9,7 @@ mod placement;
 mod references;
 pub mod sensitivity;
 mod solve_for;
-mod tracking;
+pub(crate) mod tracking;
 
 pub use convergence::convergence;
 pub use divergence::{divergence, Divergence};

@@ -1,9 +1,9 @@
 //! Coleman diagrams: fixed-frame modes tracked over rotor speed, and the
 //! unstable bands.
 
-use super::multiblade::{GrMode, GrModes, Group};
+use super::multiblade::{GrMode, GrModes};
 use super::{check_rpms, GrKind, GroundResonance};
-use crate::analysis::assign;
+use crate::analysis::tracking::{follow, Station};
 use crate::error::Result;
 use crate::roots::{bisect, brent_max};
 
@@ -75,17 +75,18 @@ impl GroundResonance {
         let n_real = |s: &GrModes| s.modes.iter().filter(|m| m.eigenvalue.im == 0.0).count();
         let reference = (0..steps.len()).rev().min_by_key(|&i| n_real(&steps[i])).unwrap_or(0);
         let curves: Vec<&GrMode> = steps[reference].modes.iter().collect();
-        let nc = curves.len();
-        let mut pick: Vec<Vec<Option<usize>>> = vec![vec![None; nc]; steps.len()];
-        pick[reference] = (0..nc).map(Some).collect();
-        let order: Vec<(usize, usize)> = ((reference + 1)..steps.len())
-            .map(|i| (i - 1, i))
-            .chain((0..reference).rev().map(|i| (i + 1, i)))
+        // Each curve's group and the position of its name there (at another
+        // speed the group's names are the same).
+        let ctx: Vec<(usize, Option<usize>)> = curves
+            .iter()
+            .map(|m| {
+                (
+                    m.group,
+                    steps[reference].groups.get(m.group).and_then(|g| g.names.iter().position(|n| n.3 == m.label)),
+                )
+            })
             .collect();
-        for (from, to) in order {
-            let linked = self.link_refined(&steps[from], &pick[from], &steps[to], &curves, 0)?;
-            pick[to] = linked;
-        }
+        let (pick, _) = follow(&steps, reference, &|x: &[f64]| self.modes(x[0]), &ctx)?;
         let nb = steps[reference].blade.len();
         let mut c = Coleman {
             rpm: rpms.to_vec(),
@@ -116,25 +117,6 @@ impl GroundResonance {
         }
         c.bands = self.bands(rpms, &steps)?;
         Ok(c)
-    }
-
-    /// [`link`], with the step halved (up to six times) where some curve's
-    /// shape correlation with its previous mode falls below 0.8.
-    fn link_refined(
-        &self,
-        from: &GrModes,
-        pick: &[Option<usize>],
-        to: &GrModes,
-        curves: &[&GrMode],
-        depth: usize,
-    ) -> Result<Vec<Option<usize>>> {
-        let (next, worst) = link(from, pick, to, curves);
-        if worst >= 0.8 || depth >= 6 {
-            return Ok(next);
-        }
-        let mid = self.modes(0.5 * (from.rpm + to.rpm))?;
-        let p_mid = self.link_refined(from, pick, &mid, curves, depth + 1)?;
-        self.link_refined(&mid, &p_mid, to, curves, depth + 1)
     }
 
     /// Unstable bands from the solves on a grid, edges refined by bisection
@@ -218,60 +200,71 @@ impl GroundResonance {
     }
 }
 
-/// Links the tracked curves of one speed to the modes of the next: a
-/// Hungarian assignment on `(1 − MAC) + (1 − share of the curve's name)`
-/// (plus 1e-3 of the relative eigenvalue distance), so curves follow the
-/// modes' character and, where two modes share it (a coalescence), their
-/// shapes.
-/// Returns the assignment and the lowest shape correlation (MAC) of a
-/// followed curve with its previous mode.
-fn link(from: &GrModes, pick: &[Option<usize>], to: &GrModes, curves: &[&GrMode]) -> (Vec<Option<usize>>, f64) {
-    let nc = curves.len();
-    let nm = to.modes.len();
-    let width = nm.max(nc);
-    let cost: Vec<Vec<f64>> = (0..nc)
-        .map(|c| {
-            let name_idx = curve_name_index(curves[c], &to.groups);
-            (0..width)
-                .map(|j| {
-                    if j >= nm {
-                        return 10.0;
-                    }
-                    let m = &to.modes[j];
-                    if m.group != curves[c].group {
-                        return 5.0;
-                    }
-                    let share = name_idx.map_or(0.0, |k| m.shares[k]);
-                    let (mac, dist) = match pick[c] {
-                        Some(p) => {
-                            let prev = &from.modes[p];
-                            let g = &to.groups[m.group];
-                            let mac = crate::analysis::mac(&prev.vector, &m.vector, &g.m);
-                            let (a, b) = (prev.eigenvalue, m.eigenvalue);
-                            (mac, (a - b).norm() / a.norm().max(b.norm()).max(1e-300))
-                        }
-                        None => (0.0, 0.0),
-                    };
-                    (1.0 - mac) + (1.0 - share) + 1e-3 * dist
-                })
-                .collect()
-        })
-        .collect();
-    let a = assign(&cost);
-    let mut worst = 1.0f64;
-    for (c, &j) in a.iter().enumerate() {
-        if let (Some(p), true) = (pick[c], j < nm) {
-            let (prev, m) = (&from.modes[p], &to.modes[j]);
-            if prev.group == m.group {
-                worst = worst.min(crate::analysis::mac(&prev.vector, &m.vector, &to.groups[m.group].m));
-            }
-        }
-    }
-    (a.into_iter().map(|j| (j < nm).then_some(j)).collect(), worst)
-}
+/// A Coleman diagram's speed: a curve follows the modes' character and,
+/// where two modes share it (a coalescence), their shapes. Costs
+/// `(1 − MAC) + (1 − share of the curve's name)` plus 1e-3 of the relative eigenvalue
+/// distance (5 to leave the curve's group, 10 to be lost); ambiguous (the
+/// step halved, up to six times) where some followed curve's MAC with its
+/// previous mode falls below 0.8. The context: each curve's group and its
+/// name's position among the group's names.
+impl Station for GrModes {
+    type Context = Vec<(usize, Option<usize>)>;
+    type Link = ();
+    const MAX_DEPTH: usize = 6;
+    const FOLLOWS_LOST: bool = true;
 
-/// The position of a curve's name among its group's names (at another speed
-/// the group's names are the same).
-fn curve_name_index(curve: &GrMode, groups: &[Group]) -> Option<usize> {
-    groups.get(curve.group)?.names.iter().position(|n| n.3 == curve.label)
+    fn at(&self) -> &[f64] {
+        std::slice::from_ref(&self.rpm)
+    }
+
+    fn len(&self) -> usize {
+        self.modes.len()
+    }
+
+    fn costs(&self, chains: &[(usize, Option<usize>)], to: &GrModes, ctx: &Self::Context) -> (Vec<f64>, usize, ()) {
+        let nm = to.modes.len();
+        let width = nm.max(chains.len());
+        let mut cost = Vec::with_capacity(chains.len() * width);
+        for &(c, pick) in chains {
+            let (group, name_idx) = ctx[c];
+            cost.extend((0..width).map(|j| {
+                if j >= nm {
+                    return 10.0;
+                }
+                let m = &to.modes[j];
+                if m.group != group {
+                    return 5.0;
+                }
+                let share = name_idx.map_or(0.0, |k| m.shares[k]);
+                let (mac, dist) = match pick {
+                    Some(p) => {
+                        let prev = &self.modes[p];
+                        let mac = crate::analysis::mac(&prev.vector, &m.vector, &to.groups[m.group].m);
+                        let (a, b) = (prev.eigenvalue, m.eigenvalue);
+                        (mac, (a - b).norm() / a.norm().max(b.norm()).max(1e-300))
+                    }
+                    None => (0.0, 0.0),
+                };
+                (1.0 - mac) + (1.0 - share) + 1e-3 * dist
+            }));
+        }
+        (cost, width, ())
+    }
+
+    fn ambiguous(
+        &self,
+        chains: &[(usize, Option<usize>)],
+        to: &GrModes,
+        assigned: &[usize],
+        _: &(),
+        _: &Self::Context,
+    ) -> bool {
+        let worst = chains.iter().zip(assigned).fold(1.0f64, |worst, (&(_, pick), &j)| match (pick, to.modes.get(j)) {
+            (Some(p), Some(m)) if self.modes[p].group == m.group => {
+                worst.min(crate::analysis::mac(&self.modes[p].vector, &m.vector, &to.groups[m.group].m))
+            }
+            _ => worst,
+        });
+        worst < 0.8
+    }
 }

@@ -12,7 +12,7 @@ use crate::assembly::Method;
 use crate::error::{Error, Result};
 use crate::modes::ModeKind;
 use crate::rotor::{Operating, Rotor};
-use link::link;
+pub(crate) use link::{follow, Station};
 pub use matching::{assign, mac};
 use step::{Candidate, Step};
 
@@ -74,15 +74,7 @@ where
     let r = &steps[reference];
     // Every candidate at the reference starts a chain; follow them outward.
     let n_chains = r.cands.len();
-    let mut at: Vec<Vec<Option<usize>>> = vec![vec![None; n_chains]; ns];
-    at[reference] = (0..n_chains).map(Some).collect();
-    let mut refinements = 0;
-    for k in reference + 1..ns {
-        at[k] = link(&solve, &steps[k - 1], &at[k - 1], &steps[k], n_modes, 0, &mut refinements)?;
-    }
-    for k in (0..reference).rev() {
-        at[k] = link(&solve, &steps[k + 1], &at[k + 1], &steps[k], n_modes, 0, &mut refinements)?;
-    }
+    let (mut at, refinements) = follow(&steps, reference, &solve, &n_modes)?;
     let oscillates_at =
         |at: &Vec<Vec<Option<usize>>>, c: usize| (0..ns).any(|k| at[k][c].is_some_and(|i| !steps[k].cands[i].real));
     let oscillates = |c: usize| oscillates_at(&at, c);
