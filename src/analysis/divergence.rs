@@ -58,15 +58,11 @@ pub fn divergence(rotor: &Rotor, collective: f64, coning: f64) -> Result<Diverge
     let tau = bm.tension_root + hw.tension;
     let mut plain = crate::retention::Retention::free();
     let mut strap = crate::retention::Retention::free();
-    for p in ret.parts() {
+    // Statics only: a flexbeam with mass by its condensation K_c, without
+    // its fixed-interface modes.
+    for p in ret.statics().parts() {
         let target = if p.kind.element().speed_dependent() { &mut strap } else { &mut plain };
-        let mut kind = p.kind.clone();
-        // Statics only: a flexbeam with mass by its condensation K_c, without
-        // its fixed-interface modes.
-        if let crate::PartKind::Flexbeam(f) = &mut kind {
-            f.modes = [0; 3];
-        }
-        target.add(Some(&p.name), kind)?;
+        target.add(Some(&p.name), p.kind.clone())?;
     }
     let at = |t0: f64| crate::retention::Load { t0, omega: 0.0, collective, frame: hw_frame };
     let r0 = plain.rows_at(&at(0.0));

@@ -16,7 +16,7 @@ pub(crate) mod tracking;
 pub use convergence::convergence;
 pub use divergence::{divergence, Divergence};
 pub use energy::{EnergyByPart, BLADE_CENTRIFUGAL, BLADE_ELASTIC, DISSIPATION_FLOOR};
-pub use placement::{placement, Crossing, NearMiss, Placement, Refiner};
+pub use placement::{placement, Crossing, NearMiss, Placement, Refiner, DEFAULT_MARGIN};
 pub use references::{
     effective_alpha2, effective_delta3, first_of, lag_sdof_ratio, restraint_ratios, rigid_divergence_2dof,
     rigid_divergence_rpm, rigid_lag_sdof, root_stiffness, Coupling,

@@ -23,6 +23,9 @@ pub struct Crossing {
     pub refined: bool,
 }
 
+/// The relative margin `|ω/(nΩ) − 1|` of a near miss when none is given.
+pub const DEFAULT_MARGIN: f64 = 0.1;
+
 /// A stretch of rotor speed where a curve is closer than the margin to a
 /// per-rev line: `|ω/(nΩ) − 1| < margin`.
 #[derive(Debug, Clone, PartialEq)]

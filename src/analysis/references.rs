@@ -5,7 +5,7 @@
 use crate::assembly::Method;
 use crate::error::{Error, Result};
 use crate::modes::{Family, Modes};
-use crate::retention::{root, PartKind};
+use crate::retention::{root, Kind};
 use crate::rotor::{Operating, Rotor};
 
 use super::rpm_of;
@@ -63,17 +63,11 @@ pub fn first_of(m: &Modes, f: Family) -> Option<usize> {
 }
 
 fn pitch_link(rotor: &Rotor) -> Option<(f64, f64)> {
-    rotor.retention().parts().iter().find_map(|p| match p.kind {
-        PartKind::PitchLink(PitchLink { delta3_deg, hinge, .. }) => Some((delta3_deg, hinge)),
-        _ => None,
-    })
+    rotor.retention().find::<PitchLink>().map(|(_, p)| (p.delta3_deg, p.hinge))
 }
 
 fn lag_snubber(rotor: &Rotor) -> Option<(f64, f64, f64)> {
-    rotor.retention().parts().iter().find_map(|p| match p.kind {
-        PartKind::LagSnubber(LagSnubber { lever, h, hinge, .. }) => Some((lever, h, hinge)),
-        _ => None,
-    })
+    rotor.retention().find::<LagSnubber>().map(|(_, s)| (s.lever, s.h, s.hinge))
 }
 
 /// Coupling effectiveness and its abscissa (paper Eqs. 12a, 12b, Figs. 7-8).
@@ -150,16 +144,7 @@ pub fn lag_sdof_ratio(rotor: &Rotor, op: &Operating, include_snubber: bool, meth
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     let om = op.omega();
     let t0 = om * om * (bm.tension_root + rotor.retention().inertia(&rotor.root_frame(op)).tension);
-    let ret = if include_snubber {
-        rotor.retention().clone()
-    } else {
-        let mut r = crate::retention::Retention::free();
-        for p in rotor.retention().parts().iter().filter(|p| !matches!(p.kind, PartKind::LagSnubber(LagSnubber { .. })))
-        {
-            r.add(Some(&p.name), p.kind.clone())?;
-        }
-        r
-    };
+    let ret = if include_snubber { rotor.retention().clone() } else { rotor.retention().without::<LagSnubber>() };
     let rows = ret.rows_at(&crate::retention::Load {
         t0,
         omega: om,
@@ -184,29 +169,26 @@ pub fn rigid_divergence_rpm(rotor: &Rotor) -> Result<Option<f64>> {
     let bm = rotor.blade_matrices(0.0, 0.0)?;
     let nu = (blade.total_mass() - blade.point_masses().iter().map(|p| p.1).sum::<f64>()) / blade.length();
     for p in rotor.retention().parts() {
-        match p.kind {
-            PartKind::RootSprings(RootSprings { k_y, k_xi, .. }) => {
-                return Ok(rigid_divergence_2dof(nu, blade.radius(), blade.attachment(), k_y, k_xi).map(rpm_of));
-            }
-            PartKind::Flexstrap(Flexstrap { length_f, ei_lag_f, .. }) => {
-                let mut x = 0.0f64;
-                for _ in 0..200 {
-                    let (k11, _, k22) = crate::retention::tension_beam(ei_lag_f, length_f, x * bm.tension_root);
-                    let Some(w) = rigid_divergence_2dof(nu, blade.radius(), blade.attachment(), k11, k22)
-                        .filter(|w| w.is_finite())
-                    else {
-                        return Ok(None);
-                    };
-                    if (w * w - x).abs() <= 1e-13 * w * w {
-                        return Ok(Some(rpm_of(w)));
-                    }
-                    x = w * w;
+        if let Some(s) = RootSprings::of(&p.kind) {
+            return Ok(rigid_divergence_2dof(nu, blade.radius(), blade.attachment(), s.k_y, s.k_xi).map(rpm_of));
+        }
+        if let Some(f) = Flexstrap::of(&p.kind) {
+            let mut x = 0.0f64;
+            for _ in 0..200 {
+                let (k11, _, k22) = crate::retention::tension_beam(f.ei_lag_f, f.length_f, x * bm.tension_root);
+                let Some(w) =
+                    rigid_divergence_2dof(nu, blade.radius(), blade.attachment(), k11, k22).filter(|w| w.is_finite())
+                else {
+                    return Ok(None);
+                };
+                if (w * w - x).abs() <= 1e-13 * w * w {
+                    return Ok(Some(rpm_of(w)));
                 }
-                // No fixed point: the strap stiffens with Ω² at least as fast
-                // as the centrifugal softening grows, so it never diverges.
-                return Ok(None);
+                x = w * w;
             }
-            _ => {}
+            // No fixed point: the strap stiffens with Ω² at least as fast
+            // as the centrifugal softening grows, so it never diverges.
+            return Ok(None);
         }
     }
     Ok(None)

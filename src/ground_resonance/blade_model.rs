@@ -223,13 +223,13 @@ fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64
     let idx = lay.root();
     let mut mass = rotor.blade().total_mass();
     for p in rotor.retention().parts() {
-        if let crate::PartKind::Mass(h) = &p.kind {
-            let (gv, gw) = (point_row(h.at, [0.0, 1.0, 0.0]), point_row(h.at, [0.0, 0.0, 1.0]));
+        if let Some((m, at)) = p.kind.element().mass() {
+            let (gv, gw) = (point_row(at, [0.0, 1.0, 0.0]), point_row(at, [0.0, 0.0, 1.0]));
             for t in 0..5 {
-                st[idx[t]] += h.mass * gv[t];
-                sw[idx[t]] += h.mass * gw[t];
+                st[idx[t]] += m * gv[t];
+                sw[idx[t]] += m * gw[t];
             }
-            mass += h.mass;
+            mass += m;
         }
     }
     let mut offset = lay.n();

@@ -72,6 +72,11 @@ pub struct GroundResonance {
 pub const MAX_BLADES: usize = 64;
 
 impl GroundResonance {
+    /// The rotating lag modes per blade when none are given.
+    pub const DEFAULT_BLADE_MODES: usize = 1;
+    /// The rotor speeds of a damping search's grid when none are given.
+    pub const DEFAULT_N_RPM: usize = 41;
+
     /// `blades` (≥ 3) copies of `rotor`'s blade on `hub`, each represented by
     /// its `blade_modes` lowest rotating lag modes. Collective and coning
     /// default to the rotor's operating point.

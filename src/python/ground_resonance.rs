@@ -165,7 +165,7 @@ impl GroundResonance {
         let hub = hub_arg(hub)?;
         let bm = match blade_modes {
             Some(b) if !b.is_none() => count("blade_modes", b)?,
-            _ => 1,
+            _ => Core::DEFAULT_BLADE_MODES,
         };
         let op = operating_on(&core_rotor, None, collective_deg, coning_deg)?;
         let (col, con) = (op.collective_deg, op.coning_deg);
@@ -227,7 +227,7 @@ impl GroundResonance {
         let (lo, hi, margin) = (num("rpm.lo", lo)?, num("rpm.hi", hi)?, opt_num("margin", margin)?);
         let n_rpm = match n_rpm {
             Some(n) if !n.is_none() => count("n_rpm", n)?,
-            _ => 41,
+            _ => Core::DEFAULT_N_RPM,
         };
         let g = &self.inner;
         let r = py.detach(|| g.required_lag_damping(lo, hi, margin, parameter, n_rpm))?;

@@ -49,7 +49,7 @@ fn _placement<'py>(
     };
     let margin = match margin {
         Some(m) if !m.is_none() => num("margin", m)?,
-        _ => 0.1,
+        _ => crate::analysis::DEFAULT_MARGIN,
     };
     let method = Method::parse(method)?;
     let core = match rotor {

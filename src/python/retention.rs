@@ -210,7 +210,7 @@ impl Retention {
             gj_f: num("gj", gj)?,
             ea: match ea {
                 Some(x) if !x.is_none() => num("ea", x)?,
-                _ => f64::INFINITY,
+                _ => crate::retention::DEFAULT_EA,
             },
         };
         push(slf, name, kind)
@@ -259,7 +259,7 @@ impl Retention {
                 let c = mode_counts_of(&field, "a count of 0 or more", m)?;
                 [c.lag, c.flap, c.torsion]
             }
-            _ => [4, 4, 2],
+            _ => Flexbeam::DEFAULT_MODES,
         };
         let kind = Flexbeam {
             span: array("span", span)?,
@@ -273,7 +273,7 @@ impl Retention {
             modes,
             ea: match ea {
                 Some(x) if !x.is_none() => num("ea", x)?,
-                _ => f64::INFINITY,
+                _ => crate::retention::DEFAULT_EA,
             },
         };
         push(slf, name, kind)

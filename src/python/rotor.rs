@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::blade::Blade;
-use super::convert::{array, count, dict_params, maybe_num, mode_counts, num, operating, operating_on, opt_num, type_err, vec1};
+use super::convert::{array, count, dict_params, maybe_num, mode_counts, num, operating, operating_on, type_err, vec1};
 use super::modes::Modes;
 use super::retention::Retention;
 use super::InputError;

@@ -24,6 +24,24 @@ pub struct Angular {
     pub loss_factor: f64,
 }
 
+impl super::Declared for Angular {
+    const DOC: &'static str = "A spring and/or damper on one root angle (an infinite rate holds it).";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Param, Shape};
+        &[
+            Param::new("dof", Shape::Choice(&["xi", "beta", "phi"]), "", "the root angle"),
+            Param::number("k", "N·m/rad", "stiffness, may be infinite (holds the angle)").or_number(0.0).design(&["k"]),
+            Param::number("c", "N·m·s/rad", "viscous rate").or_number(0.0).design(&["c"]),
+            Param::number("loss_factor", "1", "loss factor of an elastomer, on a finite k")
+                .or_number(0.0)
+                .design(&["loss_factor"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        Angular { dof: super::AngularDof::Phi, k: d.u(1e4, 5e4), c: d.u(0.0, 100.0), loss_factor: d.u(0.0, 0.2) }
+    }
+}
+
 impl Element for Angular {
     super::fields!(k, c, loss_factor);
     fn validate(&self, part: &str) -> Result<()> {

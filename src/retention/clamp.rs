@@ -10,6 +10,14 @@ use crate::error::Result;
 #[serde(deny_unknown_fields)]
 pub struct Clamp {}
 
+impl super::Declared for Clamp {
+    const DOC: &'static str = "All five root degrees of freedom held (the cantilevered blade).";
+    const PARAMS: &'static [super::Param] = &[];
+    fn example(_: &mut super::Draw<'_>) -> Self {
+        Clamp {}
+    }
+}
+
 impl Element for Clamp {
     fn params(&self) -> Vec<(&'static str, f64)> {
         vec![]

@@ -43,6 +43,30 @@ pub trait Element {
     /// Adds the rigid-body inertia the element puts on the root body (root
     /// hardware, docs/theory.md §3 "Root hardware mass"); none by default.
     fn inertia(&self, _frame: &RootFrame, _out: &mut RootInertia) {}
+    /// The rigid mass (kg) the element puts on the root body and its
+    /// centre (m, from the attachment, root-body axes): what a lumped model
+    /// of the blade on its hub (ground resonance) adds; none by default.
+    fn mass(&self) -> Option<(f64, [f64; 3])> {
+        None
+    }
+    /// Whether the element adds generalized coordinates of its own (a
+    /// flexbeam with mass, docs/theory.md §3); none by default.
+    fn has_own_coordinates(&self) -> bool {
+        false
+    }
+    /// Drops the element's own coordinates, leaving its static condensation
+    /// (what a statics-only analysis such as the divergence search uses).
+    fn drop_own_coordinates(&mut self) {}
+    /// Checks that the element can be formed at a root tension `t0` (N);
+    /// errors name `part.param`. Every tension by default.
+    fn check_tension(&self, _part: &str, _t0: f64) -> Result<()> {
+        Ok(())
+    }
+    /// Checks an element that must end at the blade's attachment `e_a` (m);
+    /// errors name `part.param`. Anywhere by default.
+    fn check_attachment(&self, _part: &str, _attachment: f64) -> Result<()> {
+        Ok(())
+    }
     /// Adds the derivative of [`Element::rows`] with respect to `wrt` (one of
     /// [`Element::params`], or the root tension `t0`) to `rows`: the
     /// stiffness, damping and structural blocks, and the derivative of each
@@ -111,3 +135,116 @@ macro_rules! fields {
     };
 }
 pub(crate) use fields;
+
+/// What a declared parameter holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    /// One number.
+    Number,
+    /// Three numbers (a position, a direction, principal inertias).
+    Vector3,
+    /// A number or one value per station of `span` (a flexbeam property).
+    Profile,
+    /// Strictly increasing stations (m).
+    Stations,
+    /// Three counts `(lag, flap, torsion)`.
+    Counts,
+    /// A 5×5 matrix, row-major.
+    Matrix5,
+    /// One of the names.
+    Choice(&'static [&'static str]),
+}
+
+/// A declared parameter's value where the input leaves it out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fallback {
+    /// It must be given.
+    Required,
+    /// This number (a profile: uniform).
+    Number(f64),
+    /// These three numbers.
+    Vector3([f64; 3]),
+    /// These three counts.
+    Counts([usize; 3]),
+    /// This name.
+    Name(&'static str),
+}
+
+/// One parameter of an element type as its input (builder argument, TOML
+/// key) reads it, declared once in the element's file
+/// ([`Declared::PARAMS`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Param {
+    /// The builder's argument and the input file's key.
+    pub name: &'static str,
+    /// What it holds.
+    pub shape: Shape,
+    /// SI unit (`"1"`: dimensionless; `"deg"` where the name says so).
+    pub unit: &'static str,
+    /// Its value where the input leaves it out.
+    pub default: Fallback,
+    /// One line for the docs tables and the builder's help.
+    pub doc: &'static str,
+    /// The design parameters (sweeps, sensitivities, `solve_for`,
+    /// [`Element::params`]) it gives: none, or their names (its own name,
+    /// or one per component).
+    pub design: &'static [&'static str],
+}
+
+impl Param {
+    /// A required parameter, not a design parameter.
+    pub const fn new(name: &'static str, shape: Shape, unit: &'static str, doc: &'static str) -> Param {
+        Param { name, shape, unit, default: Fallback::Required, doc, design: &[] }
+    }
+    /// A required number.
+    pub const fn number(name: &'static str, unit: &'static str, doc: &'static str) -> Param {
+        Param::new(name, Shape::Number, unit, doc)
+    }
+    /// With a default.
+    pub const fn or(self, default: Fallback) -> Param {
+        Param { default, ..self }
+    }
+    /// With a default number.
+    pub const fn or_number(self, x: f64) -> Param {
+        self.or(Fallback::Number(x))
+    }
+    /// Giving the design parameters `names`.
+    pub const fn design(self, names: &'static [&'static str]) -> Param {
+        Param { design: names, ..self }
+    }
+}
+
+/// An element type's declaration: a line on what it is and its
+/// parameters, from which the registry's listings, the docs tables and the
+/// tests over every element are derived.
+pub trait Declared {
+    /// One line on what the element is.
+    const DOC: &'static str;
+    /// Its parameters, in the builder's order.
+    const PARAMS: &'static [Param];
+    /// A typical design (finite rates, positions near the root) drawn
+    /// from `draw`: what the tests over every element and the fuzz target
+    /// start from.
+    fn example(draw: &mut Draw<'_>) -> Self
+    where
+        Self: Sized;
+}
+
+/// Uniform draws for [`Declared::example`], with the blade's attachment.
+pub struct Draw<'a> {
+    /// The blade's attachment `e_a` (m), where a flexbeam ends.
+    pub attachment: f64,
+    uniform: &'a mut dyn FnMut() -> f64,
+}
+
+impl<'a> Draw<'a> {
+    /// Draws from `uniform` (values in `[0, 1)`) for a blade attached at
+    /// `attachment` (m).
+    pub fn new(attachment: f64, uniform: &'a mut dyn FnMut() -> f64) -> Self {
+        Draw { attachment, uniform }
+    }
+    /// A value in `[lo, hi)`.
+    pub fn u(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.uniform)()
+    }
+}

@@ -24,6 +24,29 @@ pub struct FlapSnubber {
     pub c: f64,
 }
 
+impl super::Declared for FlapSnubber {
+    const DOC: &'static str = "A flap snubber: a spring along z at an arm and an offset below the hinge.";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("k_sbeta", "N/m", "rate, may be infinite").design(&["k_sbeta"]),
+            Param::number("lever", "m", "arm inboard of the hinge").design(&["lever"]),
+            Param::number("h", "m", "offset below the plane of rotation").design(&["h"]),
+            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
+            Param::number("c", "N·s/m", "viscous rate along the snubber").or_number(0.0).design(&["c"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        FlapSnubber {
+            k_sbeta: d.u(1e5, 1e6),
+            lever: d.u(0.1, 0.4),
+            h: d.u(0.02, 0.08),
+            hinge: d.u(-0.3, 0.0),
+            c: d.u(0.0, 50.0),
+        }
+    }
+}
+
 impl Element for FlapSnubber {
     super::fields!(k_sbeta, lever, h, hinge, c);
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.

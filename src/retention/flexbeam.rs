@@ -83,16 +83,8 @@ fn is_zero(p: &Profile) -> bool {
     p.is_zero()
 }
 
-fn is_inf(x: &f64) -> bool {
-    x.is_infinite()
-}
-
-fn inf() -> f64 {
-    f64::INFINITY
-}
-
 fn default_modes() -> [usize; 3] {
-    [4, 4, 2]
+    Flexbeam::DEFAULT_MODES
 }
 
 fn is_default_modes(m: &[usize; 3]) -> bool {
@@ -151,7 +143,7 @@ pub struct Flexbeam {
     pub modes: [usize; 3],
     /// Axial rigidity `EA` (N; `inf` by default), which shares the tension
     /// among parallel tension paths.
-    #[serde(default = "inf", skip_serializing_if = "is_inf")]
+    #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
     pub ea: f64,
 }
 
@@ -174,9 +166,13 @@ impl Flexbeam {
             i_zz: Profile::default(),
             twist_deg: Profile::default(),
             modes: default_modes(),
-            ea: f64::INFINITY,
+            ea: super::DEFAULT_EA,
         }
     }
+
+    /// The fixed-interface modes `(lag, flap, torsion)` of a flexbeam with
+    /// mass when none are given.
+    pub const DEFAULT_MODES: [usize; 3] = [4, 4, 2];
 
     /// The smallest bending rigidity over the span (N·m²).
     pub(super) fn ei_min(&self) -> f64 {
@@ -393,7 +389,71 @@ fn inverse4(m: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     inv
 }
 
+impl super::Declared for Flexbeam {
+    const DOC: &'static str =
+        "A beam from the hub clamp to the attachment, properties along its span, with mass optional.";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Fallback, Param, Shape};
+        &[
+            Param::new("span", Shape::Stations, "m", "stations from the hub clamp (0) to the attachment e_a"),
+            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag"]),
+            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap"]),
+            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj"]),
+            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass"]),
+            Param::new("i_yy", Shape::Profile, "kg·m", "flapwise rotary inertia per length")
+                .or_number(0.0)
+                .design(&["i_yy"]),
+            Param::new("i_zz", Shape::Profile, "kg·m", "lagwise rotary inertia per length")
+                .or_number(0.0)
+                .design(&["i_zz"]),
+            Param::new("twist_deg", Shape::Profile, "deg", "built-in pitch of the principal axes")
+                .or_number(0.0)
+                .design(&["twist_deg"]),
+            Param::new(
+                "modes",
+                Shape::Counts,
+                "",
+                "fixed-interface modes (lag, flap, torsion) of a flexbeam with mass",
+            )
+            .or(Fallback::Counts(Flexbeam::DEFAULT_MODES)),
+            Param::number("ea", "N", "axial rigidity, by which parallel tension paths share the tension")
+                .or_number(super::DEFAULT_EA)
+                .design(&["ea"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        {
+            let e = d.attachment;
+            let mut beam = Flexbeam::new(vec![0.0, 0.4 * e, e], d.u(1e5, 1.5e5), d.u(3e3, 6e3), d.u(1e3, 1.5e3));
+            beam.twist_deg = d.u(0.0, 5.0).into();
+            beam.ea = d.u(1e8, 5e8);
+            beam
+        }
+    }
+}
+
 impl Element for Flexbeam {
+    fn has_own_coordinates(&self) -> bool {
+        self.has_mass()
+    }
+    fn drop_own_coordinates(&mut self) {
+        self.modes = [0; 3];
+    }
+    fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
+        Flexbeam::check_tension(self, part, t0)
+    }
+    /// A flexbeam's last station is the blade's attachment.
+    fn check_attachment(&self, part: &str, attachment: f64) -> Result<()> {
+        let e = self.length();
+        if (e - attachment).abs() > 1e-9 * attachment.abs().max(e.abs()) {
+            return Err(Error::invalid(
+                Field(part, &format!("span[{}]", self.span.len() - 1)),
+                e,
+                format!("the blade's attachment e_a = {attachment}, where a flexbeam ends"),
+            ));
+        }
+        Ok(())
+    }
     /// `ea` and every property given as one number (a table has no single value).
     fn params(&self) -> Vec<(&'static str, f64)> {
         let named = [

@@ -29,16 +29,33 @@ pub struct Flexstrap {
     pub gj_f: f64,
     /// Axial rigidity `EA` (N; `inf` by default): parallel tension paths
     /// share the tension by `EA/ℓ_f` (docs/theory.md §3, "Load paths").
-    #[serde(default = "inf", skip_serializing_if = "is_inf")]
+    #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
     pub ea: f64,
 }
 
-fn inf() -> f64 {
-    f64::INFINITY
-}
-
-fn is_inf(x: &f64) -> bool {
-    x.is_infinite()
+impl super::Declared for Flexstrap {
+    const DOC: &'static str = "A massless, uniform beam-torsion member from the hub carrying the tension.";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("length", "m", "length ℓ_f from the hub to the attachment").design(&["length_f"]),
+            Param::number("ei_lag", "N·m²", "lag bending rigidity").design(&["ei_lag_f"]),
+            Param::number("ei_flap", "N·m²", "flap bending rigidity").design(&["ei_flap_f"]),
+            Param::number("gj", "N·m²", "torsional rigidity").design(&["gj_f"]),
+            Param::number("ea", "N", "axial rigidity, by which parallel tension paths share the tension")
+                .or_number(super::DEFAULT_EA)
+                .design(&["ea"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        Flexstrap {
+            length_f: d.u(0.8, 1.5),
+            ei_lag_f: d.u(1.5e5, 2e5),
+            ei_flap_f: d.u(5e4, 7e4),
+            gj_f: d.u(5e4, 7e4),
+            ea: d.u(1e8, 5e8),
+        }
+    }
 }
 
 impl Element for Flexstrap {

@@ -20,6 +20,21 @@ pub struct Hinge {
     pub kind: HingeKind,
 }
 
+impl super::Declared for Hinge {
+    const DOC: &'static str = "A flap, lag or combined hinge inboard of the attachment.";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Fallback, Param, Shape};
+        &[
+            Param::number("at", "m", "station from the attachment (≤ 0)").or_number(0.0).design(&["at"]),
+            Param::new("kind", Shape::Choice(&["flap", "lag", "both"]), "", "which translations it holds")
+                .or(Fallback::Name("both")),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        Hinge { at: d.u(-0.3, 0.0), kind: super::HingeKind::Both }
+    }
+}
+
 impl Element for Hinge {
     super::fields!(at);
     fn validate(&self, part: &str) -> Result<()> {

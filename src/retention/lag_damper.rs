@@ -25,6 +25,24 @@ pub struct LagDamper {
     pub loss_factor: f64,
 }
 
+impl super::Declared for LagDamper {
+    const DOC: &'static str = "A lag damper along x at an offset, with an optional parallel elastomer.";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("c_xi", "N·s/m", "viscous rate").design(&["c_xi"]),
+            Param::number("eps_xi", "m", "offset from the radial axis").design(&["eps_xi"]),
+            Param::number("k", "N/m", "parallel elastomer rate (finite)").or_number(0.0).design(&["k"]),
+            Param::number("loss_factor", "1", "loss factor of the parallel elastomer")
+                .or_number(0.0)
+                .design(&["loss_factor"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        LagDamper { c_xi: d.u(1e4, 1e5), eps_xi: d.u(0.05, 0.2), k: d.u(1e5, 5e5), loss_factor: d.u(0.05, 0.3) }
+    }
+}
+
 impl Element for LagDamper {
     super::fields!(c_xi, eps_xi, k, loss_factor);
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.

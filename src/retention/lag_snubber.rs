@@ -25,6 +25,29 @@ pub struct LagSnubber {
     pub c: f64,
 }
 
+impl super::Declared for LagSnubber {
+    const DOC: &'static str = "A lag snubber: a spring along y at an arm and an offset below the hinge.";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("k_sxi", "N/m", "rate, may be infinite").design(&["k_sxi"]),
+            Param::number("lever", "m", "arm inboard of the hinge").design(&["lever"]),
+            Param::number("h", "m", "offset below the plane of rotation").design(&["h"]),
+            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
+            Param::number("c", "N·s/m", "viscous rate along the snubber").or_number(0.0).design(&["c"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        LagSnubber {
+            k_sxi: d.u(1e5, 3e5),
+            lever: d.u(0.1, 0.4),
+            h: d.u(0.02, 0.08),
+            hinge: d.u(-0.3, 0.0),
+            c: d.u(0.0, 50.0),
+        }
+    }
+}
+
 impl Element for LagSnubber {
     super::fields!(k_sxi, lever, h, hinge, c);
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.

@@ -106,8 +106,6 @@ impl RigidLimit {
     }
 }
 
-/// Parameters that are positions or lengths on the root body (m).
-const LENGTHS: &[&str] = &["x", "y", "z", "lever", "h", "e_theta", "eps_xi", "hinge", "at", "length_f"];
 /// Positions beyond this many blade radii from the attachment are refused.
 pub const POSITION_RANGE: f64 = 100.0;
 /// Root hardware heavier than this many blades is refused (kg per kg).
@@ -116,7 +114,8 @@ pub const MASS_RANGE: f64 = 1e3;
 impl super::Retention {
     /// Checks the retention against the blade it holds: a flexbeam ends at
     /// the attachment ([`super::Retention::check_attachment`]); every
-    /// position lies within [`POSITION_RANGE`] blade radii; a root mass is
+    /// position (a design parameter in m) lies within [`POSITION_RANGE`]
+    /// blade radii; a root mass is
     /// at most [`MASS_RANGE`] times the blade's mass and its inertias that
     /// times the blade's `m R²` (docs/theory.md §3, "Rigid limits": beyond
     /// these no limit is meant, so they are errors naming the usable range).
@@ -124,8 +123,10 @@ impl super::Retention {
         self.check_attachment(blade.attachment())?;
         let (r, m) = (blade.radius(), blade.total_mass());
         for p in self.parts() {
+            // Each design parameter's unit, as its element declares it.
+            let unit = |n: &str| p.kind.declared().iter().find(|d| d.design.contains(&n)).map_or("", |d| d.unit);
             for (n, v) in p.kind.element().params() {
-                let limit = if LENGTHS.contains(&n) {
+                let limit = if unit(n) == "m" {
                     Some((
                         POSITION_RANGE * r,
                         format!("a position within {POSITION_RANGE} blade radii ({:.6e} m)", POSITION_RANGE * r),
@@ -135,7 +136,7 @@ impl super::Retention {
                         MASS_RANGE * m,
                         format!("a root mass up to {MASS_RANGE} blade masses ({:.6e} kg)", MASS_RANGE * m),
                     ))
-                } else if n.starts_with("i_") && matches!(p.kind, super::PartKind::Mass(_)) {
+                } else if unit(n) == "kg·m²" {
                     let i = MASS_RANGE * m * r * r;
                     Some((i, format!("a root inertia up to {MASS_RANGE} times the blade's m R² ({i:.6e} kg·m²)")))
                 } else {

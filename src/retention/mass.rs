@@ -110,7 +110,32 @@ impl HardwareMass {
     }
 }
 
+impl super::Declared for HardwareMass {
+    const DOC: &'static str = "Root hardware: a rigid mass with rotary inertia on the root body.";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Fallback, Param, Shape};
+        &[
+            Param::new("at", Shape::Vector3, "m", "position of its centre from the attachment, root-body axes")
+                .design(&["x", "y", "z"]),
+            Param::number("mass", "kg", "mass (≥ 0)").design(&["mass"]),
+            Param::new("inertia", Shape::Vector3, "kg·m²", "principal rotary inertias about its centre (≥ 0)")
+                .or(Fallback::Vector3([0.0; 3]))
+                .design(&["i_xx", "i_yy", "i_zz"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        HardwareMass {
+            at: [d.u(-0.3, -0.1), d.u(-0.05, 0.05), d.u(-0.05, 0.05)],
+            mass: d.u(2.0, 8.0),
+            inertia: [d.u(0.005, 0.02), d.u(0.02, 0.08), d.u(0.03, 0.09)],
+        }
+    }
+}
+
 impl Element for HardwareMass {
+    fn mass(&self) -> Option<(f64, [f64; 3])> {
+        Some((self.mass, self.at))
+    }
     fn params(&self) -> Vec<(&'static str, f64)> {
         let v = [self.at[0], self.at[1], self.at[2], self.mass, self.inertia[0], self.inertia[1], self.inertia[2]];
         NAMES.iter().copied().zip(v).collect()

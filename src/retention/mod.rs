@@ -39,7 +39,7 @@ mod shares;
 pub use angular::Angular;
 pub use clamp::Clamp;
 pub(crate) use element::{difference, fields};
-pub use element::{Element, Load, Wrt};
+pub use element::{Declared, Draw, Element, Fallback, Load, Param, Shape, Wrt};
 pub use flap_snubber::FlapSnubber;
 pub use flexbeam::{Flexbeam, Profile};
 pub use flexstrap::{d_tension_beam, tension_beam, Flexstrap};
@@ -51,7 +51,7 @@ pub use mass::HardwareMass;
 pub use names::params;
 pub use pitch_link::PitchLink;
 pub use point::Point;
-pub use registry::{Part, PartKind};
+pub use registry::{Entry, Kind, Part, PartKind};
 pub use root_springs::RootSprings;
 pub use root_stiffness::RootStiffness;
 pub use rows::{d_point_row, point_row, Attached, RootFrame, RootInertia, RootRows};
@@ -203,7 +203,29 @@ impl Retention {
     /// True when some part adds generalized coordinates (a flexbeam with
     /// mass, docs/theory.md §3).
     pub fn has_own_coordinates(&self) -> bool {
-        self.parts.iter().any(|p| matches!(&p.kind, PartKind::Flexbeam(f) if f.has_mass()))
+        self.parts.iter().any(|p| p.kind.element().has_own_coordinates())
+    }
+
+    /// The same parts by their static condensation alone (no own
+    /// coordinates, [`Element::drop_own_coordinates`]): what a statics-only
+    /// analysis (the divergence search) forms.
+    pub fn statics(&self) -> Retention {
+        let mut r = self.clone();
+        for p in &mut r.parts {
+            p.kind.element_mut().drop_own_coordinates();
+        }
+        r
+    }
+
+    /// The parts not of element type `T`, in order (a reference formula's
+    /// retention without some element).
+    pub fn without<T: Kind>(&self) -> Retention {
+        Retention { parts: self.parts.iter().filter(|p| T::of(&p.kind).is_none()).cloned().collect() }
+    }
+
+    /// The first part of element type `T` and its name.
+    pub fn find<T: Kind>(&self) -> Option<(&str, &T)> {
+        self.parts.iter().find_map(|p| T::of(&p.kind).map(|e| (p.name.as_str(), e)))
     }
 
     /// The root hardware's blocks (every `mass` part) for a blade attached
@@ -276,30 +298,13 @@ impl Retention {
     /// (beyond it the beam is a string and its integration too long);
     /// an error naming the part's smallest rigidity otherwise.
     pub fn check_tension(&self, t0: f64) -> Result<()> {
-        for p in &self.parts {
-            if let PartKind::Flexbeam(f) = &p.kind {
-                f.check_tension(&p.name, t0)?;
-            }
-        }
-        Ok(())
+        self.parts.iter().try_for_each(|p| p.kind.element().check_tension(&p.name, t0))
     }
 
     /// Checks the parts that must end at the blade's attachment `e_a` (m):
     /// a flexbeam's last station.
     pub fn check_attachment(&self, attachment: f64) -> Result<()> {
-        for p in &self.parts {
-            if let PartKind::Flexbeam(f) = &p.kind {
-                let e = f.length();
-                if (e - attachment).abs() > 1e-9 * attachment.abs().max(e.abs()) {
-                    return Err(Error::invalid(
-                        format!("{}.span[{}]", p.name, f.span.len() - 1),
-                        e,
-                        format!("the blade's attachment e_a = {attachment}, where a flexbeam ends"),
-                    ));
-                }
-            }
-        }
-        Ok(())
+        self.parts.iter().try_for_each(|p| p.kind.element().check_attachment(&p.name, attachment))
     }
 }
 
@@ -337,6 +342,21 @@ pub(crate) fn loss_factor(part: &str, k: f64, eta: f64) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+/// A tension path's axial rigidity `EA` (N) when none is given: infinite
+/// (parallel paths share the tension by their bending alone,
+/// docs/theory.md §3, "Load paths").
+pub const DEFAULT_EA: f64 = f64::INFINITY;
+
+/// Serde's `default` of `ea`: [`DEFAULT_EA`].
+pub(crate) fn default_ea() -> f64 {
+    DEFAULT_EA
+}
+
+/// Serde's `skip_serializing_if` of `ea`: the default.
+pub(crate) fn is_default_ea(x: &f64) -> bool {
+    *x == DEFAULT_EA
 }
 
 /// Serde's `skip_serializing_if` for optional rates: files written before a

@@ -23,6 +23,22 @@ pub struct PitchLink {
     pub hinge: f64,
 }
 
+impl super::Declared for PitchLink {
+    const DOC: &'static str = "The pitch link's control spring with virtual δ3.";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("k_c", "N/m", "control spring, may be infinite").design(&["k_c"]),
+            Param::number("e_theta", "m", "pitch horn arm (non-zero)").design(&["e_theta"]),
+            Param::number("delta3_deg", "deg", "virtual δ3, in (−90, 90)").or_number(0.0).design(&["delta3_deg"]),
+            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        PitchLink { k_c: d.u(5e5, 2e6), e_theta: d.u(0.1, 0.2), delta3_deg: d.u(-30.0, 30.0), hinge: d.u(-0.3, 0.0) }
+    }
+}
+
 impl Element for PitchLink {
     super::fields!(k_c, e_theta, delta3_deg, hinge);
     fn validate(&self, part: &str) -> Result<()> {

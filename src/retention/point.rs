@@ -30,6 +30,34 @@ pub struct Point {
 
 const NAMES: [&str; 6] = ["x", "y", "z", "dx", "dy", "dz"];
 
+impl super::Declared for Point {
+    const DOC: &'static str =
+        "A spring and/or viscous damper at a point along a direction (an infinite rate: a constraint).";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Param, Shape};
+        &[
+            Param::new("at", Shape::Vector3, "m", "position from the attachment, root-body axes")
+                .design(&["x", "y", "z"]),
+            Param::new("direction", Shape::Vector3, "1", "direction of the spring (normalized on use)")
+                .design(&["dx", "dy", "dz"]),
+            Param::number("k", "N/m", "stiffness, may be infinite (a constraint)").or_number(0.0).design(&["k"]),
+            Param::number("c", "N·s/m", "viscous rate").or_number(0.0).design(&["c"]),
+            Param::number("loss_factor", "1", "loss factor of an elastomer, on a finite k")
+                .or_number(0.0)
+                .design(&["loss_factor"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        Point {
+            at: [d.u(-0.2, 0.2), d.u(-0.2, 0.2), d.u(-0.2, 0.2)],
+            direction: [d.u(-1.0, 1.0), d.u(-1.0, 1.0), d.u(0.5, 1.0)],
+            k: d.u(1e5, 5e5),
+            c: d.u(0.0, 200.0),
+            loss_factor: d.u(0.0, 0.2),
+        }
+    }
+}
+
 impl Element for Point {
     fn params(&self) -> Vec<(&'static str, f64)> {
         let mut p: Vec<(&'static str, f64)> =

@@ -5,6 +5,32 @@ use serde::{Deserialize, Serialize};
 
 use super::*;
 
+/// One element type of the registry ([`PartKind::REGISTRY`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Entry {
+    /// The input file's `type` (also the builder's name).
+    pub tag: &'static str,
+    /// One line on what it is ([`Declared::DOC`]).
+    pub doc: &'static str,
+    /// Its parameters ([`Declared::PARAMS`]).
+    pub params: &'static [Param],
+    /// A typical design of it ([`Declared::example`]).
+    pub example: fn(&mut Draw<'_>) -> PartKind,
+}
+
+fn example_of<T: Declared + Into<PartKind>>(draw: &mut Draw<'_>) -> PartKind {
+    T::example(draw).into()
+}
+
+/// An element type of the registry: its input file `type` and its part
+/// of a [`PartKind`] (the one place a kind is matched to its type).
+pub trait Kind: Element + Declared + Sized + Into<PartKind> {
+    /// The input file's `type`.
+    const TYPE: &'static str;
+    /// The element when `kind` is of this type.
+    fn of(kind: &PartKind) -> Option<&Self>;
+}
+
 /// The element kinds: each variant wraps its element type, tagged by the
 /// input file's `type`.
 macro_rules! elements {
@@ -23,6 +49,26 @@ macro_rules! elements {
         impl PartKind {
             /// Every `type` name, in order.
             pub const TYPES: &'static [&'static str] = &[$($tag),*];
+
+            /// Every element type with its declaration, in order.
+            pub const REGISTRY: &'static [Entry] = &[$(Entry {
+                tag: $tag,
+                doc: <$ty as Declared>::DOC,
+                params: <$ty as Declared>::PARAMS,
+                example: example_of::<$ty>,
+            }),*];
+
+            /// The declared parameters of the kind's element type.
+            pub fn declared(&self) -> &'static [Param] {
+                match self {
+                    $(PartKind::$variant(_) => <$ty as Declared>::PARAMS,)*
+                }
+            }
+
+            /// The declaration of `type = tag`, if any.
+            pub fn entry(tag: &str) -> Option<&'static Entry> {
+                Self::REGISTRY.iter().find(|e| e.tag == tag)
+            }
 
             /// The element behind the kind.
             pub fn element(&self) -> &dyn Element {
@@ -65,6 +111,17 @@ macro_rules! elements {
             impl From<$ty> for PartKind {
                 fn from(e: $ty) -> Self {
                     PartKind::$variant(e)
+                }
+            }
+
+            impl Kind for $ty {
+                const TYPE: &'static str = $tag;
+                fn of(kind: &PartKind) -> Option<&Self> {
+                    match kind {
+                        PartKind::$variant(e) => Some(e),
+                        #[allow(unreachable_patterns)]
+                        _ => None,
+                    }
                 }
             }
         )*

@@ -28,6 +28,29 @@ pub struct RootSprings {
     pub k_theta: f64,
 }
 
+impl super::Declared for RootSprings {
+    const DOC: &'static str = "Uncoupled springs on the root's translations and angles (paper Table 1).";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("k_y", "N/m", "in-plane spring").or_number(0.0).design(&["k_y"]),
+            Param::number("k_z", "N/m", "vertical spring").or_number(0.0).design(&["k_z"]),
+            Param::number("k_xi", "N·m/rad", "lag spring").or_number(0.0).design(&["k_xi"]),
+            Param::number("k_beta", "N·m/rad", "flap spring").or_number(0.0).design(&["k_beta"]),
+            Param::number("k_theta", "N·m/rad", "pitch spring").or_number(0.0).design(&["k_theta"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        RootSprings {
+            k_y: d.u(3e5, 9e5),
+            k_z: d.u(3e5, 9e5),
+            k_xi: d.u(1e5, 5e5),
+            k_beta: d.u(1e5, 5e5),
+            k_theta: d.u(2e4, 6e4),
+        }
+    }
+}
+
 impl Element for RootSprings {
     super::fields!(k_y, k_z, k_xi, k_beta, k_theta);
     fn validate(&self, part: &str) -> Result<()> {

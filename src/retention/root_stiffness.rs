@@ -14,6 +14,24 @@ pub struct RootStiffness {
     pub k: [[f64; 5]; 5],
 }
 
+impl super::Declared for RootStiffness {
+    const DOC: &'static str = "A full symmetric 5×5 stiffness on the root degrees of freedom.";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Param, Shape};
+        &[Param::new("k", Shape::Matrix5, "N/m, N/rad, N·m/rad", "the matrix, row-major over (v₀, ξ, w₀, β, φ₀)")]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        {
+            let mut k = [[0.0; 5]; 5];
+            k[1][1] = d.u(1e4, 5e4);
+            k[3][3] = d.u(1e4, 5e4);
+            k[1][3] = 0.3 * (k[1][1] * k[3][3]).sqrt();
+            k[3][1] = k[1][3];
+            RootStiffness { k }
+        }
+    }
+}
+
 impl Element for RootStiffness {
     fn params(&self) -> Vec<(&'static str, f64)> {
         vec![]
