@@ -16,11 +16,8 @@
 
 use faer::c64;
 use rotormodes::analysis::{with_param, Validity};
-use rotormodes::retention::{
-    Angular, FlapSnubber, Flexstrap, Hinge, HingeKind, LagDamper, LagSnubber, PitchLink, Point, RootSprings,
-    RootStiffness,
-};
-use rotormodes::{AngularDof, Blade, Error, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
+use rotormodes::retention::{Flexstrap, Hinge, HingeKind, LagDamper, LagSnubber, PitchLink, Point, RootSprings};
+use rotormodes::{Blade, Error, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
 
 const INF: f64 = f64::INFINITY;
 
@@ -99,110 +96,8 @@ fn check(rotor: &Rotor, op: &Operating, params: &[(&str, f64)], tol: f64) -> f64
     worst
 }
 
-/// Every element kind and geometry, finite rates, coned and pitched at
-/// speed (gyroscopic, damped, elastomeric: the general left vectors).
-#[test]
-fn every_element_matches_central_differences_on_random_designs() {
-    let mut rng = Rng(12);
-    for _ in 0..2 {
-        let b = blade(&mut rng);
-        let mut r = Retention::free();
-        let mut u = |lo, hi| rng.uniform(lo, hi);
-        add(
-            &mut r,
-            RootSprings {
-                k_y: u(3e5, 9e5),
-                k_z: u(3e5, 9e5),
-                k_xi: u(1e5, 5e5),
-                k_beta: u(1e5, 5e5),
-                k_theta: u(2e4, 6e4),
-            },
-        );
-        add(
-            &mut r,
-            PitchLink { k_c: u(5e5, 2e6), e_theta: u(0.1, 0.2), delta3_deg: u(-30.0, 30.0), hinge: u(-0.3, 0.0) },
-        );
-        add(
-            &mut r,
-            LagSnubber {
-                k_sxi: u(1e5, 3e5),
-                lever: u(0.1, 0.4),
-                h: u(0.02, 0.08),
-                hinge: u(-0.3, 0.0),
-                c: u(0.0, 50.0),
-            },
-        );
-        add(
-            &mut r,
-            FlapSnubber {
-                k_sbeta: u(1e5, 1e6),
-                lever: u(0.1, 0.4),
-                h: u(0.02, 0.08),
-                hinge: u(-0.3, 0.0),
-                c: u(0.0, 50.0),
-            },
-        );
-        add(&mut r, LagDamper { c_xi: u(1e4, 1e5), eps_xi: u(0.05, 0.2), k: u(1e5, 5e5), loss_factor: u(0.05, 0.3) });
-        add(
-            &mut r,
-            Point {
-                at: [u(-0.2, 0.2), u(-0.2, 0.2), u(-0.2, 0.2)],
-                direction: [u(-1.0, 1.0), u(-1.0, 1.0), u(0.5, 1.0)],
-                k: u(1e5, 5e5),
-                c: u(0.0, 200.0),
-                loss_factor: u(0.0, 0.2),
-            },
-        );
-        add(&mut r, Angular { dof: AngularDof::Phi, k: u(1e4, 5e4), c: u(0.0, 100.0), loss_factor: u(0.0, 0.2) });
-        let mut k = [[0.0; 5]; 5];
-        k[1][1] = u(1e4, 5e4);
-        k[3][3] = u(1e4, 5e4);
-        k[1][3] = 0.3 * (k[1][1] * k[3][3]).sqrt();
-        k[3][1] = k[1][3];
-        add(&mut r, RootStiffness { k });
-        let op = Operating { rpm: u(200.0, 350.0), collective_deg: u(2.0, 10.0), coning_deg: u(1.0, 5.0) };
-        let rotor = Rotor::new(b, r);
-        let params = [
-            ("k_y", 1.0),
-            ("k_z", 1.0),
-            ("k_xi", 1.0),
-            ("k_beta", 1.0),
-            ("k_theta", 1.0),
-            ("k_c", 1.0),
-            ("e_theta", 0.1),
-            ("delta3_deg", 1.0),
-            ("pitch_link.hinge", 0.1),
-            ("k_sxi", 1.0),
-            ("lag_snubber.lever", 0.1),
-            ("lag_snubber.h", 0.1),
-            ("lag_snubber.c", 1.0),
-            ("k_sbeta", 1.0),
-            ("flap_snubber.h", 0.1),
-            ("flap_snubber.hinge", 0.1),
-            ("flap_snubber.c", 1.0),
-            ("c_xi", 1.0),
-            ("eps_xi", 0.1),
-            ("lag_damper.k", 1.0),
-            ("lag_damper.loss_factor", 0.1),
-            ("point.x", 0.1),
-            ("point.y", 0.1),
-            ("point.z", 0.1),
-            ("point.dx", 0.1),
-            ("point.dz", 0.1),
-            ("point.k", 1.0),
-            ("point.c", 1.0),
-            ("point.loss_factor", 0.1),
-            ("angular.k", 1.0),
-            ("angular.c", 1.0),
-            ("angular.loss_factor", 0.1),
-            ("rpm", 1.0),
-            ("collective_deg", 1.0),
-            ("coning_deg", 1.0),
-        ];
-        let worst = check(&rotor, &op, &params, 1e-6);
-        eprintln!("random design: worst normalized error {worst:.2e}");
-    }
-}
+// Every element type's sensitivities at random designs (finite rates,
+// coned and pitched at speed): tests/every_element.rs, over the registry.
 
 /// Constraints that move with the geometry: a rigid pitch link's δ3, e_θ
 /// and station, a hinge's station, a rigid snubber's lever and offset.
