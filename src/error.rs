@@ -61,6 +61,16 @@ pub enum Error {
         /// What went wrong there.
         source: Box<Error>,
     },
+    /// A derivative that does not exist (the rate of an infinite, rigid
+    /// stiffness) or is not formed (a flexbeam with mass): the design
+    /// sensitivities mark it undefined with this reason.
+    #[error("{field}: {reason}")]
+    NoDerivative {
+        /// `part.param` (or the part) whose derivative it is.
+        field: String,
+        /// Why there is none.
+        reason: String,
+    },
     /// A numerical failure: singular mass matrix, eigen-solver did not converge …
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -58,7 +58,7 @@ impl Element for Angular {
         false
     }
     /// Linear in `k`, `c` and `η` on a fixed unit row.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         let g = unit_row(self.dof.index());
         let d = |n: &str| if name == n { 1.0 } else { 0.0 };

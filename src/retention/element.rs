@@ -74,7 +74,7 @@ pub trait Element {
     /// no constraint row moves). `Err(reason)` where the derivative is
     /// undefined (the rate of an infinite stiffness). Design sensitivities,
     /// docs/theory.md §8.
-    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String>;
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()>;
 }
 
 /// The state a retention's rows are formed at.

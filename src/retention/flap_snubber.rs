@@ -62,7 +62,7 @@ impl Element for FlapSnubber {
     }
     /// At `(x_h − lever, 0, −h)`: the position enters the row linearly;
     /// linear in the rate and `c`.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         let p = [self.hinge - self.lever, 0.0, -self.h];
         let (dp, dk, dc) = match name {

@@ -549,9 +549,12 @@ impl Element for Flexbeam {
     /// 3e-3 of the value), for the rigidities, the twist and the tension
     /// (one-sided below a tension of two steps, where it is clamped at 0);
     /// `ea` moves only the tension shares ([`super::Retention::d_rows`]).
-    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         if self.has_mass() {
-            return Err(format!("{part}: the sensitivities of a flexbeam with mass are not implemented"));
+            return Err(Error::NoDerivative {
+                field: part.into(),
+                reason: "the sensitivities of a flexbeam with mass are not implemented".into(),
+            });
         }
         let d = match wrt {
             Wrt::Tension => {
@@ -561,7 +564,10 @@ impl Element for Flexbeam {
             }
             Wrt::Param("ea") => return Ok(()),
             Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
-                return Err(format!("{part}.{n}: the sensitivities of a flexbeam with mass are not implemented"));
+                return Err(Error::NoDerivative {
+                    field: Field(part, n).to_string(),
+                    reason: "the sensitivities of a flexbeam with mass are not implemented".into(),
+                });
             }
             Wrt::Param(n) => {
                 let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };

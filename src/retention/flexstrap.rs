@@ -96,7 +96,7 @@ impl Element for Flexstrap {
     }
     /// Through [`d_tension_beam`]: the length and rigidities, and the root
     /// tension (the strap's speed dependence).
-    fn d_rows(&self, _part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, _part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         // Rates of (ei_lag, ei_flap, length, t0, gj).
         let r = match wrt {
             Wrt::Param("ei_lag_f") => [1.0, 0.0, 0.0, 0.0, 0.0],

@@ -65,7 +65,7 @@ impl Element for Hinge {
     /// Station `x_h`: each held row `[1, x_h, 0, 0, 0]` (lag) or
     /// `[0, 0, 1, x_h, 0]` (flap) moves by a unit entry, the cuff terms by
     /// `−T₀`; tension: the cuff terms `ℓ = −x_h`.
-    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let (dat, dt) = match wrt {
             Wrt::Param("at") => (1.0, 0.0),
             Wrt::Param(_) => return Ok(()),

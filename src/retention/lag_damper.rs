@@ -63,7 +63,7 @@ impl Element for LagDamper {
     }
     /// At `(0, ε_ξ, 0)` along `x`: the offset enters the row linearly;
     /// linear in `C_ξ`, `k` and `η`.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         let (p, d) = ([0.0, self.eps_xi, 0.0], [1.0, 0.0, 0.0]);
         let g = point_row(p, d);

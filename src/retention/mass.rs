@@ -162,7 +162,7 @@ impl Element for HardwareMass {
     /// The blocks' derivative in [`RootRows::inertia`]: a central
     /// difference, exact here (the blocks are linear in the mass and the
     /// inertias and quadratic in the position).
-    fn d_rows(&self, _part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, _part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(n) = wrt else { return Ok(()) };
         let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };
         let h = 1e-2 * v.abs().max(1e-2);

@@ -59,7 +59,7 @@ impl Element for PitchLink {
     }
     /// `x = x_h + e_θ tan δ3`: `∂x/∂δ3 = e_θ sec²δ3 · π/180` (per degree),
     /// `∂x/∂e_θ = tan δ3`, `∂x/∂x_h = 1`; linear in `k_c`.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         let t = self.delta3_deg.to_radians().tan();
         let p = [self.hinge + self.e_theta * t, self.e_theta, 0.0];

@@ -98,7 +98,7 @@ impl Element for Point {
     }
     /// Linear in `k`, `c`, `η`; the position enters `g` linearly, the
     /// direction through its normalization `d = a/|a|`, `∂d/∂a_i = (e_i − d d_i)/|a|`.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         let n = self.direction.iter().map(|x| x * x).sum::<f64>().sqrt();
         let d = self.direction.map(|x| x / n);

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{root, unit_row, Element, Field, Load, RootRows, Wrt};
-use crate::error::{stiffness, Result};
+use crate::error::{stiffness, Error, Result};
 
 /// Linear springs `k_y`, `k_z` (N/m) at the attachment and angular springs
 /// `k_ξ`, `k_β`, `k_θ` (N·m/rad); any may be infinite (a hinge at the
@@ -65,15 +65,15 @@ impl Element for RootSprings {
         }
     }
     /// Linear in each rate on its unit row; no constraint row moves.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         for ((n, k), dof) in self.params().into_iter().zip([root::V0, root::W0, root::XI, root::BETA, root::PHI]) {
             if n == name {
                 if k.is_infinite() {
-                    return Err(format!(
-                        "{}: the rate of an infinite (rigid) stiffness has no derivative",
-                        Field(part, n)
-                    ));
+                    return Err(Error::NoDerivative {
+                        field: Field(part, n).to_string(),
+                        reason: "the rate of an infinite (rigid) stiffness has no derivative".into(),
+                    });
                 }
                 rows.stiffness[dof][dof] += 1.0;
             }

@@ -73,13 +73,7 @@ impl Element for RootStiffness {
         false
     }
     /// No parameters, no tension: nothing moves.
-    fn d_rows(
-        &self,
-        _part: &str,
-        _load: &Load,
-        _wrt: Wrt<'_>,
-        _rows: &mut RootRows,
-    ) -> std::result::Result<(), String> {
+    fn d_rows(&self, _part: &str, _load: &Load, _wrt: Wrt<'_>, _rows: &mut RootRows) -> Result<()> {
         Ok(())
     }
 }

@@ -252,10 +252,13 @@ impl RootRows {
         dg: [f64; 5],
         (k, dk): (f64, f64),
         (c, dc): (f64, f64),
-    ) -> std::result::Result<(), String> {
+    ) -> Result<()> {
         if k.is_infinite() {
             if dk != 0.0 {
-                return Err(format!("{name}: the rate of an infinite (rigid) stiffness has no derivative"));
+                return Err(Error::NoDerivative {
+                    field: name.to_string(),
+                    reason: "the rate of an infinite (rigid) stiffness has no derivative".into(),
+                });
             }
             self.constraints.push(dg);
             self.constraint_sources.push(name.to_string());

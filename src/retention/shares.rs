@@ -128,7 +128,7 @@ impl Retention {
                             let mut one = RootRows::new();
                             let own = Load { t0: load.t0 * frac[j], ..*load };
                             if let Err(why) = q.kind.element().d_rows(&q.name, &own, Wrt::Tension, &mut one) {
-                                undefined.get_or_insert(why);
+                                undefined.get_or_insert(why.to_string());
                             }
                             d.add_scaled(&one, ds);
                         }
@@ -174,7 +174,7 @@ impl Retention {
                     continue;
                 }
                 if let Err(why) = e.d_rows(&p.name, &own_load, wrt, &mut one) {
-                    undefined.get_or_insert(why);
+                    undefined.get_or_insert(why.to_string());
                 }
                 let m = one.constraints.len();
                 if m != 0 && m != n_rows {
