@@ -88,7 +88,7 @@ fn rotor_solve(c: &mut Criterion) {
     });
     g.bench_function("faer_bare_eigen", |b| b.iter(|| bare(&s)));
     g.bench_function("faer_bare_eigenvalues", |b| b.iter(|| bare_values(&s)));
-    g.bench_function("hqr_eigenvalues", |b| b.iter(|| black_box(rotormodes::hqr::eigenvalues(&s).unwrap())));
+    g.bench_function("hqr_eigenvalues", |b| b.iter(|| black_box(rotormodes::eigen::eigenvalues(&s).unwrap())));
     g.finish();
 }
 
@@ -135,14 +135,14 @@ fn eigenvalues_only_qr(c: &mut Criterion) {
         let (mut re, mut im) = (faer::diag::Diag::<f64>::zeros(n), faer::diag::Diag::<f64>::zeros(n));
         faer_values(&s, &mut re, &mut im, &mut ws);
         let theirs = sorted((0..n).map(|i| c64::new(re.column_vector()[i], im.column_vector()[i])).collect::<Vec<_>>());
-        let ours = sorted(rotormodes::hqr::eigenvalues(&s).unwrap());
+        let ours = sorted(rotormodes::eigen::eigenvalues(&s).unwrap());
         let scale = s.norm_l2();
         let worst =
             ours.iter().zip(&theirs).map(|(a, b)| (a - b).norm() / b.norm().max(1e-6 * scale)).fold(0.0, f64::max);
         eprintln!("eigenvalues_only_qr n={n}: max relative difference hqr vs faer {worst:.2e}");
         assert!(worst < 1e-10, "n={n}: hqr and faer differ by {worst:.2e}");
         g.bench_function(format!("hqr_n{n}"), |b| {
-            b.iter(|| black_box(rotormodes::hqr::eigenvalues(black_box(&s)).unwrap()))
+            b.iter(|| black_box(rotormodes::eigen::eigenvalues(black_box(&s)).unwrap()))
         });
         g.bench_function(format!("faer_evd_real_n{n}"), |b| {
             b.iter(|| {

@@ -197,6 +197,14 @@ pub(crate) fn self_adjoint_evd_into(m: faer::MatRef<'_, f64>, s: &mut [f64], u: 
         .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
 }
 
+/// The eigenvalues of a small dense real matrix, without vectors: the
+/// Householder-Hessenberg reduction and Francis double-shift QR of
+/// `src/hqr.rs` (EISPACK's `orthes` and `hqr`; Press et al., *Numerical
+/// Recipes*, 3rd ed., §11.6-11.7), the fast path of eigenvalue-only solves.
+pub fn eigenvalues(m: &Mat<f64>) -> Result<Vec<c64>> {
+    crate::hqr::eigenvalues(m)
+}
+
 /// Solves `A q̈ + B q̇ + C q = 0` through its [`state_form`]. `A` must be
 /// symmetric positive definite. Eigenvectors (in `q`) are formed only for
 /// roots with `Im λ ≥ 0`; the columns of their conjugates are left zero.

@@ -13,7 +13,7 @@ use faer::{c64, Mat};
 use crate::error::{Error, Result};
 
 /// Eigenvalues of `m` (any order).
-pub fn eigenvalues(m: &Mat<f64>) -> Result<Vec<c64>> {
+pub(crate) fn eigenvalues(m: &Mat<f64>) -> Result<Vec<c64>> {
     let n = m.nrows();
     let mut a = vec![0.0; n * n];
     for i in 0..n {
@@ -39,7 +39,7 @@ pub fn eigenvalues(m: &Mat<f64>) -> Result<Vec<c64>> {
 /// form (similarity transform; entries below the subdiagonal are left as
 /// garbage and ignored by [`hqr`]).
 #[inline(always)]
-pub fn hessenberg(a: &mut [f64], n: usize) {
+pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
     let mut u = vec![0.0; n];
     let mut fbuf = vec![0.0; n];
     for m in 1..n.saturating_sub(1) {
@@ -85,7 +85,7 @@ pub fn hessenberg(a: &mut [f64], n: usize) {
 
 /// Francis double-shift QR on the upper Hessenberg row-major `a`.
 #[inline(always)]
-pub fn hqr(a: &mut [f64], n: usize) -> Result<Vec<c64>> {
+pub(crate) fn hqr(a: &mut [f64], n: usize) -> Result<Vec<c64>> {
     let at = |i: usize, j: usize| i * n + j;
     let mut wr = vec![0.0; n];
     let mut wi = vec![0.0; n];

@@ -28,7 +28,7 @@ pub mod blade;
 pub mod eigen;
 pub mod error;
 pub mod ground_resonance;
-pub mod hqr;
+mod hqr;
 pub mod input;
 pub mod modes;
 pub mod paper;

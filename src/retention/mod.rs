@@ -30,6 +30,7 @@ mod mass;
 mod names;
 mod pitch_link;
 mod point;
+mod profile;
 mod registry;
 mod root_springs;
 mod root_stiffness;
