@@ -7,7 +7,8 @@ use crate::error::Result;
 
 /// One kind of retention element: its named design parameters, its
 /// validation and its rows over the five root DOFs. Adding an element is one
-/// file implementing this, one line in [`PartKind`](super::PartKind)'s list, one builder.
+/// file implementing this and [`Declared`], and one line in the `elements!`
+/// list of `retention/mod.rs` (which makes [`PartKind`](super::PartKind)).
 pub trait Element {
     /// The design parameters by name (SI; degrees where the name says so).
     fn params(&self) -> Vec<(&'static str, f64)>;

@@ -3,9 +3,12 @@
 //! to rows over the five root degrees of freedom `(v₀, ξ, w₀, β, φ₀)`.
 //!
 //! Each element is one type in its own file, behind the [`Element`] trait
-//! (its named parameters, its validation, its rows); the serde-tagged
-//! [`PartKind`] lists them and is both the model and the input file's
-//! `[[retention]]` schema (`type = "pitch_link"`, then the element's fields).
+//! (its named parameters, its validation, its rows) and its [`Declared`]
+//! parameters (name, unit, default, doc line, design names: declared once);
+//! the one `elements!` list below makes the serde-tagged [`PartKind`], both
+//! the model and the input file's `[[retention]]` schema
+//! (`type = "pitch_link"`, then the element's fields), and its
+//! [`PartKind::REGISTRY`] of declarations.
 //!
 //! Positions are metres relative to the attachment point in the coned
 //! root-body axes (`x` outboard, `y` lead, `z` up). Any stiffness may be
@@ -15,48 +18,42 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, non_negative, stiffness, Error, Result};
 
-mod angular;
-mod clamp;
 mod element;
-mod flap_snubber;
-mod flexbeam;
 mod flexbeam_modes;
-mod flexstrap;
-mod hinge;
-mod lag_damper;
-mod lag_snubber;
 mod limits;
-mod mass;
 mod names;
-mod pitch_link;
-mod point;
 mod profile;
 mod registry;
-mod root_springs;
-mod root_stiffness;
 mod rows;
 mod shares;
 
-pub use angular::Angular;
-pub use clamp::Clamp;
 pub(crate) use element::{difference, fields};
 pub use element::{Declared, Draw, Element, Fallback, Load, Param, Shape, Wrt};
-pub use flap_snubber::FlapSnubber;
-pub use flexbeam::{Flexbeam, Profile};
-pub use flexstrap::{d_tension_beam, tension_beam, Flexstrap};
-pub use hinge::Hinge;
-pub use lag_damper::LagDamper;
-pub use lag_snubber::LagSnubber;
+pub use flexbeam::Profile;
+pub use flexstrap::{d_tension_beam, tension_beam};
 pub use limits::{RigidLimit, MASS_RANGE, POSITION_RANGE};
-pub use mass::HardwareMass;
 pub use names::params;
-pub use pitch_link::PitchLink;
-pub use point::Point;
-pub use registry::{Entry, Kind, Part, PartKind};
-pub use root_springs::RootSprings;
-pub use root_stiffness::RootStiffness;
+pub use registry::{Entry, Kind, Part};
 pub use rows::{d_point_row, point_row, Attached, RootFrame, RootInertia, RootRows};
 pub use shares::DRows;
+
+// The element types: one line each (variant, file::type, the input
+// file's `type`); adding an element is its file and a line here.
+registry::elements! {
+    Point(point::Point) = "point",
+    Angular(angular::Angular) = "angular",
+    RootStiffness(root_stiffness::RootStiffness) = "root_stiffness",
+    Clamp(clamp::Clamp) = "clamp",
+    Hinge(hinge::Hinge) = "hinge",
+    RootSprings(root_springs::RootSprings) = "root_springs",
+    PitchLink(pitch_link::PitchLink) = "pitch_link",
+    LagSnubber(lag_snubber::LagSnubber) = "lag_snubber",
+    FlapSnubber(flap_snubber::FlapSnubber) = "flap_snubber",
+    LagDamper(lag_damper::LagDamper) = "lag_damper",
+    Flexstrap(flexstrap::Flexstrap) = "flexstrap",
+    Mass(mass::HardwareMass) = "mass",
+    Flexbeam(flexbeam::Flexbeam) = "flexbeam",
+}
 
 /// Index of each root DOF in the five-vector `(v₀, ξ, w₀, β, φ₀)`.
 pub mod root {

@@ -1,7 +1,7 @@
 //! The registry of element kinds: [`PartKind`], one variant per element
-//! type, tagged by the input file's `type`.
-
-use serde::{Deserialize, Serialize};
+//! type, tagged by the input file's `type`, made by the one `elements!`
+//! list in `retention/mod.rs` (each line: the variant, the element's file
+//! and type, its `type`).
 
 use super::*;
 
@@ -18,7 +18,7 @@ pub struct Entry {
     pub example: fn(&mut Draw<'_>) -> PartKind,
 }
 
-fn example_of<T: Declared + Into<PartKind>>(draw: &mut Draw<'_>) -> PartKind {
+pub(super) fn example_of<T: Declared + Into<PartKind>>(draw: &mut Draw<'_>) -> PartKind {
     T::example(draw).into()
 }
 
@@ -34,7 +34,12 @@ pub trait Kind: Element + Declared + Sized + Into<PartKind> {
 /// The element kinds: each variant wraps its element type, tagged by the
 /// input file's `type`.
 macro_rules! elements {
-    ($($variant:ident($ty:ident) = $tag:literal,)*) => {
+    ($($variant:ident($m:ident::$ty:ident) = $tag:literal,)*) => {
+        $(
+            mod $m;
+            pub use $m::$ty;
+        )*
+
         /// A retention part's element with its design parameters.
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
         #[serde(tag = "type")]
@@ -55,7 +60,7 @@ macro_rules! elements {
                 tag: $tag,
                 doc: <$ty as Declared>::DOC,
                 params: <$ty as Declared>::PARAMS,
-                example: example_of::<$ty>,
+                example: $crate::retention::registry::example_of::<$ty>,
             }),*];
 
             /// The declared parameters of the kind's element type.
@@ -127,22 +132,7 @@ macro_rules! elements {
         )*
     };
 }
-
-elements! {
-    Point(Point) = "point",
-    Angular(Angular) = "angular",
-    RootStiffness(RootStiffness) = "root_stiffness",
-    Clamp(Clamp) = "clamp",
-    Hinge(Hinge) = "hinge",
-    RootSprings(RootSprings) = "root_springs",
-    PitchLink(PitchLink) = "pitch_link",
-    LagSnubber(LagSnubber) = "lag_snubber",
-    FlapSnubber(FlapSnubber) = "flap_snubber",
-    LagDamper(LagDamper) = "lag_damper",
-    Flexstrap(Flexstrap) = "flexstrap",
-    Mass(HardwareMass) = "mass",
-    Flexbeam(Flexbeam) = "flexbeam",
-}
+pub(super) use elements;
 
 /// A named part of a retention system.
 #[derive(Debug, Clone, PartialEq)]
