@@ -1,13 +1,12 @@
 //! The fuzz target of the Rust input layer: one input is tried as an input
 //! file (`Rotor::from_toml`, its validation, then a solve) and, read as
 //! numbers, as arguments to the constructors behind the Python builders
-//! (`Blade::new`, `Retention::add` with every element). Whatever the bytes,
+//! (`Blade::new`, `Retention::add` with every registered element type, its
+//! parameters drawn from their declaration). Whatever the bytes,
 //! each call returns a value or a typed error: a panic is a bug.
 
-use rotormodes::retention::{
-    Angular, Clamp, FlapSnubber, Flexstrap, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings, RootStiffness,
-};
-use rotormodes::{AngularDof, Blade, HingeKind, Method, ModeCounts, Operating, PartKind, Retention, Rotor, Sections};
+use rotormodes::retention::{Fallback, Shape};
+use rotormodes::{Blade, Method, ModeCounts, Operating, PartKind, Retention, Rotor, Sections};
 
 /// Numbers drawn from the input: each 8 bytes an `f64` (any bit pattern:
 /// NaN, inf, subnormal, negative zero), cycling; small counts from bytes.
@@ -50,61 +49,48 @@ impl Draw<'_> {
     }
 }
 
-fn element(d: &mut Draw) -> PartKind {
-    match d.small(11) {
-        0 => PartKind::Point(Point {
-            at: [d.f64(), d.f64(), d.f64()],
-            direction: [d.f64(), d.f64(), d.f64()],
-            k: d.f64(),
-            c: d.f64(),
-            loss_factor: d.f64(),
-        }),
-        1 => PartKind::Angular(Angular {
-            dof: [AngularDof::Xi, AngularDof::Beta, AngularDof::Phi][d.small(3)],
-            k: d.f64(),
-            c: d.f64(),
-            loss_factor: d.f64(),
-        }),
-        2 => {
-            PartKind::Hinge(Hinge { at: d.f64(), kind: [HingeKind::Flap, HingeKind::Lag, HingeKind::Both][d.small(3)] })
-        }
-        3 => PartKind::RootSprings(RootSprings {
-            k_y: d.f64(),
-            k_z: d.f64(),
-            k_xi: d.f64(),
-            k_beta: d.f64(),
-            k_theta: d.f64(),
-        }),
-        4 => PartKind::PitchLink(PitchLink { k_c: d.f64(), e_theta: d.f64(), delta3_deg: d.f64(), hinge: d.f64() }),
-        5 => {
-            PartKind::LagSnubber(LagSnubber { k_sxi: d.f64(), lever: d.f64(), h: d.f64(), hinge: d.f64(), c: d.f64() })
-        }
-        6 => PartKind::FlapSnubber(FlapSnubber {
-            k_sbeta: d.f64(),
-            lever: d.f64(),
-            h: d.f64(),
-            hinge: d.f64(),
-            c: d.f64(),
-        }),
-        7 => PartKind::LagDamper(LagDamper { c_xi: d.f64(), eps_xi: d.f64(), k: d.f64(), loss_factor: d.f64() }),
-        8 => PartKind::Flexstrap(Flexstrap {
-            length_f: d.f64(),
-            ei_lag_f: d.f64(),
-            ei_flap_f: d.f64(),
-            gj_f: d.f64(),
-            ea: f64::INFINITY,
-        }),
-        9 => {
-            let mut k = [[0.0; 5]; 5];
-            for row in &mut k {
-                for x in row.iter_mut() {
-                    *x = d.f64();
-                }
-            }
-            PartKind::RootStiffness(RootStiffness { k })
-        }
-        _ => PartKind::Clamp(Clamp {}),
+/// A TOML number for any `f64` (TOML spells the non-finite ones `nan`, `inf`).
+fn toml_f64(x: f64) -> String {
+    if x.is_nan() {
+        "nan".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        format!("{x:?}")
     }
+}
+
+/// A drawn value of a declared parameter's shape, as TOML (`n` stations).
+fn value(d: &mut Draw, shape: Shape, n: usize) -> String {
+    let list = |d: &mut Draw, k: usize| (0..k).map(|_| toml_f64(d.f64())).collect::<Vec<_>>().join(", ");
+    match shape {
+        Shape::Number => toml_f64(d.f64()),
+        Shape::Vector3 => format!("[{}]", list(d, 3)),
+        Shape::Profile if d.byte() & 1 == 0 => toml_f64(d.f64()),
+        Shape::Profile => format!("[{}]", list(d, n)),
+        Shape::Stations => format!("[0.0, {}]", list(d, n - 1)),
+        Shape::Counts => format!("[{}, {}, {}]", d.small(6), d.small(6), d.small(4)),
+        Shape::Matrix5 => format!("[{}]", (0..5).map(|_| format!("[{}]", list(d, 5))).collect::<Vec<_>>().join(", ")),
+        Shape::Choice(names) => format!("{:?}", names[d.small(names.len() as u8)]),
+    }
+}
+
+/// An element of any registered type ([`PartKind::REGISTRY`]), its
+/// parameters drawn by their declared shapes (those with a default
+/// sometimes left out), read as the input file reads it; `None` where the
+/// file refuses it.
+fn element(d: &mut Draw) -> Option<PartKind> {
+    let entry = &PartKind::REGISTRY[d.small(PartKind::REGISTRY.len() as u8)];
+    let n = 2 + d.small(3);
+    let mut text = format!("[[retention]]\ntype = {:?}\n", entry.tag);
+    for p in entry.params {
+        if p.default != Fallback::Required && d.byte() & 3 == 0 {
+            continue;
+        }
+        text += &format!("{} = {}\n", p.name, value(d, p.shape, n));
+    }
+    let r = Retention::from_toml(&text).ok()?;
+    Some(r.parts().first()?.kind.clone())
 }
 
 fn solve(rotor: &Rotor, op: &Operating) {
@@ -155,7 +141,9 @@ pub fn run(data: &[u8]) -> bool {
     let mut ret = Retention::free();
     for _ in 0..d.small(4) {
         let name = if d.byte() & 1 == 0 { None } else { Some("part") };
-        let _ = ret.add(name, element(&mut d));
+        if let Some(kind) = element(&mut d) {
+            let _ = ret.add(name, kind);
+        }
     }
     let op = Operating { rpm: d.f64(), collective_deg: d.f64(), coning_deg: d.f64() };
     solve(&Rotor::new(blade, ret), &op);
