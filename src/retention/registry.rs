@@ -142,3 +142,48 @@ pub struct Part {
     /// What it is, with its design parameters.
     pub kind: PartKind,
 }
+
+/// A declared parameter as the docs tables write it: `` `name` (unit,
+/// default x): doc``.
+fn key_doc(p: &Param) -> String {
+    let mut notes: Vec<String> = vec![];
+    match p.shape {
+        Shape::Profile => notes.push("a number or one per `span` station".into()),
+        Shape::Matrix5 => notes.push("5×5, row-major".into()),
+        _ => {}
+    }
+    if let Shape::Choice(names) = p.shape {
+        let names: Vec<String> = names.iter().map(|n| format!("`\"{n}\"`")).collect();
+        notes.push(format!("one of {}", names.join(", ")));
+    }
+    if !p.unit.is_empty() && p.unit != "1" {
+        notes.push(p.unit.to_string());
+    }
+    let num = |x: f64| if x.is_infinite() { "inf".to_string() } else { format!("{x}") };
+    match p.default {
+        Fallback::Required => {}
+        Fallback::Number(x) => notes.push(format!("default {}", num(x))),
+        Fallback::Vector3(v) => notes.push(format!("default [{}]", v.map(num).join(", "))),
+        Fallback::Counts(c) => notes.push(format!("default [{}, {}, {}]", c[0], c[1], c[2])),
+        Fallback::Name(n) => notes.push(format!("default `\"{n}\"`")),
+    }
+    let shape = if p.shape == Shape::Vector3 { " = [·, ·, ·]" } else { "" };
+    let notes = if notes.is_empty() { String::new() } else { format!(" ({})", notes.join(", ")) };
+    format!("`{}`{shape}{notes}: {}", p.name, p.doc)
+}
+
+impl PartKind {
+    /// The docs' table of element types (Markdown): each `type`, what it
+    /// is and its keys with units and defaults, from the declarations
+    /// ([`PartKind::REGISTRY`]); docs/input-format.md holds it, checked by
+    /// the tests.
+    pub fn markdown_table() -> String {
+        let mut out = String::from("| `type` | what it is | keys |\n|---|---|---|\n");
+        for e in Self::REGISTRY {
+            let keys: Vec<String> = e.params.iter().map(key_doc).collect();
+            let keys = if keys.is_empty() { "—".to_string() } else { keys.join("; ") };
+            out += &format!("| `{}` | {} | {keys} |\n", e.tag, e.doc);
+        }
+        out
+    }
+}

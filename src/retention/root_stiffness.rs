@@ -15,7 +15,7 @@ pub struct RootStiffness {
 }
 
 impl super::Declared for RootStiffness {
-    const DOC: &'static str = "A full symmetric 5×5 stiffness on the root degrees of freedom.";
+    const DOC: &'static str = "A full symmetric positive semi-definite 5×5 stiffness on the root degrees of freedom.";
     const PARAMS: &'static [super::Param] = {
         use super::{Param, Shape};
         &[Param::new("k", Shape::Matrix5, "N/m, N/rad, N·m/rad", "the matrix, row-major over (v₀, ξ, w₀, β, φ₀)")]
