@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 pub enum Profile {
     /// The same value at every station.
     Uniform(f64),
-    /// One value per station of [`Flexbeam::span`].
+    /// One value per station of [`Flexbeam::span`](super::Flexbeam::span).
     Stations(Vec<f64>),
 }
 
