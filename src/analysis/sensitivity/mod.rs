@@ -30,9 +30,10 @@ mod vectors;
 pub use super::solve_for::{Solved, Target};
 use super::OPERATING_PARAMS;
 pub use difference::{DIFFERENCE_STEP, MATCH_MAC};
-use result::{finish, mode_validity};
+pub(crate) use result::{finish, mode_validity};
 pub use result::{Sensitivities, Validity, CONDITION_LIMIT, EXCEPTIONAL_TOLERANCE, REPEATED_TOLERANCE};
-use vectors::{backward_error, left_vector, mult, norm, pinv_transpose, zt};
+pub(crate) use vectors::{mult, pinv_transpose};
+use vectors::{backward_error, left_vector, norm, zt};
 
 /// Step (rad) of the central difference of the blade matrices in the
 /// collective and coning (the eigen-part stays analytic).

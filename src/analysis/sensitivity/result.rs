@@ -130,7 +130,7 @@ impl Sensitivities {
 
 /// A mode's own validity: repeated, at an exceptional point or nearly
 /// defective (condition number `kappa`), or valid.
-pub(super) fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
+pub(crate) fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
     let lam = modes.eigenvalues[k];
     let repeated = modes
         .eigenvalues
@@ -150,7 +150,7 @@ pub(super) fn mode_validity(modes: &Modes, k: usize, kappa: f64) -> Validity {
 
 /// The frequency and damping-ratio rates from `dλ`, the warnings of the
 /// masked entries, and the result.
-pub(super) fn finish(
+pub(crate) fn finish(
     params: &[&str],
     values: Vec<f64>,
     modes: &Modes,

@@ -96,7 +96,7 @@ pub(super) fn left_vector(
 }
 
 /// `pinv(Gᵀ)` (`n_rows × 5`) of raw constraint rows `G`, and the rank.
-pub(super) fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
+pub(crate) fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
     if g.is_empty() {
         return Ok((vec![], 0));
     }
@@ -114,6 +114,6 @@ pub(super) fn pinv_transpose(g: &[[f64; 5]]) -> Result<(Vec<[f64; 5]>, usize)> {
 }
 
 /// `−pinv(Gᵀ) r`: the multipliers of `P x + Gᵀμ = 0`.
-pub(super) fn mult(pinv: &[[f64; 5]], r: &[c64; 5]) -> Vec<c64> {
+pub(crate) fn mult(pinv: &[[f64; 5]], r: &[c64; 5]) -> Vec<c64> {
     pinv.iter().map(|row| -(0..5).map(|t| r[t] * row[t]).sum::<c64>()).collect()
 }
