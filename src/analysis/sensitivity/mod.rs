@@ -32,8 +32,8 @@ use super::OPERATING_PARAMS;
 pub use difference::{DIFFERENCE_STEP, MATCH_MAC};
 pub(crate) use result::{finish, mode_validity};
 pub use result::{Sensitivities, Validity, CONDITION_LIMIT, EXCEPTIONAL_TOLERANCE, REPEATED_TOLERANCE};
-pub(crate) use vectors::{mult, pinv_transpose};
 use vectors::{backward_error, left_vector, norm, zt};
+pub(crate) use vectors::{mult, pinv_transpose};
 
 /// Step (rad) of the central difference of the blade matrices in the
 /// collective and coning (the eigen-part stays analytic).
