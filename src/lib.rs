@@ -30,13 +30,14 @@ pub mod eigen;
 pub mod error;
 pub mod ground_resonance;
 pub mod hover;
-pub mod hqr;
+mod hqr;
 pub mod input;
 pub mod modes;
 pub mod paper;
 pub mod plausibility;
 pub mod quadrature;
 pub mod retention;
+mod roots;
 pub mod rotor;
 
 #[cfg(feature = "python")]

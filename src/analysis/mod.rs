@@ -10,17 +10,19 @@ pub(crate) mod energy;
 mod placement;
 mod references;
 pub mod sensitivity;
-mod tracking;
+mod solve_for;
+pub(crate) mod tracking;
 
 pub use convergence::convergence;
 pub use divergence::{divergence, Divergence};
 pub use energy::{EnergyByPart, BLADE_CENTRIFUGAL, BLADE_ELASTIC, DISSIPATION_FLOOR};
-pub use placement::{placement, Crossing, NearMiss, Placement, Refiner};
+pub use placement::{placement, Crossing, NearMiss, Placement, Refiner, DEFAULT_MARGIN};
 pub use references::{
     effective_alpha2, effective_delta3, first_of, lag_sdof_ratio, restraint_ratios, rigid_divergence_2dof,
     rigid_divergence_rpm, rigid_lag_sdof, root_stiffness, Coupling,
 };
-pub use sensitivity::{Sensitivities, Solved, Target, Validity};
+pub use sensitivity::{Sensitivities, Validity};
+pub use solve_for::{Solved, Target};
 pub use tracking::{assign, campbell, mac, sweep, with_param, Tracked, OPERATING_PARAMS};
 
 /// Largest `n_modes` the analyses accept: more than any rotor has (a blade

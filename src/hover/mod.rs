@@ -45,7 +45,7 @@ use crate::blade::BladeMatrices;
 use crate::eigen;
 use crate::error::{finite, Error, Result};
 use crate::modes::Modes;
-use crate::retention::{point_row, Load, PartKind, RootRows};
+use crate::retention::{point_row, HardwareMass, Kind, Load, RootRows};
 use crate::rotor::{Operating, Rotor};
 use kinematics::Geometry;
 use loads::State;
@@ -193,7 +193,7 @@ fn hardware_force(rotor: &Rotor, op: &Operating, bm: &BladeMatrices) -> Vec<f64>
     let (sb, cb) = op.coning().sin_cos();
     let ea = rotor.blade().attachment();
     for part in rotor.retention().parts() {
-        let PartKind::Mass(hw) = &part.kind else { continue };
+        let Some(hw) = HardwareMass::of(&part.kind) else { continue };
         let p = hw.at;
         // Hub position and the in-plane radius vector.
         let rx = ea + cb * p[0] - sb * p[2];
