@@ -152,12 +152,16 @@ class RigidFlapLag:
             raise RuntimeError(msg)
         return y2
 
-    def modes(self, theta0, guess=(0.0, 0.0, 0.05)):
+    def modes(self, theta0, guess=(0.0, 0.0, 0.05), drop_lag=False):
         """Eigenvalues (Im > 0) and the flap share of each mode's kinetic
         energy, of the equations linearized about the equilibrium (inflow
-        frozen; aerodynamic derivatives by central differences)."""
+        frozen; aerodynamic derivatives by central differences).
+        ``drop_lag``: linearized about the equilibrium with its steady lag
+        set to zero (coning and inflow kept)."""
         y = self.equilibrium(theta0, guess)
-        x, lam = y[:2], y[2]
+        x, lam = y[:2].copy(), y[2]
+        if drop_lag:
+            x[0] = 0.0
         h = 1e-7
         dq, dqd = np.zeros((2, 2)), np.zeros((2, 2))
         for j in range(2):

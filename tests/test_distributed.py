@@ -549,10 +549,19 @@ def test_two_resumers_started_together_do_not_corrupt_the_store(zarr_store, tmp_
 
 def test_chunk_size_and_speeds_are_checked(zarr_store, tmp_path):
     rotor = rm.paper.case("I")
-    with pytest.raises(rm.InputError, match=r"`chunk_size`: 0 \(at least 1"):
+    with pytest.raises(rm.InputError, match=r"`chunk_size`: 0 \(at least 1") as e:
         rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, chunk_size=0)
-    with pytest.raises(rm.InputTypeError, match="chunk_size"):
+    assert (e.value.field, e.value.value) == ("chunk_size", "0")
+    with pytest.raises(rm.InputTypeError, match="chunk_size") as e:
         rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=286.0, chunk_size=2.5)
+    assert e.value.field == "chunk_size"
+    # An empty axis, of a grid or of a design table, is named.
+    with pytest.raises(rm.InputError, match=r"`grid\['k_y'\]` is empty") as e:
+        rmd.sweep(rotor, grid={"k_y": []}, rpm=286.0)
+    assert e.value.field == "grid.k_y"
+    with pytest.raises(rm.InputError, match=r"`designs\['k_y'\]` is empty") as e:
+        rmd.sweep(rotor, designs={"k_y": []}, rpm=286.0)
+    assert e.value.field == "designs.k_y"
     with pytest.raises(rm.InputError, match="`rpm` is empty"):
         rmd.sweep(rotor, {"k_y": [1.7e5]}, rpm=[])
     # Counts are the core's to check, before any store is made.

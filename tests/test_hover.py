@@ -188,6 +188,36 @@ def test_rigid_flap_lag_model_over_collective(name):
     assert worst["inflow"] < 1e-6 and worst["ct"] < 2e-5, worst
 
 
+def test_lag_lean_against_the_rigid_model():
+    """``steady_lag=False`` (linearized as if the steady lag were zero)
+    against the rigid flap-lag model of tests/hover_reference.py linearized
+    the same way, articulated rotor at 4, 8, 12 deg: the lag damping with and
+    without the lean, and so its worth (docs/hover.md: -0.7 %, -2.2 %,
+    -4.3 %)."""
+    k, e = case_k("articulated", 0.0)
+    ref = reference(k, e)
+    rotor = rotor_with(k, e)
+    shifts = []
+    for th in (4.0, 8.0, 12.0):
+        zeta = {}
+        for drop in (False, True):
+            _, lamb, flap = ref.modes(math.radians(th), drop_lag=drop)
+            want = lamb[flap < 0.5][0]
+            h = rotor.hover(rpm=RPM, collective_deg=th, aerodynamics=air(), steady_lag=not drop)
+            got = pick(h, "lag")
+            zw, zg = -want.real / abs(want), -got.real / abs(got)
+            assert zg == pytest.approx(zw, rel=1e-4), (th, drop, zg, zw)
+            zeta[drop] = (zg, zw)
+        shift_got = zeta[True][0] / zeta[False][0] - 1
+        shift_want = zeta[True][1] / zeta[False][1] - 1
+        assert shift_got == pytest.approx(shift_want, abs=1e-4), (th, shift_got, shift_want)
+        shifts.append(shift_got)
+    print("lag-lean worth (relative change of the lag damping)", shifts)
+    # The lean's worth grows with collective (the steady lag grows with the
+    # profile and induced drag).
+    assert shifts[0] < 0 and shifts[2] < shifts[1] < shifts[0]
+
+
 def test_flexible_blade_against_a_finite_element_model():
     """A cantilevered elastic blade in hover at 8 deg against the
     finite-element model of tests/hover_fe.py (cubic Hermite elements, the

@@ -198,6 +198,7 @@ def test_campbell_n_modes(n):
     with pytest.raises(rm.InputError) as e:
         rotor.campbell([0.0, 286.0], n_modes=n)
     assert "`n_modes`" in str(e.value)
+    assert e.value.field == "n_modes"
     if n in (-1, 0):
         assert f": {n} (" in str(e.value)
     for call in (
@@ -207,8 +208,9 @@ def test_campbell_n_modes(n):
     ):
         with pytest.raises(rm.InputError, match="`n_modes`"):
             call()
-    with pytest.raises(rm.InputTypeError, match="n_modes"):
+    with pytest.raises(rm.InputTypeError, match="n_modes") as e:
         rotor.campbell([0.0, 286.0], n_modes=2.5)
+    assert e.value.field == "n_modes" and e.value.value == "2.5"
 
 
 def test_sweep_over_no_values_names_the_values():

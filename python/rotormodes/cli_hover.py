@@ -1,6 +1,7 @@
 """``rotormodes hover FILE --collective 0:12:13 --plot lag_damping.png``:
 hover stability over collective (docs/hover.md). The input file needs an
-``[aerodynamics]`` table (docs/input-format.md)."""
+``[aerodynamics]`` table (docs/input-format.md); ``--case I`` flies a paper
+case with the rotor of docs/hover.md (4 blades, 0.4572 m chord)."""
 
 from __future__ import annotations
 
@@ -33,6 +34,12 @@ def add_parser(sub, add_source, parse_values) -> None:
 def run(args, rotor, text, error) -> None:
     """``rotor`` loaded from the file whose ``text`` holds ``[aerodynamics]``."""
     air = _core.Aerodynamics.from_toml(text) if text is not None else None
+    if air is None and getattr(args, "case", None):
+        # A paper case in the air as docs/hover.md states it: 4 blades of
+        # 0.4572 m chord (the report's rotor).
+        from .report.hover import aerodynamics
+
+        air = aerodynamics()
     if air is None:
         raise error("hover needs an [aerodynamics] table in the input file (docs/input-format.md)")
     rpm = args.rpm

@@ -37,6 +37,14 @@ from ._store import StoreDamageWarning
 __all__ = ["StoreDamageWarning", "sweep"]
 
 
+def _input_error(cls, message, field, value):
+    """``cls`` (``InputError`` or ``InputTypeError``) with ``.field`` and
+    ``.value`` set."""
+    err = cls(message)
+    err.field, err.value = field, None if value is None else str(value)
+    return err
+
+
 def _table(grid, designs):
     if (grid is None) == (designs is None):
         raise _core.InputError("give exactly one of `grid` (dict of values) or `designs` (table)")
@@ -45,12 +53,17 @@ def _table(grid, designs):
         axes = [np.asarray(grid[k], dtype=float).ravel() for k in names]
         for k, a in zip(names, axes, strict=True):
             if a.size == 0:
-                raise _core.InputError(f"`grid[{k!r}]` is empty")
+                raise _input_error(_core.InputError, f"`grid[{k!r}]` is empty", f"grid.{k}", "[]")
         prod = list(itertools.product(*axes))
         rows = np.array(prod, dtype=float).reshape(len(prod), len(names))
         return names, rows, axes
     names = list(designs)
     cols = [np.asarray(designs[k], dtype=float).ravel() for k in names]
+    if not cols:
+        raise _input_error(_core.InputError, "`designs` has no columns", "designs", "{}")
+    for k, c in zip(names, cols, strict=True):
+        if c.size == 0:
+            raise _input_error(_core.InputError, f"`designs[{k!r}]` is empty", f"designs.{k}", "[]")
     n = {c.size for c in cols}
     if len(n) != 1:
         raise _core.InputError(f"`designs` columns differ in length: {sorted(n)}")
@@ -60,11 +73,19 @@ def _table(grid, designs):
 def _chunk_size(v) -> int:
     """``chunk_size`` as a count of solves (an integer >= 1)."""
     if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
-        raise _core.InputTypeError(
-            f"`chunk_size`: expected an integer number of solves, got {type(v).__name__}"
+        raise _input_error(
+            _core.InputTypeError,
+            f"`chunk_size`: expected an integer number of solves, got {type(v).__name__}",
+            "chunk_size",
+            repr(v),
         )
     if v < 1:
-        raise _core.InputError(f"invalid value for `chunk_size`: {v} (at least 1 solve a chunk)")
+        raise _input_error(
+            _core.InputError,
+            f"invalid value for `chunk_size`: {v} (at least 1 solve a chunk)",
+            "chunk_size",
+            v,
+        )
     return int(v)
 
 

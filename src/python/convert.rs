@@ -10,7 +10,23 @@ use crate::rotor::{Operating, Rotor as CoreRotor};
 
 pub(crate) fn type_err(field: &str, expected: &str, obj: &Bound<'_, PyAny>) -> PyErr {
     let tn = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-    InputTypeError::new_err(format!("`{field}`: expected {expected}, got {tn}"))
+    let err = InputTypeError::new_err(format!("`{field}`: expected {expected}, got {tn}"));
+    let value = obj.repr().map(|r| r.to_string()).unwrap_or_else(|_| tn.clone());
+    with_field(obj.py(), err, field, &value)
+}
+
+/// An `InputError` for `field` = `value` (its text) with `message`, the
+/// attributes `.field` and `.value` set.
+pub(crate) fn value_err(py: Python<'_>, field: &str, value: &str, message: String) -> PyErr {
+    with_field(py, InputError::new_err(message), field, value)
+}
+
+fn with_field(py: Python<'_>, err: PyErr, field: &str, value: &str) -> PyErr {
+    let v = err.value(py);
+    // Attribute writes on a fresh exception instance cannot fail.
+    let _ = v.setattr("field", field);
+    let _ = v.setattr("value", value);
+    err
 }
 
 pub(crate) fn num(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
@@ -54,7 +70,8 @@ pub(crate) fn count(field: &str, obj: Option<&Bound<'_, PyAny>>, default: usize)
     let Some(v) = index else { return Err(type_err(field, "an integer", obj)) };
     let text = v.str()?.to_string();
     if text.starts_with('-') {
-        return Err(InputError::new_err(format!("invalid value for `{field}`: {text} (a count >= 1)")));
+        let message = format!("invalid value for `{field}`: {text} (a count >= 1)");
+        return Err(value_err(obj.py(), field, &text, message));
     }
     // Beyond usize: the largest count, for the core to refuse by name.
     Ok(v.extract::<usize>().unwrap_or(usize::MAX))

@@ -265,6 +265,11 @@ impl Hover {
     #[pyo3(signature = (n_modes=None))]
     fn table(&self, n_modes: Option<usize>) -> String {
         let e = &self.inner.equilibrium;
+        // The modes' own header would state the in-vacuo operating point
+        // (the steady pitch as collective, the precone as coning): the hover
+        // header above says it instead.
+        let t = self.inner.modes.table_n(n_modes);
+        let rows = t.split_once('\n').map_or(t.as_str(), |(_, r)| r);
         format!(
             "hover at {} rpm, collective {} deg: coning {:.4} deg, lag {:.4} deg, pitch {:.4} deg, inflow {:.6}, C_T {:.6e}\n{}",
             self.inner.point.rpm,
@@ -274,7 +279,7 @@ impl Hover {
             e.pitch.to_degrees(),
             e.inflow,
             e.thrust_coefficient,
-            self.inner.modes.table_n(n_modes)
+            rows
         )
     }
     fn __len__(&self) -> usize {

@@ -138,7 +138,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         input_error.setattr(attr, m.py().None())?;
     }
     m.add("InputError", input_error)?;
-    m.add("InputTypeError", m.py().get_type::<InputTypeError>())?;
+    let type_error = m.py().get_type::<InputTypeError>();
+    for attr in ["field", "value", "line"] {
+        type_error.setattr(attr, m.py().None())?;
+    }
+    m.add("InputTypeError", type_error)?;
     m.add("SolverError", m.py().get_type::<SolverError>())?;
     m.add("PlausibilityWarning", m.py().get_type::<PlausibilityWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
