@@ -21,6 +21,7 @@
 // deliberately catch NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod aero;
 pub mod analysis;
 pub mod assembly;
 pub mod batch;
@@ -28,13 +29,15 @@ pub mod blade;
 pub mod eigen;
 pub mod error;
 pub mod ground_resonance;
-pub mod hqr;
+pub mod hover;
+mod hqr;
 pub mod input;
 pub mod modes;
 pub mod paper;
 pub mod plausibility;
 pub mod quadrature;
 pub mod retention;
+mod roots;
 pub mod rotor;
 
 #[cfg(feature = "python")]

@@ -5,6 +5,7 @@ mod blade;
 mod blade_geometry;
 mod convert;
 mod ground_resonance;
+mod hover;
 mod modes;
 mod paper_data;
 mod placement;
@@ -130,6 +131,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
+    hover::register(m)?;
     placement::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.
@@ -137,7 +139,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         input_error.setattr(attr, m.py().None())?;
     }
     m.add("InputError", input_error)?;
-    m.add("InputTypeError", m.py().get_type::<InputTypeError>())?;
+    let type_error = m.py().get_type::<InputTypeError>();
+    for attr in ["field", "value", "line"] {
+        type_error.setattr(attr, m.py().None())?;
+    }
+    m.add("InputTypeError", type_error)?;
     m.add("SolverError", m.py().get_type::<SolverError>())?;
     m.add("PlausibilityWarning", m.py().get_type::<PlausibilityWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

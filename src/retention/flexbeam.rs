@@ -3,96 +3,16 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use super::profile::Profile;
 use super::{difference, root, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, Error, Result};
-
-/// A section property: one value along the whole span, or one value per
-/// span station (linearly interpolated between stations).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum Profile {
-    /// The same value at every station.
-    Uniform(f64),
-    /// One value per station of [`Flexbeam::span`].
-    Stations(Vec<f64>),
-}
-
-impl Default for Profile {
-    fn default() -> Self {
-        Profile::Uniform(0.0)
-    }
-}
-
-impl From<f64> for Profile {
-    fn from(x: f64) -> Self {
-        Profile::Uniform(x)
-    }
-}
-
-impl From<Vec<f64>> for Profile {
-    fn from(x: Vec<f64>) -> Self {
-        Profile::Stations(x)
-    }
-}
-
-impl Profile {
-    /// The value at station `i`.
-    pub fn at(&self, i: usize) -> f64 {
-        match self {
-            Profile::Uniform(x) => *x,
-            Profile::Stations(v) => v[i],
-        }
-    }
-    /// The smallest value along the span.
-    fn min(&self) -> f64 {
-        match self {
-            Profile::Uniform(x) => *x,
-            Profile::Stations(v) => v.iter().copied().fold(f64::INFINITY, f64::min),
-        }
-    }
-    fn values(&self) -> Vec<f64> {
-        match self {
-            Profile::Uniform(x) => vec![*x],
-            Profile::Stations(v) => v.clone(),
-        }
-    }
-    pub(super) fn is_zero(&self) -> bool {
-        self.values().iter().all(|&x| x == 0.0)
-    }
-    /// Checks the length against `n` stations and each value with `check`.
-    fn check(&self, part: &str, name: &str, n: usize, check: fn(&str, f64) -> Result<()>) -> Result<()> {
-        if let Profile::Stations(v) = self {
-            if v.len() != n {
-                return Err(Error::invalid(
-                    Field(part, name),
-                    format!("{} values", v.len()),
-                    format!("a number or one value per span station ({n})"),
-                ));
-            }
-            for (i, &x) in v.iter().enumerate() {
-                check(&format!("{part}.{name}[{i}]"), x)?;
-            }
-            Ok(())
-        } else {
-            check(&format!("{part}.{name}"), self.at(0))
-        }
-    }
-}
 
 fn is_zero(p: &Profile) -> bool {
     p.is_zero()
 }
 
-fn is_inf(x: &f64) -> bool {
-    x.is_infinite()
-}
-
-fn inf() -> f64 {
-    f64::INFINITY
-}
-
 fn default_modes() -> [usize; 3] {
-    [4, 4, 2]
+    Flexbeam::DEFAULT_MODES
 }
 
 fn is_default_modes(m: &[usize; 3]) -> bool {
@@ -151,7 +71,7 @@ pub struct Flexbeam {
     pub modes: [usize; 3],
     /// Axial rigidity `EA` (N; `inf` by default), which shares the tension
     /// among parallel tension paths.
-    #[serde(default = "inf", skip_serializing_if = "is_inf")]
+    #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
     pub ea: f64,
 }
 
@@ -174,9 +94,13 @@ impl Flexbeam {
             i_zz: Profile::default(),
             twist_deg: Profile::default(),
             modes: default_modes(),
-            ea: f64::INFINITY,
+            ea: super::DEFAULT_EA,
         }
     }
+
+    /// The fixed-interface modes `(lag, flap, torsion)` of a flexbeam with
+    /// mass when none are given.
+    pub const DEFAULT_MODES: [usize; 3] = [4, 4, 2];
 
     /// The smallest bending rigidity over the span (N·m²).
     pub(super) fn ei_min(&self) -> f64 {
@@ -393,7 +317,71 @@ fn inverse4(m: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     inv
 }
 
+impl super::Declared for Flexbeam {
+    const DOC: &'static str =
+        "A beam from the hub clamp to the attachment, properties along its span, with mass optional.";
+    const PARAMS: &'static [super::Param] = {
+        use super::{Fallback, Param, Shape};
+        &[
+            Param::new("span", Shape::Stations, "m", "stations from the hub clamp (0) to the attachment e_a"),
+            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag"]),
+            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap"]),
+            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj"]),
+            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass"]),
+            Param::new("i_yy", Shape::Profile, "kg·m", "flapwise rotary inertia per length")
+                .or_number(0.0)
+                .design(&["i_yy"]),
+            Param::new("i_zz", Shape::Profile, "kg·m", "lagwise rotary inertia per length")
+                .or_number(0.0)
+                .design(&["i_zz"]),
+            Param::new("twist_deg", Shape::Profile, "deg", "built-in pitch of the principal axes")
+                .or_number(0.0)
+                .design(&["twist_deg"]),
+            Param::new(
+                "modes",
+                Shape::Counts,
+                "",
+                "fixed-interface modes (lag, flap, torsion) of a flexbeam with mass",
+            )
+            .or(Fallback::Counts(Flexbeam::DEFAULT_MODES)),
+            Param::number("ea", "N", "axial rigidity, by which parallel tension paths share the tension")
+                .or_number(super::DEFAULT_EA)
+                .design(&["ea"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        {
+            let e = d.attachment;
+            let mut beam = Flexbeam::new(vec![0.0, 0.4 * e, e], d.u(1e5, 1.5e5), d.u(3e3, 6e3), d.u(1e3, 1.5e3));
+            beam.twist_deg = d.u(0.0, 5.0).into();
+            beam.ea = d.u(1e8, 5e8);
+            beam
+        }
+    }
+}
+
 impl Element for Flexbeam {
+    fn has_own_coordinates(&self) -> bool {
+        self.has_mass()
+    }
+    fn drop_own_coordinates(&mut self) {
+        self.modes = [0; 3];
+    }
+    fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
+        Flexbeam::check_tension(self, part, t0)
+    }
+    /// A flexbeam's last station is the blade's attachment.
+    fn check_attachment(&self, part: &str, attachment: f64) -> Result<()> {
+        let e = self.length();
+        if (e - attachment).abs() > 1e-9 * attachment.abs().max(e.abs()) {
+            return Err(Error::invalid(
+                Field(part, &format!("span[{}]", self.span.len() - 1)),
+                e,
+                format!("the blade's attachment e_a = {attachment}, where a flexbeam ends"),
+            ));
+        }
+        Ok(())
+    }
     /// `ea` and every property given as one number (a table has no single value).
     fn params(&self) -> Vec<(&'static str, f64)> {
         let named = [
@@ -489,9 +477,12 @@ impl Element for Flexbeam {
     /// 3e-3 of the value), for the rigidities, the twist and the tension
     /// (one-sided below a tension of two steps, where it is clamped at 0);
     /// `ea` moves only the tension shares ([`super::Retention::d_rows`]).
-    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         if self.has_mass() {
-            return Err(format!("{part}: the sensitivities of a flexbeam with mass are not implemented"));
+            return Err(Error::NoDerivative {
+                field: part.into(),
+                reason: "the sensitivities of a flexbeam with mass are not implemented".into(),
+            });
         }
         let d = match wrt {
             Wrt::Tension => {
@@ -501,7 +492,10 @@ impl Element for Flexbeam {
             }
             Wrt::Param("ea") => return Ok(()),
             Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
-                return Err(format!("{part}.{n}: the sensitivities of a flexbeam with mass are not implemented"));
+                return Err(Error::NoDerivative {
+                    field: Field(part, n).to_string(),
+                    reason: "the sensitivities of a flexbeam with mass are not implemented".into(),
+                });
             }
             Wrt::Param(n) => {
                 let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };

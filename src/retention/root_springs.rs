@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{root, unit_row, Element, Field, Load, RootRows, Wrt};
-use crate::error::{stiffness, Result};
+use crate::error::{stiffness, Error, Result};
 
 /// Linear springs `k_y`, `k_z` (N/m) at the attachment and angular springs
 /// `k_ξ`, `k_β`, `k_θ` (N·m/rad); any may be infinite (a hinge at the
@@ -28,6 +28,29 @@ pub struct RootSprings {
     pub k_theta: f64,
 }
 
+impl super::Declared for RootSprings {
+    const DOC: &'static str = "Uncoupled springs on the root's translations and angles (paper Table 1).";
+    const PARAMS: &'static [super::Param] = {
+        use super::Param;
+        &[
+            Param::number("k_y", "N/m", "in-plane spring").or_number(0.0).design(&["k_y"]),
+            Param::number("k_z", "N/m", "vertical spring").or_number(0.0).design(&["k_z"]),
+            Param::number("k_xi", "N·m/rad", "lag spring").or_number(0.0).design(&["k_xi"]),
+            Param::number("k_beta", "N·m/rad", "flap spring").or_number(0.0).design(&["k_beta"]),
+            Param::number("k_theta", "N·m/rad", "pitch spring").or_number(0.0).design(&["k_theta"]),
+        ]
+    };
+    fn example(d: &mut super::Draw<'_>) -> Self {
+        RootSprings {
+            k_y: d.u(3e5, 9e5),
+            k_z: d.u(3e5, 9e5),
+            k_xi: d.u(1e5, 5e5),
+            k_beta: d.u(1e5, 5e5),
+            k_theta: d.u(2e4, 6e4),
+        }
+    }
+}
+
 impl Element for RootSprings {
     super::fields!(k_y, k_z, k_xi, k_beta, k_theta);
     fn validate(&self, part: &str) -> Result<()> {
@@ -42,15 +65,15 @@ impl Element for RootSprings {
         }
     }
     /// Linear in each rate on its unit row; no constraint row moves.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> std::result::Result<(), String> {
+    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
         let Wrt::Param(name) = wrt else { return Ok(()) };
         for ((n, k), dof) in self.params().into_iter().zip([root::V0, root::W0, root::XI, root::BETA, root::PHI]) {
             if n == name {
                 if k.is_infinite() {
-                    return Err(format!(
-                        "{}: the rate of an infinite (rigid) stiffness has no derivative",
-                        Field(part, n)
-                    ));
+                    return Err(Error::NoDerivative {
+                        field: Field(part, n).to_string(),
+                        reason: "the rate of an infinite (rigid) stiffness has no derivative".into(),
+                    });
                 }
                 rows.stiffness[dof][dof] += 1.0;
             }
