@@ -602,3 +602,28 @@ fn first_moments_carry_the_cg_offset() {
             && close(radial[beta], -bc.sin() * m * l * l / 2.0 - bc.cos() * m * eg * th.sin() * l)
     );
 }
+
+/// Inertias about the reference axis hold the c.g. offset's parallel-axis
+/// share, `I_yy + I_zz ≥ m e_g²` (a section's polar inertia about an axis
+/// is its inertia about the c.g. plus `m e²`, the parallel-axis theorem):
+/// less (inertias given about the c.g., say) is refused by name before any
+/// solve, instead of a mass matrix that is not positive definite.
+#[test]
+fn inertia_below_the_cg_offsets_parallel_axis_share_is_refused() {
+    let sec = |i_zz: f64| {
+        let mut s = Sections::uniform(5.0, 10.0, 0.01, i_zz, 1e5, 1e6, 1e4);
+        s.twist_deg = vec![0.0; s.span.len()];
+        s
+    };
+    let cg = extras(&[0.25], &[], &[]);
+    // m e² = 10 · 0.25² = 0.625 kg·m.
+    let err = Blade::from_parts(5.5, 0.5, sec(0.5), cg.clone(), vec![], ModeCounts::new(3, 3, 2), Basis::Cantilever)
+        .unwrap_err();
+    let text = err.to_string();
+    assert!(text.contains("i_yy[0] + i_zz[0]") && text.contains("0.51"), "{text}");
+    // At the share exactly plus the c.g.'s own inertia it builds and solves.
+    let blade =
+        Blade::from_parts(5.5, 0.5, sec(0.625), cg, vec![], ModeCounts::new(3, 3, 2), Basis::Cantilever).unwrap();
+    let f = clamped_undamped(&blade, 0.0, 0.0, 0.0);
+    assert!(f.iter().all(|x| x.is_finite() && *x > 0.0), "{f:?}");
+}

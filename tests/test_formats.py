@@ -255,9 +255,19 @@ def test_decks_are_read_whole_and_what_is_left_refused(tmp_path):
     assert np.all(rm.Blade.from_bmodes(UNIFORM).sections["ea"] == 1e10)
     bmi = deck_copy(
         tmp_path,
+        edit_sec=lambda s: s.replace("0.0       0.0      0.0\n", "0.002     0.0      0.0\n", 1),
+    )
+    assert rm.Blade.from_bmodes(bmi).sections["cg_offset"][0] == 0.002
+    # A c.g. offset whose parallel-axis share m e² (100 kg/m · 0.02² m²)
+    # exceeds the inertias about the reference axis (0.001 + 0.001 kg·m) is
+    # not a section: refused by name, with the file.
+    bmi = deck_copy(
+        tmp_path,
         edit_sec=lambda s: s.replace("0.0       0.0      0.0\n", "0.02      0.0      0.0\n", 1),
     )
-    assert rm.Blade.from_bmodes(bmi).sections["cg_offset"][0] == 0.02
+    with pytest.raises(rm.InputError, match=r"i_yy\[0\] \+ i_zz\[0\]") as e:
+        rm.Blade.from_bmodes(bmi)
+    assert "sec_props" in str(e.value)
     # Tip-mass geometry without a tip mass is refused, at its line.
     bmi = deck_copy(
         tmp_path, edit_bmi=lambda s: s.replace("0.        cm_axial", "0.3       cm_axial")

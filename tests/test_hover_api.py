@@ -189,3 +189,21 @@ def test_cli_hover(tmp_path, capsys):
     other.write_text(rm.io.example_text("II"))
     assert main(["hover", str(other)]) == 2
     assert "aerodynamics" in capsys.readouterr().err
+
+
+def test_the_stored_coning_is_the_default_precone():
+    """A rotor that stores an operating state flies at its coning unless
+    the call overrides it (as every in-vacuo entry point does)."""
+    air = rm.Aerodynamics(blades=4, chord=0.3)
+    plain = articulated()
+    stored = plain.with_operating(rpm=300.0, collective_deg=0.0, coning_deg=3.0)
+    a = stored.hover(rpm=300.0, collective_deg=6.0, aerodynamics=air)
+    b = plain.hover(rpm=300.0, collective_deg=6.0, aerodynamics=air, precone_deg=3.0)
+    c = plain.hover(rpm=300.0, collective_deg=6.0, aerodynamics=air)
+    np.testing.assert_array_equal(a.eigenvalues, b.eigenvalues)
+    assert a.equilibrium["coning_deg"] == b.equilibrium["coning_deg"]
+    assert abs(a.equilibrium["coning_deg"] - c.equilibrium["coning_deg"]) > 1e-3
+    over = stored.hover(rpm=300.0, collective_deg=6.0, aerodynamics=air, precone_deg=0.0)
+    np.testing.assert_array_equal(over.eigenvalues, c.eigenvalues)
+    s = stored.hover_stability(rpm=300.0, collective_deg=[6.0], aerodynamics=air)
+    np.testing.assert_allclose(s.damping_ratio[0], a.damping_ratio[: s.damping_ratio.shape[1]])

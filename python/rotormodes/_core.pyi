@@ -425,7 +425,7 @@ class Rotor:
         rpm: float,
         collective_deg: float,
         aerodynamics: Aerodynamics,
-        precone_deg: float = 0.0,
+        precone_deg: float | None = None,
         steady_lag: bool = True,
     ) -> Hover: ...
     def hover_stability(
@@ -434,7 +434,7 @@ class Rotor:
         collective_deg: _ArrayLike,
         aerodynamics: Aerodynamics,
         n_modes: int = 6,
-        precone_deg: float = 0.0,
+        precone_deg: float | None = None,
     ) -> HoverSweep: ...
     def hover_campbell(
         self,
@@ -442,7 +442,7 @@ class Rotor:
         collective_deg: float,
         aerodynamics: Aerodynamics,
         n_modes: int = 6,
-        precone_deg: float = 0.0,
+        precone_deg: float | None = None,
     ) -> HoverSweep: ...
     def hover_sensitivities(
         self,
@@ -450,7 +450,7 @@ class Rotor:
         collective_deg: float,
         aerodynamics: Aerodynamics,
         parameters: Sequence[str] | str,
-        precone_deg: float = 0.0,
+        precone_deg: float | None = None,
     ) -> Sensitivities: ...
     def campbell(
         self,

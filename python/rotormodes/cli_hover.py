@@ -26,7 +26,11 @@ def add_parser(sub, add_source, parse_values) -> None:
         default=parse_values("0:12:13"),
         help="collectives (deg): start:stop:count (inclusive) or a,b,c (default 0:12:13)",
     )
-    h.add_argument("--precone-deg", type=float, default=0.0, help="precone (deg, default 0)")
+    h.add_argument(
+        "--precone-deg",
+        type=float,
+        help="precone (deg; default the file's [operating] coning, else 0)",
+    )
     h.add_argument("--n-modes", type=int, default=6, help="modes to follow (default 6)")
     h.add_argument("--plot", metavar="PNG", help="draw the lag damping against collective")
 

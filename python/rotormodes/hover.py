@@ -29,22 +29,31 @@ from .sensitivity import Sensitivities
 __all__ = ["Aerodynamics", "Hover", "HoverSweep"]
 
 
-def _hover(self, rpm, collective_deg, aerodynamics, precone_deg=0.0, steady_lag=True) -> Hover:
+def _precone(rotor, precone_deg) -> float:
+    """``precone_deg``, or the rotor's stored coning when None (0 without
+    one): the operating state is every entry point's default."""
+    if precone_deg is None:
+        return float(rotor.operating["coning_deg"]) if rotor.has_operating else 0.0
+    return precone_deg
+
+
+def _hover(self, rpm, collective_deg, aerodynamics, precone_deg=None, steady_lag=True) -> Hover:
     """Hover modes at ``rpm`` (> 0) and collective ``collective_deg`` (the
     root pitch at zero flap, degrees) with ``aerodynamics`` (an
-    :class:`Aerodynamics`); ``precone_deg`` cones the root body. The steady
+    :class:`Aerodynamics`); ``precone_deg`` cones the root body (default:
+    the rotor's stored coning, else 0). The steady
     state is in ``.equilibrium``; the modes (``.frequency`` ``|λ|``,
     ``.damping_ratio``, ``.kind``, ``.eigenvalues``, ``.stable``) are those
     of the equations linearized about it, inflow frozen (docs/theory.md §9).
     ``steady_lag=False`` linearizes as if the steady lag deflection were
     zero (the same equilibrium), to measure what the lag lean is worth."""
     return _core._hover(
-        self, rpm, collective_deg, aerodynamics, float(precone_deg), bool(steady_lag)
+        self, rpm, collective_deg, aerodynamics, _precone(self, precone_deg), bool(steady_lag)
     )
 
 
 def _hover_stability(
-    self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=0.0
+    self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=None
 ) -> HoverSweep:
     """Hover modes over the collectives ``collective_deg`` (degrees) at
     ``rpm`` with ``aerodynamics`` (and ``precone_deg``, as :meth:`hover`):
@@ -53,27 +62,33 @@ def _hover_stability(
     point followed by shape), ``.kind``; ``.plot()`` draws the lag damping
     with the stability boundary."""
     out = _core._hover_sweep(
-        self, "collective_deg", collective_deg, rpm, aerodynamics, n_modes, float(precone_deg)
+        self,
+        "collective_deg",
+        collective_deg,
+        rpm,
+        aerodynamics,
+        n_modes,
+        _precone(self, precone_deg),
     )
     _warn(out.warnings)
     return out
 
 
 def _hover_campbell(
-    self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=0.0
+    self, rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=None
 ) -> HoverSweep:
     """Hover modes over the rotor speeds ``rpm`` at ``collective_deg`` with
     ``aerodynamics``: as :meth:`hover_stability` (``n_modes`` curves,
     ``precone_deg``) with ``.rpm`` the swept values."""
     out = _core._hover_sweep(
-        self, "rpm", rpm, collective_deg, aerodynamics, n_modes, float(precone_deg)
+        self, "rpm", rpm, collective_deg, aerodynamics, n_modes, _precone(self, precone_deg)
     )
     _warn(out.warnings)
     return out
 
 
 def _hover_sensitivities(
-    self, rpm, collective_deg, aerodynamics, parameters, precone_deg=0.0
+    self, rpm, collective_deg, aerodynamics, parameters, precone_deg=None
 ) -> Sensitivities:
     """First derivatives of every hover mode (the order of :meth:`hover` at
     ``rpm``, ``collective_deg``, ``precone_deg`` with ``aerodynamics``)
@@ -84,7 +99,7 @@ def _hover_sensitivities(
     the steady state and the aerodynamic terms by central differences of
     their assembly (docs/theory.md §9). Returns a :class:`Sensitivities`."""
     data = _core._hover_sensitivities(
-        self, rpm, collective_deg, aerodynamics, parameters, float(precone_deg)
+        self, rpm, collective_deg, aerodynamics, parameters, _precone(self, precone_deg)
     )
     table = data.pop("table")
     _warn(data["warnings"])

@@ -71,6 +71,22 @@ impl SectionExtras {
                 return Err(Error::invalid(format!("ea[{i}]"), out.ea[i], "a positive axial stiffness (N), or inf"));
             }
             finite(format!("inertia_twist_deg[{i}]"), out.inertia_twist_deg[i])?;
+            // The inertias are about the reference axis, so they hold the
+            // c.g. offset's parallel-axis share: I_yy + I_zz >= m e_g²
+            // (docs/theory.md §2); less is a section whose mass matrix is
+            // not positive definite (e.g. inertias given about the c.g.).
+            let (m, e) = (sections.mass[i], out.cg_offset[i]);
+            let i_p = sections.i_yy[i] + sections.i_zz[i];
+            if e != 0.0 && i_p < m * e * e * (1.0 - 1e-12) {
+                return Err(Error::invalid(
+                    format!("i_yy[{i}] + i_zz[{i}]"),
+                    i_p,
+                    format!(
+                        "at least mass·cg_offset² = {:e} kg·m (inertias about the reference axis hold the c.g. offset's m·e²)",
+                        m * e * e
+                    ),
+                ));
+            }
         }
         Ok(out)
     }
