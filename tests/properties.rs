@@ -212,11 +212,20 @@ fn pseudo_forcing_converges_to_lagrange_as_the_link_stiffens() {
         let op = Operating { rpm, collective_deg: pitch, coning_deg: 0.0 };
         let at = |k: f64, method| {
             let r = rotor.with_retention(rotor.retention().with_params(&[("k_c", k)]).unwrap());
-            r.modes(&op, method).unwrap()
+            r.modes(&op, method)
         };
-        let rigid = at(f64::INFINITY, Method::Lagrange);
+        let rigid = at(f64::INFINITY, Method::Lagrange).unwrap();
         prop_assume!(rigid.real_roots.is_empty() && rigid.n_zero_roots == 0);
-        let (soft, stiff) = (at(1e9, Method::Pseudo), at(1e10, Method::Pseudo));
+        // A link past its rigid limit (docs/theory.md §3, "Rigid limits") is
+        // its constraint, which pseudo-forcing does not represent: those
+        // draws are tests/rigid_limits.rs's (the limit equals k = ∞ there).
+        let (soft, stiff) = match (at(1e9, Method::Pseudo), at(1e10, Method::Pseudo)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(rotormodes::Error::Unsupported(_)), _) | (_, Err(rotormodes::Error::Unsupported(_))) => {
+                return Err(TestCaseError::reject("link past its rigid limit"));
+            }
+            (Err(e), _) | (_, Err(e)) => panic!("{e}"),
+        };
         prop_assume!(soft.real_roots.is_empty() && stiff.real_roots.is_empty());
         for i in 0..3.min(rigid.frequency().len()) {
             let f = rigid.frequency()[i];
