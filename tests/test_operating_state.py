@@ -161,3 +161,32 @@ def test_input_file_and_cli(stored, tmp_path):
     with contextlib.redirect_stdout(buf):
         main(["modes", str(path)])
     assert "collective 10.00 deg, coning 3.00 deg" in buf.getvalue().splitlines()[0]
+
+
+def test_cli_campbell_and_sweep_use_the_files_operating_point(stored, tmp_path):
+    """The CLI's campbell and sweep on a file with an ``[operating]`` table
+    equal the same commands with the operating point spelled out, and
+    differ from them at zero collective and coning."""
+    import json
+
+    from rotormodes.cli import main
+
+    path = tmp_path / "case.toml"
+    rm.save(stored, path)
+
+    def run(*args):
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            main([*args, "--json"])
+        return json.loads(buf.getvalue())
+
+    for cmd in (
+        ["campbell", str(path), "--rpm", "100:286:3"],
+        ["sweep", str(path), "--param", "k_c", "--values", "1e5,1e6"],
+    ):
+        implicit = run(*cmd)
+        spelled = run(*cmd, "--collective-deg", "10", "--coning-deg", "3")
+        flat = run(*cmd, "--collective-deg", "0", "--coning-deg", "0")
+        assert implicit["frequency_rad_s"] == spelled["frequency_rad_s"], cmd[0]
+        assert implicit["frequency_rad_s"] != flat["frequency_rad_s"], cmd[0]

@@ -50,7 +50,10 @@ class InputError(ValueError):
     # `line`, `field`, `value` and `reason`.
     refused: list[dict[str, Any]]
 
-class InputTypeError(TypeError): ...
+class InputTypeError(TypeError):
+    field: str | None
+    value: str | None
+    line: int | None
 class SolverError(RuntimeError): ...
 
 class PlausibilityWarning(UserWarning):
