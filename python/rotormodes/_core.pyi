@@ -54,6 +54,7 @@ class InputTypeError(TypeError):
     field: str | None
     value: str | None
     line: int | None
+
 class SolverError(RuntimeError): ...
 
 class PlausibilityWarning(UserWarning):
