@@ -245,7 +245,7 @@ def test_input_format_flexbeam_example_parses():
 
 def test_flexbeam_with_mass_from_python():
     """A flexbeam with mass (docs/theory.md §3, "Flexbeam with mass"),
-    checked against an FE model of flexbeam + blade in tests/flexbeam_mass.rs;
+    checked against an FE model of flexbeam + blade in tests/suite/flexbeam_mass.rs;
     here: the API, the input file and the energy balance of §5."""
 
     def beam(mass):
@@ -278,7 +278,7 @@ def test_flexbeam_with_mass_from_python():
     assert e.strain[lag, e.parts.index("flexbeam")] > 0.0
     assert abs(e.predicted_damping_ratio[lag] / sm.damping_ratio[lag] - 1.0) < 1e-2
     # Sensitivities by differences of the solve (checked against the
-    # analytic ones in tests/flexbeam_mass.rs), said in a warning.
+    # analytic ones in tests/suite/flexbeam_mass.rs), said in a warning.
     with pytest.warns(UserWarning, match="central differences"):
         sens = heavy.sensitivities(rpm=RPM, parameters=["lag_damper.c_xi", "pitch_link.k_c"])
     assert any("central differences" in w for w in sens.warnings)
@@ -310,7 +310,7 @@ def test_bearingless_divergence_stops_at_the_string_limit(tmp_path):
 
 def test_ground_resonance_takes_a_flexbeam_with_mass():
     """The flexbeam's mass moves with the hub and couples through its first
-    moments (docs/theory.md §7; tested in tests/flexbeam_mass.rs): a
+    moments (docs/theory.md §7; tested in tests/suite/flexbeam_mass.rs): a
     negligible mass gives the massless result, a real one changes it."""
     base = rm.load(rm.io.example_path("bearingless"))
     hub = dict(m_x=800.0, m_y=800.0, k_x=2.0e6, k_y=2.0e6, c_x=5e3, c_y=5e3)

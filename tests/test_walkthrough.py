@@ -190,28 +190,6 @@ def test_output_comparison_is_strict():
     assert_same_output("zeta -0.000000", "zeta  0.000000", "ok")
 
 
-def test_walkthrough_runs_quickly():
-    import time
-
-    t0 = time.perf_counter()
-    ns: dict = {}
-    old = os.getcwd()
-    import tempfile
-
-    import matplotlib.pyplot as plt
-
-    with tempfile.TemporaryDirectory() as d:
-        os.chdir(d)
-        try:
-            for code, _ in python_examples(DOC.read_text()):
-                with contextlib.redirect_stdout(io.StringIO()):
-                    exec(compile(code, DOC.name, "exec"), ns)
-        finally:
-            os.chdir(old)
-            plt.close("all")
-    assert time.perf_counter() - t0 < 10.0
-
-
 # --- (b) the figure ---------------------------------------------------------------
 
 

@@ -55,7 +55,10 @@ class InputTypeError(TypeError):
     value: str | None
     line: int | None
 
-class SolverError(RuntimeError): ...
+class SolverError(RuntimeError):
+    field: str | None
+    value: str | None
+    line: int | None
 
 class PlausibilityWarning(UserWarning):
     field: str
@@ -186,6 +189,8 @@ class Blade:
 @final
 class Retention:
     def __init__(self) -> None: ...
+    @staticmethod
+    def clamp() -> Retention: ...
     @staticmethod
     def clamped() -> Retention: ...
     def point(

@@ -22,21 +22,25 @@ use pyo3::types::PyDict;
 
 use crate::error::Error;
 
+// The errors and the warning are named `rotormodes._core.X`, the module they
+// are imported from, so that they pickle and a warning raised in another
+// process (pytest-xdist, Dask workers) is found again by its module.
+
 create_exception!(
-    _core,
+    rotormodes._core,
     InputError,
     PyValueError,
     "Bad input value: names the field, the value and what was expected."
 );
 create_exception!(
-    _core,
+    rotormodes._core,
     InputTypeError,
     PyTypeError,
     "Input of the wrong type: names the field and the type expected."
 );
-create_exception!(_core, SolverError, PyRuntimeError, "A numerical failure of the solver.");
+create_exception!(rotormodes._core, SolverError, PyRuntimeError, "A numerical failure of the solver.");
 create_exception!(
-    _core,
+    rotormodes._core,
     PlausibilityWarning,
     PyUserWarning,
     "A value orders of magnitude outside what rotor blades have (most likely a unit or typing \
@@ -74,13 +78,14 @@ pub(crate) fn warn_speed(
 }
 
 impl From<Error> for PyErr {
-    /// `SolverError` for numerical failures, else `InputError` with the
-    /// error's `field`, `value` and `line` (None where there is none).
+    /// `SolverError` for numerical failures, else `InputError`; both with
+    /// the error's `field`, `value` and `line` (None where there is none).
     fn from(e: Error) -> PyErr {
-        if matches!(e.root(), Error::Numerical(_)) {
-            return SolverError::new_err(e.to_string());
-        }
-        let err = InputError::new_err(e.to_string());
+        let err = if matches!(e.root(), Error::Numerical(_)) {
+            SolverError::new_err(e.to_string())
+        } else {
+            InputError::new_err(e.to_string())
+        };
         Python::attach(|py| {
             let v = err.value(py);
             // Attribute writes on a fresh exception instance cannot fail.
@@ -144,7 +149,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         type_error.setattr(attr, m.py().None())?;
     }
     m.add("InputTypeError", type_error)?;
-    m.add("SolverError", m.py().get_type::<SolverError>())?;
+    let solver_error = m.py().get_type::<SolverError>();
+    for attr in ["field", "value", "line"] {
+        solver_error.setattr(attr, m.py().None())?;
+    }
+    m.add("SolverError", solver_error)?;
     m.add("PlausibilityWarning", m.py().get_type::<PlausibilityWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -59,10 +59,17 @@ impl Retention {
         Retention { inner: CoreRetention::free() }
     }
 
-    /// All five root DOFs held (a cantilevered blade).
+    /// All five root DOFs held (a cantilevered blade): the TOML's
+    /// `type = "clamp"`.
+    #[staticmethod]
+    fn clamp() -> Self {
+        Retention { inner: CoreRetention::clamped() }
+    }
+
+    /// The same as `Retention.clamp()` (the earlier name, kept).
     #[staticmethod]
     fn clamped() -> Self {
-        Retention { inner: CoreRetention::clamped() }
+        Self::clamp()
     }
 
     /// Point spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`;

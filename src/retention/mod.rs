@@ -194,8 +194,15 @@ impl Retention {
 
     /// True when some part's stiffness depends on the rotor speed other
     /// than through `Ω²` (a flexstrap, a flexbeam).
-    pub fn has_flexstrap(&self) -> bool {
+    pub fn has_speed_dependent_stiffness(&self) -> bool {
         self.parts.iter().any(|p| p.kind.element().speed_dependent())
+    }
+
+    /// The former name of [`Retention::has_speed_dependent_stiffness`]: it
+    /// is true for flexbeams too, not only flexstraps.
+    #[deprecated(note = "use `has_speed_dependent_stiffness` (true for flexbeams too)")]
+    pub fn has_flexstrap(&self) -> bool {
+        self.has_speed_dependent_stiffness()
     }
 
     /// True when some part adds generalized coordinates (a flexbeam with

@@ -1,14 +1,13 @@
 #![allow(clippy::needless_range_loop)]
 //! A flexbeam with mass (docs/theory.md §3, "Flexbeam with mass") against
 //! independent references: the cubic-Hermite finite-element model of a
-//! rotating beam in `tests/common` (checked against Wright et al. 1982 in
-//! `tests/blade.rs`), here over the whole beam from the hub clamp to the
+//! rotating beam in `tests/suite/common` (checked against Wright et al. 1982 in
+//! `tests/suite/blade.rs`), here over the whole beam from the hub clamp to the
 //! blade tip; the closed-form two-segment torsion shaft; and the massless
 //! flexbeam's Riccati condensation.
 
-mod common;
 
-use common::{rel, FeBeam};
+use crate::common::{rel, FeBeam};
 use rotormodes::blade::Basis;
 use rotormodes::ground_resonance::{GroundResonance, Hub};
 use rotormodes::retention::{Flexbeam, Load, Profile, RootFrame};
@@ -394,7 +393,7 @@ fn vanishing_flexbeam_inertia_tends_to_the_massless_flexbeam() {
 /// the same kind of answer, confirmed by the eigen-solve.
 #[test]
 fn divergence_takes_a_flexbeam_with_mass() {
-    let text = include_str!("../python/rotormodes/examples/bearingless.toml");
+    let text = include_str!("../../python/rotormodes/examples/bearingless.toml");
     let base = Rotor::from_toml(text).unwrap();
     let with = |mass: f64| {
         base.with_retention(

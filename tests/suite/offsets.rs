@@ -2,13 +2,12 @@
 //! Section offsets and point masses with geometry (docs/theory.md §2,
 //! "Section offsets and point masses") against closed forms and against an
 //! independent finite-element model written on the elastic axis
-//! (`tests/common/coupled.rs`), itself checked against Dokumaci's exact
+//! (`tests/suite/common/coupled.rs`), itself checked against Dokumaci's exact
 //! solution.
 
-mod common;
 
-use common::coupled::{gyroscopic_frequencies, symmetric_frequencies, CoupledBeam, Dokumaci};
-use common::rel;
+use crate::common::coupled::{gyroscopic_frequencies, symmetric_frequencies, CoupledBeam, Dokumaci};
+use crate::common::rel;
 use faer::Mat;
 use rotormodes::blade::Basis;
 use rotormodes::retention::RootSprings;

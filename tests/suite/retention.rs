@@ -1,10 +1,9 @@
 #![allow(clippy::needless_range_loop)]
 //! Root retention systems: elements, both formulations, the paper's cases.
 
-mod common;
 
 use approx::assert_relative_eq;
-use common::{rel, FeBeam};
+use crate::common::{rel, FeBeam};
 use rotormodes::analysis::{rigid_divergence_2dof, rigid_lag_sdof};
 use rotormodes::retention::{tension_beam, HingeKind};
 use rotormodes::retention::{Angular, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings, RootStiffness};
@@ -252,7 +251,7 @@ fn rigid_hinged_blade_classical_frequencies() {
 
 #[test]
 fn elastic_hinged_blade_against_fe() {
-    // An independent pinned-free FE model (tests/common), itself checked
+    // An independent pinned-free FE model (tests/suite/common), itself checked
     // against the exact nonrotating pinned-free values (tan βL = tanh βL:
     // ω̄ = 15.418206, 49.964862) and the rotating ω = Ω mode.
     let m = |_: f64| 100.0;

@@ -2,9 +2,8 @@
 //! The flexbeam (docs/theory.md §3, "Flexbeam") and the tension shared by
 //! parallel tension paths ("Load paths").
 
-mod common;
 
-use common::rel;
+use crate::common::rel;
 use faer::prelude::Solve;
 use rotormodes::retention::{tension_beam, Flexbeam, Flexstrap, PitchLink, Profile, RootStiffness};
 use rotormodes::{paper, Method, ModeCounts, Operating, PartKind, Retention, Rotor};

@@ -1,10 +1,9 @@
 #![allow(clippy::needless_range_loop)]
 //! Blade model and solver against published values and closed forms.
 
-mod common;
 
 use approx::assert_relative_eq;
-use common::{log_slope, rel, FeBeam};
+use crate::common::{log_slope, rel, FeBeam};
 use rotormodes::{paper, Blade, Family, Method, ModeCounts, Operating, Retention, Rotor, Sections};
 use std::f64::consts::PI;
 

@@ -1,6 +1,5 @@
 //! Analyses: divergence, tracking, coupling ratios, rigid references, input files.
 
-mod common;
 
 use approx::assert_relative_eq;
 use rotormodes::analysis::{self, assign, campbell, divergence, rigid_divergence_2dof};
@@ -139,7 +138,7 @@ fn coupling_ratios_reach_one_only_when_all_is_rigid() {
 
 #[test]
 fn lag_sdof_ratio_is_one_for_the_rigid_eq13_blade() {
-    // The Eq. 13 rigid configuration (tests/retention.rs) against its own SDOF.
+    // The Eq. 13 rigid configuration (tests/suite/retention.rs) against its own SDOF.
     let mut r = Retention::free();
     r.add(None, PartKind::RootSprings(RootSprings { k_y: INF, k_z: INF, k_xi: 0.0, k_beta: 0.0, k_theta: INF }))
         .unwrap();

@@ -4,12 +4,11 @@
 //! frequencies (relative) and damping ratios (absolute), against the
 //! converged cantilever basis (30, 30, 20) — an independent discretization.
 
-mod common;
 
 /// A blade of the grid as a function of its mode counts.
 type BladeOf = Box<dyn Fn(ModeCounts) -> Blade>;
 
-use common::rel;
+use crate::common::rel;
 use rotormodes::blade::Basis;
 use rotormodes::{paper, Blade, Method, ModeCounts, Operating, Retention, Rotor, Sections};
 

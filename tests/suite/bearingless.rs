@@ -247,7 +247,7 @@ fn loss_factor_input_is_checked_and_reads_back() {
 /// eigen-solve (a different path) finds no positive real root below it.
 #[test]
 fn bearingless_example_has_no_divergence_below_its_string_limit() {
-    let rotor = Rotor::from_toml(include_str!("../python/rotormodes/examples/bearingless.toml")).unwrap();
+    let rotor = Rotor::from_toml(include_str!("../../python/rotormodes/examples/bearingless.toml")).unwrap();
     let d = rotormodes::analysis::divergence(&rotor, 0.0, 0.0).unwrap();
     assert_eq!(d.rpm, None, "{d:?}");
     let top = d.searched_to_rpm.expect("the search stops at the string limit");

@@ -1,11 +1,10 @@
 #![allow(clippy::needless_range_loop)]
 //! The enriched basis (docs/theory.md §2, "The enriched basis") against the
-//! finite-element model written in `tests/common`, the published tables of
+//! finite-element model written in `tests/suite/common`, the published tables of
 //! Wright et al. (1982) and Bir (2010), and the converged cantilever basis.
 
-mod common;
 
-use common::{log_slope, rel, FeBeam};
+use crate::common::{log_slope, rel, FeBeam};
 use rotormodes::blade::Basis;
 use rotormodes::retention::RootSprings;
 use rotormodes::{paper, Blade, Error, Family, Method, ModeCounts, Operating, PartKind, Retention, Rotor};

@@ -97,7 +97,7 @@ fn check(rotor: &Rotor, op: &Operating, params: &[(&str, f64)], tol: f64) -> f64
 }
 
 // Every element type's sensitivities at random designs (finite rates,
-// coned and pitched at speed): tests/every_element.rs, over the registry.
+// coned and pitched at speed): tests/suite/every_element.rs, over the registry.
 
 /// Constraints that move with the geometry: a rigid pitch link's δ3, e_θ
 /// and station, a hinge's station, a rigid snubber's lever and offset.

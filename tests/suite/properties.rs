@@ -218,7 +218,7 @@ fn pseudo_forcing_converges_to_lagrange_as_the_link_stiffens() {
         prop_assume!(rigid.real_roots.is_empty() && rigid.n_zero_roots == 0);
         // A link past its rigid limit (docs/theory.md §3, "Rigid limits") is
         // its constraint, which pseudo-forcing does not represent: those
-        // draws are tests/rigid_limits.rs's (the limit equals k = ∞ there).
+        // draws are tests/suite/rigid_limits.rs's (the limit equals k = ∞ there).
         let (soft, stiff) = match (at(1e9, Method::Pseudo), at(1e10, Method::Pseudo)) {
             (Ok(a), Ok(b)) => (a, b),
             (Err(rotormodes::Error::Unsupported(_)), _) | (_, Err(rotormodes::Error::Unsupported(_))) => {
@@ -269,10 +269,10 @@ proptest! {
         edits in proptest::collection::vec((0.0..1.0f64, 0u8..4, proptest::char::range(' ', '~')), 1..6),
     ) {
         let files = [
-            include_str!("../python/rotormodes/examples/case_I.toml"),
-            include_str!("../python/rotormodes/examples/case_II.toml"),
-            include_str!("../python/rotormodes/examples/case_III.toml"),
-            include_str!("../python/rotormodes/examples/case_I-special.toml"),
+            include_str!("../../python/rotormodes/examples/case_I.toml"),
+            include_str!("../../python/rotormodes/examples/case_II.toml"),
+            include_str!("../../python/rotormodes/examples/case_III.toml"),
+            include_str!("../../python/rotormodes/examples/case_I-special.toml"),
         ];
         let mut text: Vec<char> = files[which].chars().collect();
         for (at, op, ch) in edits {

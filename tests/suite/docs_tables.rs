@@ -1,6 +1,6 @@
 //! The docs' table of element types is the one the declarations make
 //! (`PartKind::markdown_table`): docs/input-format.md holds it between its
-//! markers. `UPDATE_DOCS=1 cargo test --test docs_tables` rewrites it.
+//! markers. `UPDATE_DOCS=1 cargo test --test suite docs_tables` rewrites it.
 
 use rotormodes::PartKind;
 
@@ -18,7 +18,7 @@ fn input_format_element_table_is_the_declared_one() {
         std::fs::write(&path, format!("{}{table}{}", &text[..a], &text[b..])).unwrap();
         return;
     }
-    assert_eq!(&text[a..b], table, "docs/input-format.md: run UPDATE_DOCS=1 cargo test --test docs_tables");
+    assert_eq!(&text[a..b], table, "docs/input-format.md: run UPDATE_DOCS=1 cargo test --test suite docs_tables");
     for t in PartKind::TYPES {
         assert!(table.contains(&format!("| `{t}` |")), "{t}");
     }

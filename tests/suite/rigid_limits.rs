@@ -324,7 +324,7 @@ fn property_every_parameter_gives_a_finite_passive_answer_or_names_its_range() {
     let mut runner = TestRunner::new(ProptestConfig { cases: n, ..ProptestConfig::default() });
     // The shipped bearingless example adds a flexbeam, root hardware and
     // point elastomers with loss factors.
-    let bearingless = Rotor::from_toml(include_str!("../python/rotormodes/examples/bearingless.toml")).unwrap();
+    let bearingless = Rotor::from_toml(include_str!("../../python/rotormodes/examples/bearingless.toml")).unwrap();
     let rotors: Vec<(&str, Rotor, Vec<String>)> =
         [("I", case("I", &[])), ("II", case("II", &[])), ("III", case("III", &[])), ("bearingless", bearingless)]
             .into_iter()

@@ -2,7 +2,7 @@
 //! replayed through the same target: each must now return a value or a
 //! typed error. Also replays the seeds (the example input files).
 
-#[path = "../fuzz/afl/src/target.rs"]
+#[path = "../../fuzz/afl/src/target.rs"]
 mod target;
 
 /// Replays every file in `dir`; returns (files, valid input files).

@@ -1,7 +1,7 @@
 //! Independent reference: a cubic-Hermite finite-element model of a
 //! rotating cantilever (flap or lag), written here from the textbook
 //! element (Przemieniecki, Theory of Matrix Structural Analysis, ch. 11)
-//! and checked in `tests/blade.rs` against Wright et al. (1982).
+//! and checked in `tests/suite/blade.rs` against Wright et al. (1982).
 #![allow(dead_code)]
 
 pub mod coupled;
