@@ -19,7 +19,7 @@ SI units throughout; angles are degrees only where the name says so
 'flap 1'
 """
 
-from . import formats, paper
+from . import explore, formats, paper, plot
 from ._core import (
     Blade,
     InputError,
@@ -58,9 +58,11 @@ __all__ = [
     "Solved",
     "SolverError",
     "Sweep",
+    "explore",
     "formats",
     "__version__",
     "load",
     "paper",
+    "plot",
     "save",
 ]

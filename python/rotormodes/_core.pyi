@@ -456,6 +456,12 @@ class Rotor:
         parameters: Sequence[str] | str,
         precone_deg: float | None = None,
     ) -> Sensitivities: ...
+    def explore(
+        self,
+        hub: dict[str, float] | str | PathLike[str] | None = None,
+        blades: int | None = None,
+        **kw: Any,
+    ) -> Any: ...
     def campbell(
         self,
         rpm: _ArrayLike,

@@ -17,7 +17,7 @@ import warnings
 
 import numpy as np
 
-from . import _core, cli_hover, paper
+from . import _core, cli_explore, cli_hover, paper
 from ._output import write_csv as _write_csv
 from .io import DESIGN_EXAMPLES, load, load_example
 
@@ -130,9 +130,15 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--n-modes", type=int, default=8, help="modes to track (default 8)")
     c.add_argument("--plot", help="write the diagram to this PNG")
     c.add_argument(
-        "--units", choices=("rad/s", "Hz", "per_rev"), default="rad/s", help="plot units"
+        "--units",
+        choices=("rad/s", "Hz", "per_rev"),
+        default=None,
+        help="plot units (default per_rev with an operating speed, else rad/s)",
     )
     c.add_argument("--damping", action="store_true", help="add a damping-ratio panel to the plot")
+    c.add_argument(
+        "--blades", type=int, help="blade count: its per-rev line is emphasized in the plot"
+    )
     c.add_argument(
         "--operating-rpm",
         type=float,
@@ -226,6 +232,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
 
     cli_hover.add_parser(sub, _add_source, parse_values)
+    cli_explore.add_parser(sub)
 
     e = sub.add_parser(
         "example",
@@ -368,12 +375,16 @@ def _cmd_campbell(args) -> None:
             method=args.method,
             operating_rpm=args.operating_rpm,
         )
-    for w in c.warnings:
-        print(f"note: {w}", file=sys.stderr)
+    if c.warnings:
+        from .results import collected
+
+        print(f"note: {collected(c.warnings)}", file=sys.stderr)
     if args.csv:
         _write_csv(args.csv, *c.rows())
     if args.plot:
-        ax = c.plot(title="Campbell diagram", units=args.units, damping=args.damping)
+        ax = c.plot(
+            title="Campbell diagram", units=args.units, damping=args.damping, blades=args.blades
+        )
         ax.figure.savefig(args.plot, dpi=120, bbox_inches="tight")
     if args.json:
         json.dump(
@@ -392,7 +403,7 @@ def _cmd_campbell(args) -> None:
             indent=1,
         )
         print()
-    elif not (args.csv or args.plot):
+    elif not args.csv:
         print(f"frequency (rad/s) and damping ratio; curves named at {c.reference_rpm:g} rpm")
         _print_tracked("rpm", c.kind, c.rows()[1], "5.0f")
 
@@ -465,7 +476,7 @@ def _cmd_sweep(args) -> None:
             indent=1,
         )
         print()
-    elif not (args.csv or args.plot):
+    elif not args.csv:
         print("frequency (rad/s) and damping ratio")
         _print_tracked(args.param, s.kind, rows, "12.5g")
 
@@ -592,7 +603,7 @@ def _cmd_ground_resonance(args) -> None:
             f"least {need.margin:g} from {c.rpm[0]:g} to {c.rpm[-1]:g} rpm; least damped there: "
             f"{need.worst_label} at {need.worst_rpm:.2f} rpm"
         )
-    if not (args.csv or args.plot):
+    if not args.csv:
         n = len(c.labels)
         print("fixed-frame frequency Im(lambda) (rad/s) and damping ratio")
         print("  rpm  " + "  ".join(f"{k:>18}" for k in c.labels))
@@ -636,6 +647,9 @@ def _run(args) -> int:
             from .io import example_text
 
             print(example_text(args.name), end="")
+            return 0
+        if args.command == "explore":
+            cli_explore.run(args, CliError)
             return 0
         {
             "modes": _cmd_modes,

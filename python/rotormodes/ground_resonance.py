@@ -216,60 +216,21 @@ class Coleman:
         adds a panel below with the real parts ``Re λ`` (1/s; ``ax`` is then
         a pair of axes if given). ``max_frequency`` (rad/s) crops the
         frequency axis (default: the hub-coupled group); ``title``: the
-        axes title. Returns the frequency axes."""
-        from .results import _axes
+        axes title. The legends stand outside the axes (the
+        damping panel has its own); the hub labels are placed clear of the
+        curves, one for equal hub frequencies (:func:`rotormodes.plot.coleman`).
+        Returns the frequency axes."""
+        from . import plot
 
-        ax, axd = _axes(ax, damping)
-        lo, hi = float(np.min(self.rpm)), float(np.max(self.rpm))
-        for b in self.bands:
-            for a in (ax, axd):
-                if a is not None:
-                    a.axvspan(b["lo"], b["hi"], color="tab:red", alpha=0.12, lw=0)
-        lines = []
-        for j, name in enumerate(self.labels):
-            (line,) = ax.plot(self.rpm, self.frequency[:, j], lw=1.8, label=name)
-            lines.append(line)
-        if images:
-            reg, prog = self.images()
-            for k in range(self.rotating.shape[1]):
-                lab = "" if self.rotating.shape[1] == 1 else f" {k + 1}"
-                ax.plot(self.rpm, reg[:, k], color="0.4", ls="--", lw=0.9, label=f"|ω{lab} − Ω|")
-                ax.plot(self.rpm, prog[:, k], color="0.4", ls="-.", lw=0.9, label=f"ω{lab} + Ω")
-        if hub_lines:
-            for w, name in zip(self.hub_frequencies, ("x", "y"), strict=True):
-                ax.axhline(w, color="0.55", ls=":", lw=0.9)
-                ax.annotate(
-                    f"hub {name}",
-                    (hi, w),
-                    xytext=(-3, 2),
-                    textcoords="offset points",
-                    ha="right",
-                    va="bottom",
-                    fontsize=7,
-                    color="0.35",
-                )
-        if max_frequency is None:
-            coupled = [j for j, h in enumerate(self.harmonic) if h == 1]
-            data = self.frequency[:, coupled] if coupled else self.frequency
-            finite = data[np.isfinite(data)]
-            max_frequency = float(finite.max()) * 1.08 if finite.size else 1.0
-        ax.set_ylim(0, max_frequency)
-        ax.set_xlim(lo, hi)
-        ax.set_ylabel("fixed-frame frequency Im λ (rad/s)")
-        if title:
-            ax.set_title(title)
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-        ax.grid(alpha=0.3)
-        if axd is not None:
-            for j, line in enumerate(lines):
-                axd.plot(self.rpm, self.real_part[:, j], lw=1.5, color=line.get_color())
-            axd.axhline(0.0, color="k", lw=0.6)
-            axd.set_ylabel("real part Re λ (1/s)")
-            axd.set_xlabel("rotor speed (rpm)")
-            axd.grid(alpha=0.3)
-        else:
-            ax.set_xlabel("rotor speed (rpm)")
-        return ax
+        return plot.coleman(
+            self,
+            ax=ax,
+            damping=damping,
+            title=title,
+            images=images,
+            hub_lines=hub_lines,
+            max_frequency=max_frequency,
+        )
 
 
 class GroundResonance:

@@ -13,50 +13,43 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core
+from . import plot as _plot
 
 UNITS = ("rad/s", "Hz", "per_rev")
 
 
 def _pyplot():
-    try:
-        import matplotlib
-
-        if matplotlib.get_backend().lower() not in (
-            "agg",
-            "module://matplotlib_inline.backend_inline",
-        ):
-            matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:  # pragma: no cover - depends on the install
-        raise ImportError("plotting needs matplotlib: pip install 'rotormodes[plot]'") from e
-    return plt
+    return _plot.pyplot()
 
 
 def _axes(ax, damping):
-    """The frequency axes and, with ``damping``, the panel below it: new
-    ones, or those given (a pair when ``damping``)."""
-    if ax is None:
-        plt = _pyplot()
-        if damping:
-            _, (ax, axd) = plt.subplots(
-                2, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [2, 1]}
-            )
-            return ax, axd
-        _, ax = plt.subplots(figsize=(8, 5))
-        return ax, None
-    return (ax[0], ax[1]) if damping else (ax, None)
+    """The frequency axes and, with ``damping``, the panel below it
+    (:func:`rotormodes.plot.axes`)."""
+    return _plot.axes(ax, damping)
 
 
 def _check_units(units: str) -> None:
-    if units not in UNITS:
-        raise _core.InputError(
-            f"invalid value for `units`: {units!r} (one of {', '.join(map(repr, UNITS))})"
-        )
+    _plot.check_units(units)
 
 
 def _warn(messages) -> None:
     for m in messages:
         warnings.warn(m, stacklevel=3)
+
+
+def collected(messages, along="diagram") -> str:
+    """The name-change notes of a tracked diagram as one message (the
+    first line a count, then one note a line)."""
+    n = len(messages)
+    head = f"{n} curve{'s' if n != 1 else ''} change name along the {along}"
+    head += " (each keeps its name at the reference speed):"
+    return "\n  ".join([head, *messages])
+
+
+def _warn_collected(messages, along="diagram") -> None:
+    """One warning for all the name changes of a diagram."""
+    if messages:
+        warnings.warn(collected(messages, along), stacklevel=3)
 
 
 @dataclass(frozen=True)
@@ -179,20 +172,27 @@ class Campbell:
         ax=None,
         per_rev=(1, 2, 3, 4, 5, 6),
         title=None,
-        units="rad/s",
+        units=None,
         operating_rpm=None,
         damping=False,
         placement=None,
+        blades=None,
+        mark_veerings=True,
     ):
-        """A Campbell diagram in the style of the paper's Fig. 10.
+        """A Campbell diagram in the style of the paper's Fig. 10
+        (:func:`rotormodes.plot.campbell`).
 
         ``units``: "rad/s", "Hz" or "per_rev" (per-rev lines become
-        horizontal); ``per_rev``: the multiples of the rotor speed drawn as
-        lines; ``title``: the axes title (default none). Per-rev lines are
-        labelled inside the axes, the legend (curve labels) stands outside
-        them, and the operating speed
-        (``operating_rpm``, default the rotor's operating speed) is marked.
-        ``damping=True`` adds a second panel below with the damping ratios;
+        horizontal); the default (None) is "per_rev" for a diagram with an
+        operating speed, where it separates the low modes, else "rad/s".
+        ``per_rev``: the multiples of the rotor speed drawn as lines, each
+        labelled inside the axes where no curve covers the label;
+        ``blades``: the blade count, whose line is emphasized; ``title``: the
+        axes title (default none). The legend (curve labels) stands outside
+        the axes, and the operating speed (``operating_rpm``, default the
+        rotor's operating speed) is marked. ``mark_veerings``: diamonds
+        where two curves exchange names (a veering). ``damping=True`` adds
+        a second panel below with the damping ratios and its own legend;
         ``damping="real_part"`` shows the real parts ``Re λ`` (1/s) there
         instead, continuous through real-root stretches. With ``damping``,
         ``ax`` may be a pair of axes. ``placement``: a result of
@@ -201,140 +201,22 @@ class Campbell:
         band along the curve) and its rpm band (shaded). Returns the
         frequency axes (the damping panel is ``ax.figure.axes[1]``).
         """
-        _check_units(units)
-        if damping not in (False, True, "ratio", "real_part"):
-            raise _core.InputError(
-                f"invalid value for `damping`: {damping!r} (False, True, 'ratio' or 'real_part')"
-            )
-        ax, axd = _axes(ax, damping)
-        scale = {"rad/s": self.frequency, "Hz": self.frequency_hz, "per_rev": self.per_rev}
-        data = scale[units]
-        labels = self.labels or self.kind
-        lines = []
-        for j, name in enumerate(labels):
-            (line,) = ax.plot(self.rpm, data[:, j], lw=1.8, label=name)
-            lines.append(line)
-        finite = data[np.isfinite(data)]
-        top = float(finite.max()) * 1.08 if finite.size else 1.0
-        if units == "per_rev":
-            # per rev grows without bound towards rest: show the harmonics
-            top = (max(per_rev) + 1.0) if per_rev else min(top, 10.0)
-        lo, hi = float(np.min(self.rpm)), float(np.max(self.rpm))
-        for n in per_rev:
-            if units == "per_rev":
-                xs, ys = np.array([lo, hi]), np.array([n, n], dtype=float)
-            else:
-                xs = np.linspace(lo, hi, 200)
-                ys = n * xs * np.pi / 30.0 / (2 * np.pi if units == "Hz" else 1.0)
-            ax.plot(xs, ys, color="0.6", lw=0.8, ls="--", zorder=0)
-            inside = np.nonzero(ys <= top)[0]
-            if inside.size == 0 or (units != "per_rev" and ys[inside[-1]] <= 0):
-                continue
-            k = inside[-1]
-            ax.annotate(
-                f"{n}/rev",
-                (xs[k], ys[k]),
-                xytext=(-3, 2),
-                textcoords="offset points",
-                ha="right",
-                va="bottom",
-                fontsize=7,
-                color="0.35",
-                bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
-            )
-        op = self.operating_rpm if operating_rpm is None else operating_rpm
-        if op is not None and lo <= op <= hi:
-            for a in (ax, axd):
-                if a is not None:
-                    a.axvline(op, color="k", lw=0.9, ls=":", zorder=0)
-            ax.annotate(
-                f"operating {op:g} rpm",
-                (op, top),
-                xytext=(3, -3),
-                textcoords="offset points",
-                ha="left",
-                va="top",
-                fontsize=7,
-            )
-        if placement is True:
-            placement = self.placement()
-        if placement is not None:
-            self._mark_placement(ax, placement, units, lines)
-        ax.set_ylim(0, top)
-        ax.set_xlim(lo, hi)
-        ylabel = {
-            "rad/s": "natural frequency (rad/s)",
-            "Hz": "natural frequency (Hz)",
-            "per_rev": "natural frequency (per rev)",
-        }[units]
-        ax.set_ylabel(ylabel)
-        if title:
-            ax.set_title(title)
-        ax.legend(
-            handles=lines, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0
+        return _plot.campbell(
+            self,
+            ax=ax,
+            per_rev=per_rev,
+            title=title,
+            units=units,
+            operating_rpm=operating_rpm,
+            damping=damping,
+            placement=placement,
+            blades=blades,
+            mark_veerings=mark_veerings,
         )
-        ax.grid(alpha=0.3)
-        if axd is not None:
-            if damping == "real_part":
-                values, dlabel = self.real_part, "real part Re λ (1/s)"
-            else:
-                real = self.frequency == 0
-                values, dlabel = np.where(real, np.nan, self.damping_ratio), "damping ratio"
-            for j, line in enumerate(lines):
-                axd.plot(self.rpm, values[:, j], lw=1.5, color=line.get_color())
-            axd.axhline(0.0, color="k", lw=0.6)
-            axd.set_ylabel(dlabel)
-            axd.set_xlabel("rotor speed (rpm)")
-            axd.grid(alpha=0.3)
-        else:
-            ax.set_xlabel("rotor speed (rpm)")
-        return ax
 
     def _mark_placement(self, ax, placement, units, lines) -> None:
         """Markers of a placement result on the frequency axes."""
-
-        def scaled(rpm, w):
-            om = np.asarray(rpm, dtype=float) * np.pi / 30.0
-            w = np.asarray(w, dtype=float)
-            if units == "Hz":
-                return w / (2 * np.pi)
-            if units == "per_rev":
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    return np.where(om > 0, w / om, np.nan)
-            return w
-
-        blo, bhi = placement.rpm_band
-        ax.axvspan(blo, bhi, color="tab:orange", alpha=0.06, zorder=0, gid="placement-band")
-        order = np.argsort(self.rpm)
-        rpm = self.rpm[order]
-        for m in placement.near:
-            xs = np.concatenate(([m.rpm_lo], rpm[(rpm > m.rpm_lo) & (rpm < m.rpm_hi)], [m.rpm_hi]))
-            ws = np.interp(xs, rpm, self.frequency[order, m.curve])
-            ax.plot(
-                xs,
-                scaled(xs, ws),
-                lw=7,
-                alpha=0.25,
-                solid_capstyle="butt",
-                color=lines[m.curve].get_color(),
-                zorder=1,
-                gid="placement-near",
-            )
-        if placement.crossings:
-            xs = np.array([c.rpm for c in placement.crossings])
-            ws = np.array([c.frequency for c in placement.crossings])
-            ax.plot(
-                xs,
-                scaled(xs, ws),
-                ls="none",
-                marker="o",
-                ms=7,
-                mfc="none",
-                mec="tab:red",
-                mew=1.5,
-                zorder=4,
-                gid="placement-crossings",
-            )
+        _plot._mark_placement(self, ax, placement, units, lines)
 
 
 @dataclass(frozen=True)
@@ -415,23 +297,15 @@ class Sweep:
         ]
         return header, body
 
-    def plot(self, ax=None, quantity="frequency"):
+    def plot(self, ax=None, quantity="frequency", damping=None, log=None):
         """Each tracked mode's frequency (rad/s; or ``quantity="damping_ratio"``)
-        against the (first) parameter, on ``ax`` (a new figure when None).
-        Returns the axes."""
-        plt = _pyplot()
-        if ax is None:
-            _, ax = plt.subplots(figsize=(7, 5))
-        data = getattr(self, quantity)
-        if data.ndim == 3:
-            data = data[0]
-        for j, name in enumerate(self.labels or self.kind):
-            ax.plot(self.values, data[:, j], lw=1.8, label=name)
-        ax.set_xlabel(self.parameter)
-        ax.set_ylabel("natural frequency (rad/s)" if quantity == "frequency" else "damping ratio")
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-        ax.grid(alpha=0.3)
-        return ax
+        against the (first) parameter (:func:`rotormodes.plot.sweep`), on
+        ``ax`` (a new figure when None). ``damping`` adds a damping-ratio
+        panel below with its own legend (default: with a new figure of
+        frequencies; ``ax`` is then a pair of axes if given); ``log``: a log
+        axis for the parameter (default: when the values are log-spaced over
+        more than a decade). Returns the (upper) axes."""
+        return _plot.sweep(self, ax=ax, quantity=quantity, damping=damping, log=log)
 
 
 def _campbell(
@@ -449,7 +323,7 @@ def _campbell(
     the lowest modes at ``operating_rpm`` (default: the rotor's operating
     speed when it has one, else the highest speed), kept over the whole
     range even where they are real roots (frequency 0: a rigid mode at rest,
-    an overdamped mode, a divergence). Warns for curves whose name changes.
+    an overdamped mode, a divergence). Warns once for the curves whose name changes.
 
     ``rpm`` in rpm; ``collective_deg``, ``coning_deg`` collective pitch and
     coning (deg; default the rotor's stored operating point, else 0);
@@ -471,7 +345,7 @@ def _campbell(
         operating_rpm=float(op) if op and op > 0 else None,
         _source=(self, collective_deg, coning_deg, method),
     )
-    _warn(c.warnings)
+    _warn_collected(c.warnings)
     return c
 
 
@@ -510,7 +384,7 @@ def _sweep(
         method=method,
     )
     s = Sweep(**data)
-    _warn(s.warnings)
+    _warn_collected(s.warnings, along="sweep")
     return s
 
 
@@ -520,50 +394,10 @@ def _plot_shapes(self, modes=None, stations=60, fig=None):
     dashed and imaginary parts solid, one panel per component. ``modes``:
     indices or names ("lag 1"); default the first three; ``stations``: the
     number of points along the span; ``fig``: a matplotlib figure to draw
-    in (a new one when None). Returns the figure.
+    in (a new one when None). Returns the figure
+    (:func:`rotormodes.plot.shapes`).
     """
-    plt = _pyplot()
-    names = self.kind
-    if modes is None:
-        modes = list(range(min(3, len(self))))
-    idx = []
-    for m in modes:
-        if isinstance(m, str):
-            if m not in names:
-                raise _core.InputError(
-                    f"invalid value for `modes`: {m!r} (one of {', '.join(names)})"
-                )
-            idx.append(names.index(m))
-        else:
-            if not 0 <= int(m) < len(self):
-                raise _core.InputError(
-                    f"invalid value for `modes`: {m} (an index below {len(self)})"
-                )
-            idx.append(int(m))
-    span = np.linspace(0.0, self.blade_length, int(stations))
-    v, w, phi = self.shape(span)
-    if fig is None:
-        fig = plt.figure(figsize=(8, 7))
-    axes = fig.subplots(3, 1, sharex=True)
-    comps = [(v, "v, in-plane (m)", 1.0), (w, "w, out-of-plane (m)", 1.0)]
-    comps.append((phi, "φ, torsion (deg)", 180.0 / np.pi))
-    labels = self.labels
-    for ax, (arr, ylabel, k) in zip(axes, comps, strict=True):
-        for n, i in enumerate(idx):
-            color = f"C{n}"
-            ax.plot(span, k * arr[i].imag, "-", color=color, label=f"{labels[i]} imag")
-            ax.plot(span, k * arr[i].real, "--", color=color, label=f"{labels[i]} real")
-        ax.axhline(0.0, color="k", lw=0.5)
-        ax.set_ylabel(ylabel)
-        ax.grid(alpha=0.3)
-    axes[0].set_title(
-        ", ".join(f"{labels[i]}: {self.frequency[i]:.2f} rad/s" for i in idx)
-        + f" ({self.rpm:.0f} rpm)",
-        fontsize=9,
-    )
-    axes[0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-    axes[-1].set_xlabel("span from the attachment (m)")
-    return fig
+    return _plot.shapes(self, modes=modes, stations=stations, fig=fig)
 
 
 def _html_table(caption, header, rows, notes=()) -> str:
