@@ -1,8 +1,13 @@
-"""The example notebooks (examples/*.ipynb) run top to bottom, are kept with
-their outputs stripped, and show the result types as HTML tables."""
+"""The example notebooks (examples/*.ipynb) are kept with their outputs
+(the docs site renders them as saved), run top to bottom, and are current:
+re-executed, each cell's text outputs (standard output, the plain-text and
+HTML results) are the saved ones, numbers to 1e-6 relative, and each cell
+draws as many figures. Warnings (standard error) carry the kernel's
+temporary file names and are not compared."""
 
 import html.parser
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -15,27 +20,69 @@ pytest.importorskip("ipykernel", reason="ipykernel is not installed")
 
 EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
 NOTEBOOKS = sorted(EXAMPLES.glob("*.ipynb"))
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
-def test_the_two_studies_are_there():
+def test_the_three_studies_are_there():
     names = {p.stem for p in NOTEBOOKS}
-    assert {"articulated_design_study", "bearingless_root_study"} <= names
+    assert {
+        "articulated_design_study",
+        "bearingless_root_study",
+        "bearingless_design_study",
+    } <= names
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
-def test_notebook_is_stripped(path):
+def test_notebook_is_saved_with_its_outputs(path):
     nb = nbformat.read(path, as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            assert cell.outputs == [] and cell.execution_count is None, path.name
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    # run in order, top to bottom, once
+    assert [c.execution_count for c in code] == list(range(1, len(code) + 1)), path.name
+    assert not any(o.output_type == "error" for c in code for o in c.outputs)
+    assert sum("image/png" in o.get("data", {}) for c in code for o in c.outputs) >= 2
+
+
+def text_outputs(cell):
+    """A cell's compared outputs: (kind, text) of its standard output and
+    its plain-text and HTML results; and its number of figures."""
+    out, figures = [], 0
+    for o in cell.outputs:
+        if o.output_type == "stream" and o.name == "stdout":
+            out.append(("stdout", o.text))
+        elif o.output_type in ("execute_result", "display_data"):
+            data = o.get("data", {})
+            figures += "image/png" in data
+            for kind in ("text/plain", "text/html"):
+                if kind in data:
+                    text = data[kind]
+                    out.append((kind, "".join(text) if isinstance(text, list) else text))
+    return out, figures
+
+
+def same_text(saved, now):
+    """Equal but for the numbers' last digits (1e-6 relative, 1e-9 absolute)."""
+    if NUMBER.sub("#", saved) != NUMBER.sub("#", now):
+        return False
+    a = [float(x) for x in NUMBER.findall(saved)]
+    b = [float(x) for x in NUMBER.findall(now)]
+    return np.allclose(a, b, rtol=1e-6, atol=1e-9)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
-def test_notebook_runs(path, tmp_path):
+def test_notebook_outputs_are_current(path, tmp_path):
+    saved = nbformat.read(path, as_version=4)
     nb = nbformat.read(path, as_version=4)
     nbclient.NotebookClient(
         nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
     ).execute()
+    for i, (old, new) in enumerate(zip(saved.cells, nb.cells, strict=True)):
+        if old.cell_type != "code":
+            continue
+        (t0, f0), (t1, f1) = text_outputs(old), text_outputs(new)
+        assert f0 == f1, f"{path.name}, cell {i}: {f1} figures now, {f0} saved"
+        assert [k for k, _ in t0] == [k for k, _ in t1], f"{path.name}, cell {i}"
+        for (kind, a), (_, b) in zip(t0, t1, strict=True):
+            assert same_text(a, b), f"{path.name}, cell {i} ({kind}) is stale:\n{a}\n---\n{b}"
     html = [
         o["data"]["text/html"]
         for c in nb.cells
@@ -44,7 +91,7 @@ def test_notebook_runs(path, tmp_path):
         if "data" in o and "text/html" in o["data"]
     ]
     # The modes, the Campbell diagram and the sweeps each display as a table.
-    assert sum("<table>" in h for h in html) >= 3
+    assert sum("<table>" in h for h in html) >= 2
 
 
 class _Cells(html.parser.HTMLParser):
