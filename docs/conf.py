@@ -1,10 +1,27 @@
 """Sphinx configuration: the API reference (autodoc + napoleon, from the
-installed package's docstrings) and the Markdown pages (myst-parser).
+installed package's docstrings), the Markdown pages and the example
+notebooks with their saved outputs (myst-nb, which brings myst-parser).
 
 Build: ``python -m sphinx -W --keep-going -b html docs docs/_build/html``
 with the package and the ``docs`` extra installed (README, "The docs site")."""
 
+import pathlib
+import re
+
 import rotormodes
+
+# The example notebooks (examples/*.ipynb) are rendered as saved, outputs
+# and all (tests/test_notebooks.py keeps them current): copied into
+# docs/examples/ at each build, their links to ../docs/PAGE.md made links
+# to the site's pages.
+_HERE = pathlib.Path(__file__).resolve().parent
+_NOTEBOOKS = _HERE / "examples"
+_NOTEBOOKS.mkdir(exist_ok=True)
+for _nb in sorted((_HERE.parent / "examples").glob("*.ipynb")):
+    _text = re.sub(r"\]\(\.\./docs/", "](../", _nb.read_text())
+    _target = _NOTEBOOKS / _nb.name
+    if not _target.exists() or _target.read_text() != _text:
+        _target.write_text(_text)
 
 project = "rotormodes"
 author = "rotormodes developers"
@@ -16,10 +33,12 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
-    "myst_parser",
+    "myst_nb",
 ]
 
-source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
+# The notebooks are shown with the outputs they were saved with.
+nb_execution_mode = "off"
 root_doc = "index"
 exclude_patterns = ["_build", "figures/*.py"]
 
