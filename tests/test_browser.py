@@ -270,11 +270,23 @@ def test_docs_site_renders_with_every_image_and_link(docs_site, profile, artifac
     screenshot(docs_site, "index.html", artifacts / "docs-index.png", profile)
 
 
-@pytest.mark.parametrize("page", ["theory.html", "model-your-own-rotor.html", "api.html"])
+NOTEBOOK_PAGES = [
+    "examples/articulated_design_study.html",
+    "examples/bearingless_root_study.html",
+    "examples/bearingless_design_study.html",
+]
+
+
+@pytest.mark.parametrize(
+    "page", ["theory.html", "model-your-own-rotor.html", "api.html", *NOTEBOOK_PAGES]
+)
 def test_docs_pages_with_figures_render(docs_site, profile, page):
     seen = assert_nothing_broken(docs_site, page, profile)
     if page != "api.html":
         assert seen["imgs"], f"{page}: the page's figure is not on it"
+    if page in NOTEBOOK_PAGES:
+        # the notebook's saved figures, one per plotting cell, all loaded
+        assert len(seen["imgs"]) >= 2 and all(i["complete"] and i["width"] for i in seen["imgs"])
 
 
 def test_docs_site_has_no_dead_local_link(docs_site):
