@@ -43,12 +43,13 @@ def test_notebook_is_saved_with_its_outputs(path):
 
 
 def text_outputs(cell):
-    """A cell's compared outputs: (kind, text) of its standard output and
-    its plain-text and HTML results; and its number of figures."""
-    out, figures = [], 0
+    """A cell's compared outputs: its standard output (all of it, however
+    the kernel split it into messages), then (kind, text) of its plain-text
+    and HTML results; and its number of figures."""
+    stdout, out, figures = "", [], 0
     for o in cell.outputs:
         if o.output_type == "stream" and o.name == "stdout":
-            out.append(("stdout", o.text))
+            stdout += o.text
         elif o.output_type in ("execute_result", "display_data"):
             data = o.get("data", {})
             figures += "image/png" in data
@@ -56,7 +57,7 @@ def text_outputs(cell):
                 if kind in data:
                     text = data[kind]
                     out.append((kind, "".join(text) if isinstance(text, list) else text))
-    return out, figures
+    return [("stdout", stdout), *out], figures
 
 
 def same_text(saved, now):
@@ -144,3 +145,9 @@ def test_campbell_and_sweep_html_hold_their_arrays():
         "k_c", [1e6, 2e6], rpm=286.0, n_modes=2, parameter2="delta3_deg", values2=[0.0, 10.0]
     )
     assert "delta3_deg = 0 (of 2 values)" in s2._repr_html_()
+
+
+def test_a_stale_output_is_seen():
+    assert same_text("lag 1: 28.502 rad/s, 0.680/rev", "lag 1: 28.5020000001 rad/s, 0.680/rev")
+    assert not same_text("lag 1: 28.502 rad/s", "lag 1: 28.503 rad/s")
+    assert not same_text("lag 1: 28.502 rad/s", "flap 1: 28.502 rad/s")
