@@ -217,3 +217,43 @@ def test_shape_figures(case):
     fig = m.plot_shapes()
     check(fig)
     plt.close(fig)
+
+
+def _cli(*args):
+    import subprocess
+    import sys
+
+    return subprocess.run(
+        [sys.executable, "-m", "rotormodes.cli", *args], capture_output=True, text=True
+    )
+
+
+def test_cli_sweep_prints_the_table_with_plot_on_a_log_axis(tmp_path):
+    png = tmp_path / "s.png"
+    p = _cli(
+        "sweep", "--case", "II", "--param", "lag_snubber.k_sxi",
+        "--values", "log:1e4:1e6:5", "--n-modes", "3", "--plot", str(png),
+    )  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    assert png.stat().st_size > 10_000
+    lines = p.stdout.splitlines()
+    assert lines[0] == "frequency (rad/s) and damping ratio"
+    rotor = load_example("II")
+    s = _quiet(rotor.sweep, "lag_snubber.k_sxi", np.geomspace(1e4, 1e6, 5), n_modes=3)
+    assert plot.log_spaced(s.values)
+    # the printed lag 1 frequencies are the sweep's
+    body = [ln.split() for ln in lines[2:] if ln.strip()]
+    assert len(body) == 5
+    got = np.array([float(r[1]) for r in body])
+    np.testing.assert_allclose(got, s.frequency[:, 0], rtol=1e-4)
+
+
+def test_cli_campbell_one_collected_note(tmp_path):
+    png = tmp_path / "c.png"
+    p = _cli(
+        "campbell", "--case", "II", "--rpm", "0:400:21", "--n-modes", "6",
+        "--plot", str(png), "--blades", "4",
+    )  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    assert p.stderr.count("note:") == 1 and "curves change name" in p.stderr
+    assert "curves named at" in p.stdout  # the table, with --plot too

@@ -19,7 +19,11 @@ def fig10_campbell(out: Output, doc: Document, prog) -> None:
     name = out.csv("fig10_campbell_case_III.csv", *c.rows())
     fig = out.figure(
         "fig10_campbell.png",
-        lambda plt: c.plot(title="Fig. 10: first six modes vs rpm (Case III, flexstrap)").figure,
+        lambda plt: (
+            c.plot(
+                title="Fig. 10: first six modes vs rpm (Case III, flexstrap)", units="rad/s"
+            ).figure
+        ),
     )
     lag = c.kind.index("lag 1") if "lag 1" in c.kind else 0
     doc.section(
