@@ -258,3 +258,16 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
         driver.quit()
         server.terminate()
         server.wait(timeout=10)
+
+
+def test_hub_from_a_file_and_blades_checked(tmp_path):
+    hub = tmp_path / "hub.toml"
+    hub.write_text("[hub]\n" + "".join(f"{k} = {v!r}\n" for k, v in EXAMPLE_HUB.items()))
+    ex = Explorer(load_example("II"), hub=hub, blades=4)
+    assert ex.hub == pytest.approx(EXAMPLE_HUB)
+    with pytest.raises(rm.InputError, match="blades"):
+        Explorer(load_example("II"), hub=hub, blades=2)
+    # the blade count defaults to the file's [aerodynamics] blades
+    five = tmp_path / "five.toml"
+    five.write_text(example_path("bearingless").read_text().replace("blades = 4", "blades = 5"))
+    assert Explorer(load(five), source=five).blades == 5
