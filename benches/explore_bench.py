@@ -7,7 +7,9 @@ and the HTML panes of ``rotormodes.explore.app``, server side), for the
 paper's Cases I-III and the bearingless example. Each change moves one
 retention parameter (alternately up and down a slider step) or the rotor
 speed; the median and the worst of ``REPEATS`` changes are printed. The
-target is 100 ms for the paper's cases.
+target is 100 ms for the paper's cases. Last, Case II on the example hub of
+docs/ground-resonance.md (the ground-resonance margin recomputed on every
+change of the retention).
 
 Run: ``python benches/explore_bench.py``.
 """
@@ -38,9 +40,9 @@ def changes(ex: Explorer, name: str):
         yield values[k % 2]
 
 
-def bench(case: str, name: str, page: bool) -> tuple[list[float], list[float]]:
+def bench(case: str, name: str, page: bool, hub=None) -> tuple[list[float], list[float]]:
     rotor = load_example(case)
-    ex = Explorer(rotor)
+    ex = Explorer(rotor, hub=hub, blades=4)
     widgets = {}
     if page:
         import panel as pn
@@ -81,6 +83,11 @@ def main() -> None:
         for case, name in CASES.items():
             param, speed = bench(case, name, page)
             print(f"  {case:12s} {name:18s} {ms(param)}   rpm {ms(speed)}")
+    from rotormodes.ground_resonance import EXAMPLE_HUB
+
+    print("compute only, with the example hub (ground resonance over the diagram's speeds)")
+    param, speed = bench("II", "pitch_link.k_c", False, hub=EXAMPLE_HUB)
+    print(f"  {'II':12s} {'pitch_link.k_c':18s} {ms(param)}   rpm {ms(speed)}")
 
 
 if __name__ == "__main__":
