@@ -71,7 +71,7 @@ def parameter_range(name: str, value: float, steps: int = 41) -> Parameter:
     decades around the value (from 1 to 10⁶ with 0 first when the value is
     0); angles (``…_deg``) ±30° around it; dimensionless shares from 0 to
     twice the value (at least 1); anything else (positions, masses,
-    lengths) from 0 to twice the value, or ±(|v| + 0.1) around it when the
+    lengths) from 0 to twice the value, or ±(abs(v) + 0.1) around it when the
     value is negative or may change sign."""
     short = _short(name)
     v = float(value)
