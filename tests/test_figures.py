@@ -257,3 +257,12 @@ def test_cli_campbell_one_collected_note(tmp_path):
     assert p.returncode == 0, p.stderr
     assert p.stderr.count("note:") == 1 and "curves change name" in p.stderr
     assert "curves named at" in p.stdout  # the table, with --plot too
+
+
+def test_hover_damping_figure():
+    rotor = load_example("bearingless")
+    air = rm.Aerodynamics(blades=4, chord=0.3, root_cutout=1.0)
+    s = _quiet(rotor.hover_stability, 400.0, np.linspace(0.0, 12.0, 5), air)
+    ax = s.plot(title="hover, 400 rpm")
+    check(ax.figure)
+    plt.close(ax.figure)

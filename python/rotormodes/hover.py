@@ -141,11 +141,11 @@ def _plot(self: HoverSweep, modes=None, ax=None, path=None, title=None):
     ax.set_ylabel("damping ratio")
     if title:
         ax.set_title(title)
-    ax.legend(fontsize=8)
+    # the legend outside the axes, as in every figure (rotormodes.plot)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     ax.grid(alpha=0.3)
     if path is not None:
-        fig.tight_layout()
-        fig.savefig(path, dpi=120)
+        fig.savefig(path, dpi=120, bbox_inches="tight")
     return ax
 
 
