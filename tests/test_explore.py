@@ -13,10 +13,10 @@ from __future__ import annotations
 import os
 import pathlib
 import shutil
+import socket
 import subprocess
 import sys
 import time
-import urllib.request
 
 import numpy as np
 import pytest
@@ -189,6 +189,31 @@ return [...out[0].querySelectorAll("tbody tr")].map(
 )
 
 
+WALK = """
+const out = [];
+function walk(root) {
+  root.querySelectorAll('*').forEach(e => { out.push(e); if (e.shadowRoot) walk(e.shadowRoot); });
+}
+walk(document);
+"""
+# The entries' <input>s, in the page's order.
+ENTRIES = (
+    WALK
+    + """
+return out.filter(e => e.classList && e.classList.contains("rotormodes-entry"))
+  .map(e => (e.shadowRoot || e).querySelector("input"));
+"""
+)
+# Clicks the button whose text is arguments[0].
+BUTTON = (
+    WALK
+    + """
+const b = out.filter(e => e.tagName === "BUTTON" && e.textContent.trim() === arguments[0]);
+b[0].click(); return b.length;
+"""
+)
+
+
 def _table(driver):
     """The mode table's cells, read in one script (the table is replaced
     whole on every change)."""
@@ -202,13 +227,14 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
     from selenium.webdriver.common.keys import Keys
 
     port = free_port()
+    log = open(tmp_path / "server.log", "w+")  # closed below
     server = subprocess.Popen(
         [
             sys.executable, "-m", "rotormodes.cli", "explore",
             str(example_path("II")), "--port", str(port), "--no-browser",
         ],
         cwd=tmp_path,
-        stdout=subprocess.PIPE,
+        stdout=log,
         stderr=subprocess.STDOUT,
         text=True,
     )  # fmt: skip
@@ -216,18 +242,22 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
         url = f"http://localhost:{port}/"
 
         def up():
+            # listening (a page request builds a whole session: not polled)
+            if server.poll() is not None:
+                return True
             try:
-                return urllib.request.urlopen(url, timeout=2).status == 200
+                socket.create_connection(("localhost", port), timeout=1).close()
+                return True
             except OSError:
-                return server.poll() is not None  # stop waiting when it died
+                return False
 
         try:
             _wait(up, timeout=120)
         except AssertionError:
             server.terminate()
-            out = server.communicate()[0]
-            raise AssertionError("the explorer did not start:\n" + out) from None
-        assert server.poll() is None, server.communicate()[0]
+            log.seek(0)
+            raise AssertionError("the explorer did not start:\n" + log.read()) from None
+        assert server.poll() is None, (tmp_path / "server.log").read_text()
         driver.get(url)
         rotor = load_example("II")
         ex = Explorer(rotor)
@@ -250,6 +280,23 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
         assert [r[2] for r in after] == [f"{x:.3f}" for x in ref.per_rev[: len(after)]]
         zeta = np.array([float(r[3]) for r in after])
         np.testing.assert_allclose(zeta, ref.damping_ratio[: len(after)], atol=5e-5)
+        # an entry takes any value; the table follows it too
+        entries = driver.execute_script(ENTRIES)
+        logs = [n for n in names if ex.parameters[n].log]
+        assert len(entries) == len(logs)
+        box = entries[logs.index(name)]
+        box.click()
+        box.send_keys(Keys.END, *[Keys.BACKSPACE] * 24, "123456", Keys.ENTER)
+        typed = _wait(lambda: (t := _table(driver)) and t != after and t)
+        ref = rotor.with_params(**{name: 123456.0}).modes(rpm=286.0)
+        assert [r[1] for r in typed] == [f"{w:.3f}" for w in ref.frequency[: len(typed)]]
+        # "Save" writes the design as it stands, as TOML
+        driver.execute_script(BUTTON, "Save")
+        saved = tmp_path / "case_II-explored.toml"
+        _wait(lambda: saved.exists() and saved.stat().st_size > 0)
+        back = load(saved)
+        assert back.retention.params[name] == 123456.0
+        np.testing.assert_allclose(back.modes(rpm=286.0).frequency, ref.frequency, rtol=1e-12)
         shot = os.environ.get("ROTORMODES_ARTIFACTS")
         if shot:
             pathlib.Path(shot).mkdir(parents=True, exist_ok=True)
@@ -258,6 +305,7 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
         driver.quit()
         server.terminate()
         server.wait(timeout=10)
+        log.close()
 
 
 def test_hub_from_a_file_and_blades_checked(tmp_path):

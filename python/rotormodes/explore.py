@@ -379,8 +379,20 @@ def _campbell_data(ex: Explorer, out: dict):
 
 def app(explorer: Explorer, save_path=None):
     """The explorer's page (a Panel layout) around ``explorer``; ``save_path``:
-    where "Save" writes the design (default ``explored.toml`` beside the
-    source file, else in the working directory)."""
+    where "Save" writes the design (default ``STEM-explored.toml`` in the
+    working directory, ``STEM`` the source file's name, else
+    ``explored.toml``)."""
+    import warnings
+
+    with warnings.catch_warnings():
+        # Panel 1.9 announces renamed widget arguments (`name` → `label`)
+        # that older Panels do not take: the old ones are used
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        return _app(explorer, save_path)
+
+
+def _app(explorer: Explorer, save_path=None):
+    """The page (see :func:`app`)."""
     try:
         import panel as pn
         from bokeh.models import Legend, LegendItem, Span
@@ -392,7 +404,7 @@ def app(explorer: Explorer, save_path=None):
     ex = explorer
     if save_path is None:
         src = pathlib.Path(ex.source) if ex.source else None
-        save_path = (src.with_name(src.stem + "-explored.toml")) if src else "explored.toml"
+        save_path = pathlib.Path(f"{src.stem}-explored.toml" if src else "explored.toml")
     out = ex.compute()
     op_rpm = ex.operating["rpm"]
     top = 7.0
@@ -476,6 +488,8 @@ def app(explorer: Explorer, save_path=None):
         summary.object = _summary_html(ex, res)
 
     widgets = []
+    busy = set()  # the widgets being set from the other one of their pair
+
     for name, p in ex.parameters.items():
         if p.log:
             opts = {f"{v:.4g}": v for v in p.options}
@@ -485,16 +499,42 @@ def app(explorer: Explorer, save_path=None):
                 value=p.options[p.index()],
                 css_classes=["rotormodes-param"],
             )
-        else:
-            step = (p.hi - p.lo) / 200
-            w = pn.widgets.EditableFloatSlider(
-                name=name,
-                start=p.lo,
-                end=p.hi,
-                step=step,
-                value=p.value,
-                css_classes=["rotormodes-param"],
+            # an entry for any value, the slider showing the nearest step
+            entry = pn.widgets.FloatInput(
+                value=p.value, width=120, css_classes=["rotormodes-entry"], name=""
             )
+
+            def slid(event, name=name, entry=entry):
+                if name in busy:
+                    return
+                ex.set(name, event.new)
+                busy.add(name)
+                entry.value = event.new
+                busy.discard(name)
+                refresh()
+
+            def typed(event, name=name, w=w, p=p):
+                if name in busy or event.new is None:
+                    return
+                ex.set(name, event.new)
+                busy.add(name)
+                w.value = p.options[p.index(event.new)]
+                busy.discard(name)
+                refresh()
+
+            w.param.watch(slid, "value")
+            entry.param.watch(typed, "value")
+            widgets.append(pn.Row(w, entry))
+            continue
+        step = (p.hi - p.lo) / 200
+        w = pn.widgets.EditableFloatSlider(
+            name=name,
+            start=p.lo,
+            end=p.hi,
+            step=step,
+            value=p.value,
+            css_classes=["rotormodes-param"],
+        )
 
         def changed(event, name=name):
             ex.set(name, event.new)
@@ -517,7 +557,7 @@ def app(explorer: Explorer, save_path=None):
         label="Download TOML",
     )
     controls = pn.Column(
-        pn.pane.Markdown("### Design parameters"), *widgets, save, saved, download, width=340
+        pn.pane.Markdown("### Design parameters"), *widgets, save, saved, download, width=420
     )
     plots = pn.Column(
         pn.pane.Bokeh(fc), pn.pane.Bokeh(fd), status, summary, pn.pane.Markdown("### Modes"), table
