@@ -304,7 +304,11 @@ def test_browser_slider_moves_the_mode_table(tmp_path):
     finally:
         driver.quit()
         server.terminate()
-        server.wait(timeout=10)
+        try:
+            server.wait(timeout=10)
+        except subprocess.TimeoutExpired:  # busy serving: no graceful stop
+            server.kill()
+            server.wait(timeout=10)
         log.close()
 
 
