@@ -20,7 +20,7 @@ fn family(m: &rotormodes::Modes, f: Family) -> Vec<f64> {
 }
 
 fn enriched(reference_rpm: f64) -> Basis {
-    Basis::Enriched { reference_rpm }
+    Basis::enriched_at(reference_rpm)
 }
 
 /// Bir's uniform blade (AIAA 2009-1035, Table 3a): rad/s equal λ, ω̄.
@@ -262,4 +262,74 @@ fn one_torsion_shape_is_the_first_cantilever_mode() {
             assert!((m.damping_ratio()[i] - r.damping_ratio()[i]).abs() < 1e-4, "{rpm} rpm, mode {}", i + 1);
         }
     }
+}
+
+#[test]
+fn shapes_at_the_operating_point_and_the_accuracy_warning() {
+    // Case I at 300 rpm, 10° collective, 4° coning, enriched (4, 7, 2)
+    // (docs/theory.md §2, "The enriched basis at the operating point"):
+    // shapes built at zero pitch err by about 1e-3 there; built at the
+    // operating point (the rotor's, or the explicit reference), within
+    // 1e-5 of the converged cantilever (30, 30, 20).
+    let op = Operating { rpm: 300.0, collective_deg: 10.0, coning_deg: 4.0 };
+    let ret = paper::retention("I").unwrap();
+    let blade = paper::blade(false, ModeCounts::new(4, 7, 2)).unwrap().with_basis(Basis::enriched()).unwrap();
+    assert_eq!(blade.reference_point(), Some(Operating { rpm: 350.0, collective_deg: 0.0, coning_deg: 0.0 }));
+    let rotor = Rotor::new(blade.clone(), ret.clone()).with_operating(op);
+    assert_eq!(rotor.blade().reference_point(), Some(Operating { rpm: 350.0, ..op }));
+    let explicit = blade
+        .with_basis(Basis::Enriched {
+            reference_rpm: 350.0,
+            reference_collective_deg: Some(10.0),
+            reference_coning_deg: Some(4.0),
+        })
+        .unwrap();
+    let conv = Rotor::new(paper::blade(false, ModeCounts::new(30, 30, 20)).unwrap(), ret.clone());
+    let r = conv.solve(&op, Method::Lagrange, false).unwrap().frequency();
+    let err = |b: &Blade| {
+        let f = Rotor::new(b.clone(), ret.clone()).solve(&op, Method::Lagrange, false).unwrap().frequency();
+        (0..6).map(|i| rel(f[i], r[i])).fold(0.0, f64::max)
+    };
+    let (e0, e_rotor, e_explicit) = (err(&blade), err(rotor.blade()), err(&explicit));
+    eprintln!("at zero pitch {e0:.2e}, at the operating point {e_rotor:.2e} (explicit {e_explicit:.2e})");
+    assert!(e0 > 3e-4, "{e0}");
+    assert!(e_rotor < 1e-5 && e_explicit == e_rotor, "{e_rotor} {e_explicit}");
+    // A fixed reference is kept whatever the rotor's operating point.
+    assert_eq!(
+        Rotor::new(explicit.clone(), ret.clone()).with_operating(Operating::rpm(100.0)).blade().reference_basis(),
+        explicit.basis()
+    );
+    // The warning: far from the shapes' point, with the estimate (within
+    // a factor 2 of the true error); none at the point.
+    let far = blade.accuracy(&ret, &op, 6).unwrap();
+    eprintln!("{:?}, estimate {:.2e}", far.warnings, far.worst_frequency_error());
+    assert_eq!(far.warnings.len(), 1);
+    assert!(far.warnings[0].contains("collective 10° (shapes at 0°)") && far.warnings[0].contains("coning 4°"));
+    let est = far.worst_frequency_error();
+    assert!(est > 0.5 * e0 && est < 2.0 * e0, "estimate {est} vs {e0}");
+    assert!(rotor.blade().accuracy(&ret, &op, 6).unwrap().warnings.is_empty());
+    // Above 1.25 times the reference speed.
+    let fast = rotor.blade().accuracy(&ret, &Operating { rpm: 500.0, ..op }, 6).unwrap();
+    assert!(
+        fast.warnings.len() == 1 && fast.warnings[0].contains("500 rpm (shapes at 350 rpm)"),
+        "{:?}",
+        fast.warnings
+    );
+    // The cantilever basis has no reference point.
+    assert!(paper::blade(false, ModeCounts::new(4, 7, 2)).unwrap().accuracy(&ret, &op, 6).unwrap().warnings.is_empty());
+}
+
+#[test]
+fn bad_reference_point_inputs_are_typed_errors() {
+    for (c, k, field) in
+        [(Some(f64::NAN), None, "reference_collective_deg"), (None, Some(95.0), "reference_coning_deg")]
+    {
+        let e = Basis::parse_at("enriched", None, c, k);
+        assert!(matches!(e, Err(Error::InvalidValue { ref field, .. }) if field == field), "{e:?}");
+        let _ = field;
+    }
+    assert!(matches!(
+        Basis::parse_at("cantilever", None, Some(5.0), None),
+        Err(Error::InvalidValue { ref field, .. }) if field == "reference_collective_deg"
+    ));
 }

@@ -39,7 +39,7 @@ fn tapered(modes: ModeCounts, twist_deg: f64) -> Blade {
 /// reference speed, 350 rpm (docs/theory.md §2; 400 rpm gives 1.02e-4 at
 /// (4, 7, 2) on the tapered blade on Case II's root at rest).
 fn target_basis() -> Basis {
-    assert_eq!(Basis::enriched(), Basis::Enriched { reference_rpm: 350.0 });
+    assert_eq!(Basis::enriched(), Basis::enriched_at(350.0));
     Basis::enriched()
 }
 
@@ -212,5 +212,121 @@ fn ground_resonance_with_coupled_shapes() {
     assert_eq!(e.len(), c.len());
     for (a, b) in e.iter().zip(&c) {
         assert!((a - b).norm() < 1e-4 * b.norm(), "{a} vs {b}");
+    }
+}
+
+/// Draws of the operating grid per run: `ROTORMODES_GRID_CASES`, else 6
+/// (the CI count; `ROTORMODES_GRID_CASES=200` for the long run).
+fn grid_cases() -> usize {
+    std::env::var("ROTORMODES_GRID_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(6)
+}
+
+/// A flexbeam retention from the hub to the attachment of `blade`, with
+/// rigidities half the blade's root ones and no mass.
+fn flexbeam_root(blade: &Blade) -> Retention {
+    use rotormodes::retention::Flexbeam;
+    use rotormodes::PartKind;
+    let s = blade.sections();
+    let beam = Flexbeam::new(vec![0.0, blade.attachment()], 0.5 * s.ei_lag[0], 0.5 * s.ei_flap[0], 0.5 * s.gj[0]);
+    let mut r = Retention::free();
+    r.add(Some("flexbeam"), PartKind::Flexbeam(beam)).unwrap();
+    r
+}
+
+/// One rotor of the operating grid: its blade (as a function of the mode
+/// counts), its retention, and where it flies.
+struct GridPoint {
+    name: String,
+    blade: BladeOf,
+    retention: Retention,
+    op: Operating,
+}
+
+/// The `k`-th draw of the operating grid of docs/theory.md §2 ("The
+/// enriched basis at the operating point"): paper Cases I-III, Case I's
+/// blade clamped or on a flexbeam, and the tapered blade with −5° to −16°
+/// of twist on those roots; collective 0-15°, coning 0-6°, 0-400 rpm. A
+/// fixed low-discrepancy sequence, so every run draws the same points.
+fn grid_point(k: usize) -> GridPoint {
+    // Additive recurrences on the fractional parts of √2, √3, √5, √7, √11.
+    let frac = |a: f64| ((k as f64 + 1.0) * a).fract();
+    let (u0, u1, u2, u3, u4) =
+        (frac(2f64.sqrt()), frac(3f64.sqrt()), frac(5f64.sqrt()), frac(7f64.sqrt()), frac(11f64.sqrt()));
+    let root = (u0 * 5.0) as usize; // I, II, III, clamped, flexbeam
+    let tapered_blade = k % 2 == 1;
+    let twist = -5.0 - 11.0 * u4;
+    let case_ii = root == 1 && !tapered_blade;
+    let blade: BladeOf = if tapered_blade {
+        Box::new(move |m| tapered(m, twist))
+    } else {
+        Box::new(move |m| paper::blade(case_ii, m).unwrap())
+    };
+    let b0 = blade(ModeCounts::new(4, 4, 2));
+    let (root_name, retention) = match root {
+        0 => ("I", paper::retention("I").unwrap()),
+        1 => ("II", paper::retention("II").unwrap()),
+        2 => ("III", paper::retention("III").unwrap()),
+        3 => ("clamped", Retention::clamped()),
+        _ => ("flexbeam", flexbeam_root(&b0)),
+    };
+    let op = Operating { rpm: 400.0 * u1, collective_deg: 15.0 * u2, coning_deg: 6.0 * u3 };
+    let name = if tapered_blade {
+        format!("tapered {twist:.1}°, {root_name}")
+    } else {
+        format!("Case {} blade, {root_name}", if case_ii { "II" } else { "I" })
+    };
+    GridPoint { name, blade, retention, op }
+}
+
+/// Worst relative frequency and absolute damping-ratio error of the first
+/// six modes of each split in the enriched basis built at the rotor's
+/// operating point, against the cantilever `reference` at that point.
+fn worst_at_operating(p: &GridPoint, reference: ModeCounts, splits: &[ModeCounts]) -> Vec<(f64, f64)> {
+    let r = Rotor::new((p.blade)(reference), p.retention.clone()).solve(&p.op, Method::Lagrange, false).unwrap();
+    splits
+        .iter()
+        .map(|&m| {
+            let rotor =
+                Rotor::new((p.blade)(m).with_basis(target_basis()).unwrap(), p.retention.clone()).with_operating(p.op);
+            assert_eq!(
+                rotor.blade().reference_basis(),
+                Basis::Enriched {
+                    reference_rpm: 350.0,
+                    reference_collective_deg: Some(p.op.collective_deg),
+                    reference_coning_deg: Some(p.op.coning_deg)
+                }
+            );
+            let s = rotor.solve(&p.op, Method::Lagrange, false).unwrap();
+            let (mut wf, mut wz) = (0.0f64, 0.0f64);
+            for i in 0..6 {
+                wf = wf.max(rel(s.frequency()[i], r.frequency()[i]));
+                wz = wz.max((s.damping_ratio()[i] - r.damping_ratio()[i]).abs());
+            }
+            (wf, wz)
+        })
+        .collect()
+}
+
+#[test]
+fn enriched_at_the_operating_point_meets_both_targets_on_pitched_coned_rotors() {
+    // Targets (docs/theory.md §2): 1e-4 at (4, 7, 2), N = 18; 1e-3 at
+    // N = 15 with (3, 6, 1), but for a flexbeam root, whose torsion mode
+    // needs a second torsion shape: (3, 5, 2) there (measured 1.7e-3 with
+    // (3, 6, 1) on the flexbeam; (3, 5, 2) misses on Case II's hinged root
+    // at rest, 2.1e-2). Against the cantilever (30, 30, 20), whose own
+    // error on a pitched, coned, tapered blade is checked against the
+    // finite-element model of `tests/common` in `tests/offsets.rs`.
+    let splits = [ModeCounts::new(4, 7, 2), ModeCounts::new(3, 6, 1), ModeCounts::new(3, 5, 2)];
+    for k in 0..grid_cases() {
+        let p = grid_point(k);
+        let e = worst_at_operating(&p, ModeCounts::new(30, 30, 20), &splits);
+        let op = p.op;
+        eprintln!(
+            "{} at {:.0} rpm, {:.1}°, {:.1}°: (4, 7, 2) {:.2e} / {:.1e}, (3, 6, 1) {:.2e} / {:.1e}, (3, 5, 2) {:.2e} / {:.1e}",
+            p.name, op.rpm, op.collective_deg, op.coning_deg, e[0].0, e[0].1, e[1].0, e[1].1, e[2].0, e[2].1
+        );
+        assert!(e[0].0 < 1e-4 && e[0].1 < 1e-4, "{}: (4, 7, 2) {:?}", p.name, e[0]);
+        let (n15, at15) = if p.name.ends_with("flexbeam") { ("(3, 5, 2)", e[2]) } else { ("(3, 6, 1)", e[1]) };
+        assert!(at15.0 < 1e-3 && at15.1 < 1e-3, "{}: {n15} {:?}", p.name, at15);
     }
 }

@@ -35,7 +35,7 @@ fn beam_mass(s: f64) -> f64 {
 fn blade(modes: ModeCounts) -> Blade {
     Blade::uniform(R, EA, BLADE_M, 0.02, 0.1, BLADE_EI_FLAP, BLADE_EI_LAG, BLADE_GJ, vec![], modes)
         .unwrap()
-        .with_basis(Basis::Enriched { reference_rpm: 400.0 })
+        .with_basis(Basis::enriched_at(400.0))
         .unwrap()
 }
 

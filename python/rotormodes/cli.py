@@ -335,6 +335,7 @@ def _cmd_modes(args) -> None:
                         "basis": rotor.blade.basis,
                         "frequency_error_estimate": acc["frequency_error"].tolist(),
                         "damping_error_estimate": acc["damping_error"].tolist(),
+                        "basis_warnings": acc["warnings"],
                     }
                 ),
             },
@@ -351,6 +352,8 @@ def _cmd_modes(args) -> None:
                 f"{acc['worst_frequency_error']:.1e} (relative), damping ratio "
                 f"{acc['worst_damping_error']:.1e} (absolute)"
             )
+    for w in [] if acc is None else acc["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
     if not m.is_stable:
         print("note: unstable (see the table's `unstable` lines)", file=sys.stderr)
 

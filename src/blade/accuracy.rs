@@ -1,7 +1,7 @@
 //! An error estimate of the lowest modes at a given basis, from a richer
 //! one (docs/theory.md §2, "Accuracy of the basis").
 
-use super::{Blade, ModeCounts, MAX_MODES_PER_FAMILY};
+use super::{Basis, Blade, ModeCounts, MAX_MODES_PER_FAMILY};
 use crate::assembly::Method;
 use crate::error::{Error, Result};
 use crate::retention::Retention;
@@ -23,7 +23,20 @@ pub struct Accuracy {
     pub damping_ratio: Vec<f64>,
     /// Damping ratios at `richer`.
     pub reference_damping_ratio: Vec<f64>,
+    /// Where the solve is far from the point the basis's shapes were built
+    /// at ([`Blade::reference_point`]): one line each, with the estimated
+    /// error (docs/theory.md §2, "The enriched basis at the operating
+    /// point"). Empty for the cantilever basis.
+    pub warnings: Vec<String>,
 }
+
+/// Collective or coning (degrees) farther than this from the enriched
+/// basis's reference point is "far" for [`Blade::accuracy`]'s warning.
+pub const FAR_ANGLE_DEG: f64 = 1.0;
+
+/// Rotor speed above this multiple of the enriched basis's reference speed
+/// is "far" for [`Blade::accuracy`]'s warning.
+pub const FAR_SPEED_RATIO: f64 = 1.25;
 
 impl Accuracy {
     /// Relative frequency error estimate of each mode, `|ω − ω_ref| / ω_ref`.
@@ -71,6 +84,51 @@ impl Blade {
         };
         let (frequency, damping_ratio) = solve(self.clone())?;
         let (reference, reference_damping_ratio) = solve(self.with_modes(richer)?)?;
-        Ok(Accuracy { modes: self.modes, richer, frequency, reference, damping_ratio, reference_damping_ratio })
+        let mut acc = Accuracy {
+            modes: self.modes,
+            richer,
+            frequency,
+            reference,
+            damping_ratio,
+            reference_damping_ratio,
+            warnings: Vec::new(),
+        };
+        if let Some(at) = self.reference_point() {
+            let mut far = Vec::new();
+            if (op.collective_deg - at.collective_deg).abs() > FAR_ANGLE_DEG {
+                far.push(format!("collective {}° (shapes at {}°)", op.collective_deg, at.collective_deg));
+            }
+            if (op.coning_deg - at.coning_deg).abs() > FAR_ANGLE_DEG {
+                far.push(format!("coning {}° (shapes at {}°)", op.coning_deg, at.coning_deg));
+            }
+            if op.rpm > FAR_SPEED_RATIO * at.rpm {
+                far.push(format!("{} rpm (shapes at {} rpm)", op.rpm, at.rpm));
+            }
+            if !far.is_empty() {
+                acc.warnings.push(format!(
+                    "the solve is far from the enriched basis's reference point: {}; estimated error {:.1e} \
+                     (frequency, relative), {:.1e} (damping ratio); build the shapes there \
+                     (the rotor's operating point, or reference_collective_deg / reference_coning_deg)",
+                    far.join(", "),
+                    acc.worst_frequency_error(),
+                    acc.worst_damping_error()
+                ));
+            }
+        }
+        Ok(acc)
+    }
+
+    /// The operating point the enriched shapes were built at (reference
+    /// speed, collective and coning; docs/theory.md §2); `None` for the
+    /// cantilever basis.
+    pub fn reference_point(&self) -> Option<Operating> {
+        match self.reference_basis() {
+            Basis::Cantilever => None,
+            Basis::Enriched { reference_rpm, reference_collective_deg, reference_coning_deg } => Some(Operating {
+                rpm: reference_rpm,
+                collective_deg: reference_collective_deg.unwrap_or(0.0),
+                coning_deg: reference_coning_deg.unwrap_or(0.0),
+            }),
+        }
     }
 }

@@ -75,7 +75,8 @@ impl ModeCounts {
 pub const DEFAULT_REFERENCE_RPM: f64 = 350.0;
 
 /// The shape functions of each family (docs/theory.md §2). They depend on
-/// the blade only, never on the retention or operating point.
+/// the blade and, for the enriched basis, on a reference operating point
+/// (speed, collective, coning); never on the retention.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Basis {
     /// The paper's: the first `n` nonrotating cantilever modes per family
@@ -86,28 +87,68 @@ pub enum Basis {
     /// rotating clamped-blade modes at `reference_rpm`; for torsion the
     /// cantilever modes `1 … n−1` and the static twist under the torque
     /// `I_p(s)` of a unit root pitch (one torsion shape: the first
-    /// cantilever mode); mass-orthonormal Ritz vectors.
+    /// cantilever mode); mass-orthonormal Ritz vectors. The bending shapes
+    /// are built at the section pitch `θ₀ + θ_tw` and the coning of the
+    /// reference point (coupled lag-flap shapes wherever that pitch is not
+    /// zero).
     Enriched {
         /// Rotor speed of the rotating clamped-blade modes (rpm, > 0).
         reference_rpm: f64,
+        /// Collective pitch the shapes are built at (degrees); `None`: the
+        /// rotor's operating collective (zero for a blade alone), see
+        /// [`crate::Rotor::with_operating`].
+        reference_collective_deg: Option<f64>,
+        /// Coning the shapes are built at (degrees); `None`: the rotor's
+        /// operating coning (zero for a blade alone).
+        reference_coning_deg: Option<f64>,
     },
 }
 
 impl Basis {
-    /// The enriched basis at [`DEFAULT_REFERENCE_RPM`].
+    /// The enriched basis at [`DEFAULT_REFERENCE_RPM`], built at the
+    /// rotor's operating collective and coning.
     pub fn enriched() -> Basis {
-        Basis::Enriched { reference_rpm: DEFAULT_REFERENCE_RPM }
+        Basis::enriched_at(DEFAULT_REFERENCE_RPM)
+    }
+
+    /// The enriched basis at `reference_rpm`, built at the rotor's
+    /// operating collective and coning.
+    pub fn enriched_at(reference_rpm: f64) -> Basis {
+        Basis::Enriched { reference_rpm, reference_collective_deg: None, reference_coning_deg: None }
     }
 
     /// From a name (`"cantilever"` or `"enriched"`) and an optional
     /// reference speed (rpm; enriched only, default [`DEFAULT_REFERENCE_RPM`]).
     pub fn parse(name: &str, reference_rpm: Option<f64>) -> Result<Basis> {
-        let basis = match (name, reference_rpm) {
-            ("cantilever", None) => Basis::Cantilever,
-            ("cantilever", Some(r)) => {
-                return Err(Error::invalid("reference_rpm", r, "only with basis = \"enriched\""));
+        Basis::parse_at(name, reference_rpm, None, None)
+    }
+
+    /// As [`Basis::parse`] with the reference collective and coning
+    /// (degrees; enriched only, default the rotor's operating point).
+    pub fn parse_at(
+        name: &str,
+        reference_rpm: Option<f64>,
+        reference_collective_deg: Option<f64>,
+        reference_coning_deg: Option<f64>,
+    ) -> Result<Basis> {
+        let basis = match name {
+            "cantilever" => {
+                for (field, v) in [
+                    ("reference_rpm", reference_rpm),
+                    ("reference_collective_deg", reference_collective_deg),
+                    ("reference_coning_deg", reference_coning_deg),
+                ] {
+                    if let Some(v) = v {
+                        return Err(Error::invalid(field, v, "only with basis = \"enriched\""));
+                    }
+                }
+                Basis::Cantilever
             }
-            ("enriched", r) => Basis::Enriched { reference_rpm: r.unwrap_or(DEFAULT_REFERENCE_RPM) },
+            "enriched" => Basis::Enriched {
+                reference_rpm: reference_rpm.unwrap_or(DEFAULT_REFERENCE_RPM),
+                reference_collective_deg,
+                reference_coning_deg,
+            },
             _ => {
                 return Err(Error::UnknownName {
                     what: "basis".into(),
@@ -132,14 +173,62 @@ impl Basis {
     pub fn reference_rpm(&self) -> Option<f64> {
         match self {
             Basis::Cantilever => None,
-            Basis::Enriched { reference_rpm } => Some(*reference_rpm),
+            Basis::Enriched { reference_rpm, .. } => Some(*reference_rpm),
+        }
+    }
+
+    /// The reference collective (degrees) of the enriched basis, if fixed.
+    pub fn reference_collective_deg(&self) -> Option<f64> {
+        match self {
+            Basis::Cantilever => None,
+            Basis::Enriched { reference_collective_deg, .. } => *reference_collective_deg,
+        }
+    }
+
+    /// The reference coning (degrees) of the enriched basis, if fixed.
+    pub fn reference_coning_deg(&self) -> Option<f64> {
+        match self {
+            Basis::Cantilever => None,
+            Basis::Enriched { reference_coning_deg, .. } => *reference_coning_deg,
+        }
+    }
+
+    /// Whether the basis follows the rotor's operating collective or
+    /// coning (an enriched basis with either left unset).
+    pub fn follows_operating(&self) -> bool {
+        matches!(self, Basis::Enriched { reference_collective_deg, reference_coning_deg, .. }
+            if reference_collective_deg.is_none() || reference_coning_deg.is_none())
+    }
+
+    /// The same basis with its unset reference collective and coning fixed
+    /// at `collective_deg`, `coning_deg` (the cantilever basis unchanged).
+    pub fn at_operating(&self, collective_deg: f64, coning_deg: f64) -> Basis {
+        match *self {
+            Basis::Cantilever => Basis::Cantilever,
+            Basis::Enriched { reference_rpm, reference_collective_deg, reference_coning_deg } => Basis::Enriched {
+                reference_rpm,
+                reference_collective_deg: Some(reference_collective_deg.unwrap_or(collective_deg)),
+                reference_coning_deg: Some(reference_coning_deg.unwrap_or(coning_deg)),
+            },
         }
     }
 
     fn validate(&self) -> Result<()> {
         match self {
             Basis::Cantilever => Ok(()),
-            Basis::Enriched { reference_rpm } => positive("reference_rpm", *reference_rpm),
+            Basis::Enriched { reference_rpm, reference_collective_deg, reference_coning_deg } => {
+                positive("reference_rpm", *reference_rpm)?;
+                if let Some(c) = reference_collective_deg {
+                    crate::error::finite("reference_collective_deg", *c)?;
+                }
+                if let Some(c) = reference_coning_deg {
+                    crate::error::finite("reference_coning_deg", *c)?;
+                    if c.abs() >= 90.0 {
+                        return Err(Error::invalid("reference_coning_deg", *c, "within ±90°"));
+                    }
+                }
+                Ok(())
+            }
         }
     }
 }
@@ -225,6 +314,8 @@ pub struct Blade {
     masses: Vec<PointMass>,
     modes: ModeCounts,
     basis: Basis,
+    /// Collective and coning (degrees) the enriched shapes were built at.
+    shape_point: (f64, f64),
     lag: ShapeFamily,
     flap: ShapeFamily,
     torsion: ShapeFamily,
@@ -272,7 +363,25 @@ impl Blade {
         modes: ModeCounts,
         basis: Basis,
     ) -> Result<Blade> {
+        Blade::from_parts_at(radius, attachment, sections, extras, masses, modes, basis, (0.0, 0.0))
+    }
+
+    /// As [`Blade::from_parts`], an enriched basis's unset reference
+    /// collective and coning taken as `operating` (degrees).
+    #[allow(clippy::too_many_arguments)]
+    fn from_parts_at(
+        radius: f64,
+        attachment: f64,
+        sections: Sections,
+        extras: SectionExtras,
+        masses: Vec<PointMass>,
+        modes: ModeCounts,
+        basis: Basis,
+        operating: (f64, f64),
+    ) -> Result<Blade> {
         positive("radius", radius)?;
+        crate::error::finite("collective_deg", operating.0)?;
+        crate::error::finite("coning_deg", operating.1)?;
         non_negative("attachment", attachment)?;
         if attachment >= radius {
             return Err(Error::invalid("attachment", attachment, format!("less than radius = {radius}")));
@@ -296,7 +405,16 @@ impl Blade {
         let mut nf_flap = shapes::n_functions(modes.flap, uni_flap, basis);
         // A twisted blade's enriched bending shapes are coupled modes, on
         // the same functions in both families.
-        let coupled = matches!(basis, Basis::Enriched { .. }) && sections.twist_deg.iter().any(|&t| t != 0.0);
+        // The reference pitch and coning of the enriched shapes (rad).
+        let shape_point = match basis {
+            Basis::Enriched { reference_collective_deg, reference_coning_deg, .. } => {
+                (reference_collective_deg.unwrap_or(operating.0), reference_coning_deg.unwrap_or(operating.1))
+            }
+            Basis::Cantilever => (0.0, 0.0),
+        };
+        let (ref_theta, ref_beta) = (shape_point.0.to_radians(), shape_point.1.to_radians());
+        let coupled = matches!(basis, Basis::Enriched { .. })
+            && (ref_theta != 0.0 || sections.twist_deg.iter().any(|&t| t != 0.0));
         if coupled {
             nf_lag = nf_lag.max(nf_flap);
             nf_flap = nf_lag;
@@ -308,14 +426,17 @@ impl Blade {
         let quad = Quadrature::new(&sections, &point_masses, length, kmax);
 
         let ip: Vec<f64> = quad.i_yy.iter().zip(&quad.i_zz).map(|(a, b)| a + b).collect();
-        // Unconed tension per Ω² (the enriched basis's reference problem).
+        // Tension per Ω² at the reference coning (the enriched basis's
+        // reference problem; as in the matrices, docs/theory.md §2).
+        let (sb, cb) = ref_beta.sin_cos();
         let tension: Vec<f64> = (0..quad.s.len())
             .map(|i| {
-                let pm: f64 = point_masses.iter().filter(|p| p.0 > quad.s[i]).map(|p| p.1 * (attachment + p.0)).sum();
-                attachment * quad.tail_m0[i] + quad.tail_m1[i] + pm
+                let pm: f64 =
+                    point_masses.iter().filter(|p| p.0 > quad.s[i]).map(|p| p.1 * cb * (attachment + p.0 * cb)).sum();
+                cb * (attachment * quad.tail_m0[i] + cb * quad.tail_m1[i]) + pm
             })
             .collect();
-        let family = |kind, n, n_fun, rig: &[f64], in_plane| {
+        let family = |kind, n, n_fun, rig: &[f64], softening| {
             let mu = if kind == ShapeKind::Torsion { &ip } else { &quad.mass };
             let inp = FamilyInput {
                 kind,
@@ -329,17 +450,18 @@ impl Blade {
                 rig,
                 tension: &tension,
                 point_masses: &point_masses,
-                in_plane,
+                softening,
             };
             ShapeFamily::build(&inp, basis)
         };
-        let mut lag = family(ShapeKind::Bending, modes.lag, nf_lag, &quad.ei_lag, true)?;
-        let mut flap = family(ShapeKind::Bending, modes.flap, nf_flap, &quad.ei_flap, false)?;
-        if let (true, Basis::Enriched { reference_rpm }) = (coupled, basis) {
+        // Centrifugal softening per Ω² m: lag 1, flap sin²β_c.
+        let mut lag = family(ShapeKind::Bending, modes.lag, nf_lag, &quad.ei_lag, 1.0)?;
+        let mut flap = family(ShapeKind::Bending, modes.flap, nf_flap, &quad.ei_flap, sb * sb)?;
+        if let (true, Basis::Enriched { reference_rpm, .. }) = (coupled, basis) {
             let nq = quad.s.len();
             let (mut ei_vv, mut ei_vw, mut ei_ww) = (vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]);
             for i in 0..nq {
-                let (st, ct) = quad.twist[i].sin_cos();
+                let (st, ct) = (ref_theta + quad.twist[i]).sin_cos();
                 let (l, f) = (quad.ei_lag[i], quad.ei_flap[i]);
                 ei_vv[i] = l * ct * ct + f * st * st;
                 ei_ww[i] = l * st * st + f * ct * ct;
@@ -360,10 +482,11 @@ impl Blade {
                 tension: &tension,
                 point_masses: &point_masses,
                 reference_rpm,
+                flap_softening: sb * sb,
             };
             shapes::couple(&inp, &mut lag, &mut flap)?;
         }
-        let torsion = family(ShapeKind::Torsion, modes.torsion, nf_tor, &quad.gj, false)?;
+        let torsion = family(ShapeKind::Torsion, modes.torsion, nf_tor, &quad.gj, 0.0)?;
 
         let empty = BasisValues::empty();
         let mut blade = Blade {
@@ -375,6 +498,7 @@ impl Blade {
             masses,
             modes,
             basis,
+            shape_point,
             lag,
             flap,
             torsion,
@@ -439,8 +563,29 @@ impl Blade {
         self.rebuilt(self.modes, basis)
     }
 
+    /// The same blade with an enriched basis's unset reference collective
+    /// and coning taken as `collective_deg`, `coning_deg` (the rotor's
+    /// operating point, docs/theory.md §2): itself when nothing changes.
+    pub fn at_operating(&self, collective_deg: f64, coning_deg: f64) -> Result<Blade> {
+        let point = (collective_deg, coning_deg);
+        if !self.basis.follows_operating() || self.basis.at_operating(point.0, point.1) == self.reference_basis() {
+            return Ok(self.clone());
+        }
+        self.rebuilt_at(self.modes, self.basis, point)
+    }
+
+    /// The basis with the reference point the shapes were built at filled
+    /// in (for an enriched basis; the cantilever basis as it is).
+    pub fn reference_basis(&self) -> Basis {
+        self.basis.at_operating(self.shape_point.0, self.shape_point.1)
+    }
+
     fn rebuilt(&self, modes: ModeCounts, basis: Basis) -> Result<Blade> {
-        Blade::from_parts(
+        self.rebuilt_at(modes, basis, self.shape_point)
+    }
+
+    fn rebuilt_at(&self, modes: ModeCounts, basis: Basis, point: (f64, f64)) -> Result<Blade> {
+        Blade::from_parts_at(
             self.radius,
             self.attachment,
             self.sections.clone(),
@@ -448,6 +593,7 @@ impl Blade {
             self.masses.clone(),
             modes,
             basis,
+            point,
         )
     }
 

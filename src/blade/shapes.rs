@@ -100,12 +100,14 @@ pub(super) struct FamilyInput<'a> {
     pub mu: &'a [f64],
     /// Rigidity (`EI` of the family, or `GJ`).
     pub rig: &'a [f64],
-    /// Unconed centrifugal tension per `Ω²` at the points (bending, enriched).
+    /// Centrifugal tension per `Ω²` at the points, at the reference coning
+    /// (bending, enriched).
     pub tension: &'a [f64],
     /// Point masses `(s, kg)` (bending, enriched).
     pub point_masses: &'a [(f64, f64)],
-    /// In-plane family: the reference problem has the `−Ω² m v²` softening.
-    pub in_plane: bool,
+    /// Centrifugal softening of the reference problem per `Ω² m` (lag 1,
+    /// flap `sin²β_c`, torsion unused).
+    pub softening: f64,
 }
 
 /// The shapes of one family, as combinations of expansion functions.
@@ -232,7 +234,7 @@ impl ShapeFamily {
         let total: f64 = inp.w.iter().zip(inp.mu).map(|(w, m)| w * m).sum();
         let (q, retained) = match basis {
             Basis::Cantilever => (Mat::from_fn(nf, n, |i, j| vecs[(i, j)]), fam.cantilever.clone()),
-            Basis::Enriched { reference_rpm } => {
+            Basis::Enriched { reference_rpm, .. } => {
                 let mut cols: Vec<Vec<f64>> = Vec::new();
                 // One torsion shape is the first cantilever mode: the static
                 // twist alone misses the torsion mode (docs/theory.md §2).
@@ -257,7 +259,7 @@ impl ShapeFamily {
                             }
                         }
                         let om2 = (reference_rpm * PI / 30.0).powi(2);
-                        let soft = if inp.in_plane { 1.0 } else { 0.0 };
+                        let soft = inp.softening;
                         let kr =
                             Mat::<f64>::from_fn(nf, nf, |i, j| kk[(i, j)] + om2 * (kt[(i, j)] - soft * mp[(i, j)]));
                         let (_, rv) = crate::eigen::symmetric_definite(&kr, &mp)?;
@@ -330,15 +332,17 @@ pub(super) struct CoupledInput<'a> {
     pub w: &'a [f64],
     /// Mass per length.
     pub mass: &'a [f64],
-    /// `EI_vv`, `EI_vw`, `EI_ww` at zero collective (built-in twist only).
+    /// `EI_vv`, `EI_vw`, `EI_ww` at the reference pitch `θ₀ + θ_tw`.
     pub ei_vv: &'a [f64],
     pub ei_vw: &'a [f64],
     pub ei_ww: &'a [f64],
-    /// Unconed tension per `Ω²`.
+    /// Tension per `Ω²` at the reference coning.
     pub tension: &'a [f64],
     pub point_masses: &'a [(f64, f64)],
     /// Reference speed of the rotating modes (rpm).
     pub reference_rpm: f64,
+    /// Flap softening per `Ω² m`, `sin²β_c` at the reference coning.
+    pub flap_softening: f64,
 }
 
 /// Coupled enriched bending shapes of a twisted blade: per family the
@@ -393,9 +397,16 @@ pub(super) fn couple(inp: &CoupledInput, lag: &mut ShapeFamily, flap: &mut Shape
         }
     }
     let om2 = (inp.reference_rpm * PI / 30.0).powi(2);
-    // Lag: tension and the −Ω² m v² softening; flap: tension.
+    // Lag: tension and the −Ω² m v² softening; flap: tension and the
+    // −Ω² sin²β_c m w² softening.
     let kr = Mat::<f64>::from_fn(n2, n2, |i, j| {
-        let soft = if i < nf && j < nf { mp[(i, j)] } else { 0.0 };
+        let soft = if i < nf && j < nf {
+            mp[(i, j)]
+        } else if i >= nf && j >= nf {
+            inp.flap_softening * mp[(i, j)]
+        } else {
+            0.0
+        };
         kk[(i, j)] + om2 * (kt[(i, j)] - soft)
     });
     let (_, v0) = crate::eigen::symmetric_definite(&kk, &mp)?;

@@ -14,16 +14,31 @@ use crate::rotor::Rotor as CoreRotor;
 
 /// `basis=` (a name, default the crate's default basis) and `reference_rpm=`.
 fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, PyAny>>) -> PyResult<Basis> {
-    let rpm = match reference_rpm {
-        Some(r) if !r.is_none() => Some(num("reference_rpm", r)?),
-        _ => None,
+    basis_arg_at(basis, reference_rpm, None, None)
+}
+
+/// As [`basis_arg`] with `reference_collective_deg=`, `reference_coning_deg=`.
+fn basis_arg_at(
+    basis: Option<&Bound<'_, PyAny>>,
+    reference_rpm: Option<&Bound<'_, PyAny>>,
+    reference_collective_deg: Option<&Bound<'_, PyAny>>,
+    reference_coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Basis> {
+    let opt = |field: &str, v: Option<&Bound<'_, PyAny>>| -> PyResult<Option<f64>> {
+        match v {
+            Some(r) if !r.is_none() => Ok(Some(num(field, r)?)),
+            _ => Ok(None),
+        }
     };
+    let rpm = opt("reference_rpm", reference_rpm)?;
+    let coll = opt("reference_collective_deg", reference_collective_deg)?;
+    let cone = opt("reference_coning_deg", reference_coning_deg)?;
     let name = match basis {
         Some(b) if !b.is_none() => b.extract::<String>().map_err(|_| type_err("basis", "a string", b))?,
-        _ if rpm.is_some() => "enriched".to_string(),
+        _ if rpm.is_some() || coll.is_some() || cone.is_some() => "enriched".to_string(),
         _ => Basis::default().name().to_string(),
     };
-    Ok(Basis::parse(&name, rpm)?)
+    Ok(Basis::parse_at(&name, rpm, coll, cone)?)
 }
 
 /// One value each (a uniform blade's offsets and axial stiffness).
@@ -290,10 +305,19 @@ impl Blade {
     }
 
     /// The same blade with the shapes of another basis ("cantilever" or
-    /// "enriched", with its `reference_rpm`), same mode counts.
-    #[pyo3(signature = (basis, reference_rpm=None))]
-    fn with_basis(&self, basis: &Bound<'_, PyAny>, reference_rpm: Option<&Bound<'_, PyAny>>) -> PyResult<Blade> {
-        Ok(Blade { inner: self.inner.with_basis(basis_arg(Some(basis), reference_rpm)?)? })
+    /// "enriched", with its `reference_rpm` and the collective and coning
+    /// (deg) its shapes are built at: by default those of the rotor's
+    /// operating point, zero for a blade alone), same mode counts.
+    #[pyo3(signature = (basis, reference_rpm=None, reference_collective_deg=None, reference_coning_deg=None))]
+    fn with_basis(
+        &self,
+        basis: &Bound<'_, PyAny>,
+        reference_rpm: Option<&Bound<'_, PyAny>>,
+        reference_collective_deg: Option<&Bound<'_, PyAny>>,
+        reference_coning_deg: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Blade> {
+        let b = basis_arg_at(Some(basis), reference_rpm, reference_collective_deg, reference_coning_deg)?;
+        Ok(Blade { inner: self.inner.with_basis(b)? })
     }
 
     /// Error estimate of the lowest `n_modes` modes at this basis: the same
@@ -302,8 +326,10 @@ impl Blade {
     /// shapes per family plus two). A dict: `modes`, `richer` (mode counts),
     /// `frequency`, `reference` (rad/s), `damping_ratio`,
     /// `reference_damping_ratio`, `frequency_error` (relative),
-    /// `damping_error` (absolute) and their worst values
-    /// `worst_frequency_error`, `worst_damping_error`.
+    /// `damping_error` (absolute), their worst values
+    /// `worst_frequency_error`, `worst_damping_error`, and `warnings` (where
+    /// the solve is far from the enriched basis's reference point, with the
+    /// estimated error).
     ///
     /// Args:
     ///     rpm: rotor speed (rpm).
@@ -355,6 +381,7 @@ impl Blade {
         d.set_item("damping_error", vec1(py, acc.damping_error()))?;
         d.set_item("worst_frequency_error", acc.worst_frequency_error())?;
         d.set_item("worst_damping_error", acc.worst_damping_error())?;
+        d.set_item("warnings", acc.warnings.clone())?;
         Ok(d)
     }
 
@@ -441,6 +468,18 @@ impl Blade {
     #[getter]
     fn reference_rpm(&self) -> Option<f64> {
         self.inner.basis().reference_rpm()
+    }
+    /// Collective pitch (deg) the enriched basis's shapes are built at,
+    /// None for "cantilever".
+    #[getter]
+    fn reference_collective_deg(&self) -> Option<f64> {
+        self.inner.reference_point().map(|p| p.collective_deg)
+    }
+    /// Coning (deg) the enriched basis's shapes are built at, None for
+    /// "cantilever".
+    #[getter]
+    fn reference_coning_deg(&self) -> Option<f64> {
+        self.inner.reference_point().map(|p| p.coning_deg)
     }
     /// Number of generalized coordinates N.
     #[getter]

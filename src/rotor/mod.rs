@@ -65,7 +65,21 @@ impl Rotor {
 
     /// The same rotor with a default operating point (the one an input file
     /// names; used where a speed is not given).
+    ///
+    /// An enriched basis that follows the operating point
+    /// ([`crate::blade::Basis::follows_operating`]) is rebuilt at its
+    /// collective and coning (a new blade, so a new matrix cache;
+    /// docs/theory.md §2). Should that fail, the blade is kept as it is
+    /// ([`Blade::accuracy`] tells how far its shapes are then).
     pub fn with_operating(&self, operating: Operating) -> Rotor {
+        let b = &self.blade;
+        if b.basis().follows_operating() {
+            if let Ok(nb) = b.at_operating(operating.collective_deg, operating.coning_deg) {
+                if nb.reference_basis() != b.reference_basis() {
+                    return Rotor::new(nb, self.retention.clone()).with_operating_opt(Some(operating));
+                }
+            }
+        }
         self.with_operating_opt(Some(operating))
     }
 
