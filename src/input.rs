@@ -7,7 +7,8 @@
 //! radius = 6.096        # m
 //! attachment = 1.6383   # m
 //! modes = [4, 4, 2]     # shapes per family: lag, flap, torsion
-//! basis = "cantilever"  # or "enriched" (with reference_rpm = 400.0)
+//! basis = "cantilever"  # or "enriched" (with reference_rpm = 400.0 and, to fix
+//!                       # them, reference_collective_deg, reference_coning_deg)
 //! [blade.frequencies]   # or [blade.uniform] or [blade.sections]
 //! mass = 14.34
 //! i_yy = 0.008421
@@ -67,6 +68,12 @@ struct BladeSpec {
     basis: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     reference_rpm: Option<f64>,
+    /// The enriched basis's fixed reference collective and coning (deg);
+    /// absent: the shapes are built at `[operating]` (docs/theory.md §2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    reference_collective_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    reference_coning_deg: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     uniform: Option<UniformSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -390,7 +397,8 @@ impl Rotor {
             ));
         }
         let name = b.basis.as_deref().unwrap_or(Basis::default().name());
-        let basis = Basis::parse(name, b.reference_rpm).map_err(|e| at.locate(e, "blade."))?;
+        let basis = Basis::parse_at(name, b.reference_rpm, b.reference_collective_deg, b.reference_coning_deg)
+            .map_err(|e| at.locate(e, "blade."))?;
         let length = b.radius - b.attachment;
         let (sections, extras) = if let Some(u) = b.uniform {
             (
@@ -452,6 +460,8 @@ impl Rotor {
                 modes: [m.lag, m.flap, m.torsion],
                 basis: Some(b.basis().name().into()),
                 reference_rpm: b.basis().reference_rpm(),
+                reference_collective_deg: b.basis().reference_collective_deg(),
+                reference_coning_deg: b.basis().reference_coning_deg(),
                 uniform: None,
                 frequencies: None,
                 sections: Some(SectionSpec {

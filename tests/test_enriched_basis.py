@@ -142,3 +142,58 @@ def test_cli_check_prints_the_estimate():
     data = json.loads(run("--check", "--json"))
     assert data["basis"] == "cantilever" and len(data["frequency_error_estimate"]) == 6
     assert "frequency_error_estimate" not in json.loads(run("--json"))
+
+
+def test_enriched_shapes_at_the_operating_point_and_the_warning():
+    # docs/theory.md §2, "The enriched basis at the operating point": Case I
+    # at 300 rpm, 10 deg collective, 4 deg coning, enriched (4, 7, 2): built
+    # at zero pitch about 2e-3 off the converged cantilever (30, 30, 20),
+    # built at the operating point (the rotor's or the explicit reference)
+    # within 1e-5; Blade.accuracy and --check warn far from the point.
+    op = {"rpm": 300.0, "collective_deg": 10.0, "coning_deg": 4.0}
+    case = rm.paper.case("I", modes=(4, 7, 2))
+    blade = case.blade.with_basis("enriched")
+    assert (blade.reference_collective_deg, blade.reference_coning_deg) == (0.0, 0.0)
+    explicit = blade.with_basis(
+        "enriched", reference_collective_deg=10.0, reference_coning_deg=4.0
+    )
+    assert (explicit.reference_collective_deg, explicit.reference_coning_deg) == (10.0, 4.0)
+    follows = rm.Rotor(blade, case.retention).with_operating(**op)
+    assert follows.blade.reference_collective_deg == 10.0
+    ref = rm.paper.case("I", modes=(30, 30, 20)).modes(**op).frequency[:6]
+
+    def err(b):
+        f = rm.Rotor(b, case.retention).modes(**op).frequency[:6]
+        return np.max(np.abs(f / ref - 1.0))
+
+    assert err(blade) > 3e-4
+    assert err(explicit) < 1e-5 and err(follows.blade) < 1e-5
+    far = blade.accuracy(300.0, retention=case.retention, collective_deg=10.0, coning_deg=4.0)
+    assert len(far["warnings"]) == 1 and "collective 10° (shapes at 0°)" in far["warnings"][0]
+    near = explicit.accuracy(300.0, retention=case.retention, collective_deg=10.0, coning_deg=4.0)
+    assert near["warnings"] == []
+    with pytest.raises(rm.InputError, match="reference_coning_deg"):
+        blade.with_basis("enriched", reference_coning_deg=95.0)
+    with pytest.raises(rm.InputError, match="reference_collective_deg"):
+        blade.with_basis("cantilever", reference_collective_deg=5.0)
+
+
+def test_cli_check_warns_far_from_the_reference_point(tmp_path):
+    case = rm.paper.case("I", modes=(4, 7, 2))
+    rotor = rm.Rotor(
+        case.blade.with_basis(
+            "enriched", reference_collective_deg=0.0, reference_coning_deg=0.0
+        ),
+        case.retention,
+    )
+    path = tmp_path / "rotor.toml"
+    path.write_text(rotor.to_toml())
+    assert "reference_collective_deg = 0.0" in path.read_text()
+    args = [sys.executable, "-m", "rotormodes.cli", "modes", str(path), "--rpm", "300"]
+    p = subprocess.run(
+        [*args, "--collective-deg", "10", "--check"], capture_output=True, text=True, timeout=300
+    )
+    assert p.returncode == 0, p.stderr
+    assert "warning: the solve is far from the enriched basis's reference point" in p.stderr
+    p = subprocess.run([*args, "--check"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0 and "far from" not in p.stderr, p.stderr

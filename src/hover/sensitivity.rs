@@ -6,7 +6,6 @@
 //! aerodynamic and inertial matrices, the equilibrium's change) by a
 //! central difference of their assembly with the equilibrium re-solved.
 
-use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
 
 use super::{hover_matrices, structure, Context, Equilibrium, HoverPoint, Perturb};
@@ -219,33 +218,12 @@ fn left_vector(z: &Mat<f64>, pl: &dyn Fn(c64, usize, usize) -> c64, lam: c64, x:
     };
     let exact = reduced(lam);
     let scale = (0..m).fold(0.0f64, |s, i| (0..m).fold(s, |s, j| s.max(exact[(i, j)].norm())));
-    let mut best: Option<(Vec<c64>, f64)> = None;
-    for shift in [0.0, 1e-12, 1e-9] {
-        let lu = reduced(lam * (1.0 + shift)).partial_piv_lu();
-        let start = zt(x);
-        let mut w = Mat::<c64>::from_fn(m, 1, |i, _| start[i].conj());
-        for _ in 0..2 {
-            w = lu.solve(&w);
-            let s = (0..m).map(|i| w[(i, 0)].norm_sqr()).sum::<f64>().sqrt();
-            if !(s.is_finite() && s > 0.0) {
-                break;
-            }
-            for i in 0..m {
-                w[(i, 0)] /= s;
-            }
-        }
-        let wv: Vec<c64> = (0..m).map(|i| w[(i, 0)]).collect();
-        if wv.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
-            let r = (0..m).map(|i| (0..m).map(|j| exact[(i, j)] * wv[j]).sum::<c64>().norm_sqr()).sum::<f64>().sqrt();
-            let e = r / scale.max(f64::MIN_POSITIVE);
-            if best.as_ref().is_none_or(|b| e < b.1) {
-                best = Some((wv, e));
-            }
-            if e < 1e-13 {
-                break;
-            }
-        }
-    }
+    let start: Vec<c64> = zt(x).iter().map(|v| v.conj()).collect();
+    let error = |wv: &[c64]| {
+        let r = (0..m).map(|i| (0..m).map(|j| exact[(i, j)] * wv[j]).sum::<c64>().norm_sqr()).sum::<f64>().sqrt();
+        r / scale.max(f64::MIN_POSITIVE)
+    };
+    let best = crate::eigen::inverse_iteration(&reduced, lam, &start, &error, 1e-13);
     let (w, e) = best.ok_or_else(|| Error::Numerical("hover left eigenvector: inverse iteration failed".into()))?;
     Ok(((0..n).map(|i| (0..m).map(|j| w[j] * z[(i, j)]).sum()).collect(), e))
 }

@@ -60,36 +60,13 @@ pub(super) fn left_vector(
     lam: c64,
     x: &[c64],
 ) -> Result<(Vec<c64>, f64)> {
-    use faer::linalg::solvers::Solve;
     let (a, b, c) = red;
     let m = a.nrows();
-    let mut best: Option<(Vec<c64>, f64)> = None;
-    for shift in [0.0, 1e-12, 1e-9] {
-        let l = lam * (1.0 + shift);
-        let pt = Mat::<c64>::from_fn(m, m, |i, j| l * l * a[(j, i)] + l * b[(j, i)] + c64::new(c[(j, i)], dr[(j, i)]));
-        let lu = pt.partial_piv_lu();
-        let mut w = Mat::<c64>::from_fn(m, 1, |i, _| zt(z, x)[i].conj());
-        for _ in 0..2 {
-            w = lu.solve(&w);
-            let s = (0..m).map(|i| w[(i, 0)].norm_sqr()).sum::<f64>().sqrt();
-            if !(s.is_finite() && s > 0.0) {
-                break;
-            }
-            for i in 0..m {
-                w[(i, 0)] /= s;
-            }
-        }
-        let wv: Vec<c64> = (0..m).map(|i| w[(i, 0)]).collect();
-        if wv.iter().all(|v| v.re.is_finite() && v.im.is_finite()) && norm(&wv) > 0.0 {
-            let e = backward_error(red, dr, norms, lam, &wv, true);
-            if best.as_ref().is_none_or(|b| e < b.1) {
-                best = Some((wv, e));
-            }
-            if e < 1e-12 {
-                break;
-            }
-        }
-    }
+    let pt =
+        |l: c64| Mat::<c64>::from_fn(m, m, |i, j| l * l * a[(j, i)] + l * b[(j, i)] + c64::new(c[(j, i)], dr[(j, i)]));
+    let start: Vec<c64> = zt(z, x).iter().map(|v| v.conj()).collect();
+    let error = |w: &[c64]| backward_error(red, dr, norms, lam, w, true);
+    let best = crate::eigen::inverse_iteration(&pt, lam, &start, &error, 1e-12);
     let (w, e) = best.ok_or_else(|| Error::Numerical("left eigenvector: inverse iteration failed".into()))?;
     let y = (0..z.nrows()).map(|i| (0..m).map(|j| w[j] * z[(i, j)]).sum()).collect();
     Ok((y, e))
