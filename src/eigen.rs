@@ -466,6 +466,50 @@ pub fn classify(lambda: &[c64], omega_ref: f64) -> Vec<RootKind> {
         .collect()
 }
 
+/// A null vector of `P(λ)` by inverse iteration (docs/theory.md §8, "The
+/// bordered pencil"): two steps from `start` on `matrix_at(λ(1 + δ))` for
+/// `δ = 0, 10⁻¹², 10⁻⁹` (the exact `λ` may leave a singular factor), each
+/// unit-normed, keeping the vector of least `error` and stopping once it
+/// is below `tol`. For a left vector pass the transposed pencil. `None`
+/// when every shift failed (a non-finite vector).
+pub(crate) fn inverse_iteration(
+    matrix_at: &dyn Fn(c64) -> Mat<c64>,
+    lam: c64,
+    start: &[c64],
+    error: &dyn Fn(&[c64]) -> f64,
+    tol: f64,
+) -> Option<(Vec<c64>, f64)> {
+    use faer::linalg::solvers::Solve;
+    let m = start.len();
+    let mut best: Option<(Vec<c64>, f64)> = None;
+    for shift in [0.0, 1e-12, 1e-9] {
+        let lu = matrix_at(lam * (1.0 + shift)).partial_piv_lu();
+        let mut w = Mat::<c64>::from_fn(m, 1, |i, _| start[i]);
+        for _ in 0..2 {
+            w = lu.solve(&w);
+            let s = (0..m).map(|i| w[(i, 0)].norm_sqr()).sum::<f64>().sqrt();
+            if !(s.is_finite() && s > 0.0) {
+                break;
+            }
+            for i in 0..m {
+                w[(i, 0)] /= s;
+            }
+        }
+        let wv: Vec<c64> = (0..m).map(|i| w[(i, 0)]).collect();
+        let finite = wv.iter().all(|v| v.re.is_finite() && v.im.is_finite());
+        if finite && wv.iter().any(|v| v.norm_sqr() > 0.0) {
+            let e = error(&wv);
+            if best.as_ref().is_none_or(|b| e < b.1) {
+                best = Some((wv, e));
+            }
+            if e < tol {
+                break;
+            }
+        }
+    }
+    best
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -519,48 +563,4 @@ mod tests {
             assert!(dot.abs() < 1e-14);
         }
     }
-}
-
-/// A null vector of `P(λ)` by inverse iteration (docs/theory.md §8, "The
-/// bordered pencil"): two steps from `start` on `matrix_at(λ(1 + δ))` for
-/// `δ = 0, 10⁻¹², 10⁻⁹` (the exact `λ` may leave a singular factor), each
-/// unit-normed, keeping the vector of least `error` and stopping once it
-/// is below `tol`. For a left vector pass the transposed pencil. `None`
-/// when every shift failed (a non-finite vector).
-pub(crate) fn inverse_iteration(
-    matrix_at: &dyn Fn(c64) -> Mat<c64>,
-    lam: c64,
-    start: &[c64],
-    error: &dyn Fn(&[c64]) -> f64,
-    tol: f64,
-) -> Option<(Vec<c64>, f64)> {
-    use faer::linalg::solvers::Solve;
-    let m = start.len();
-    let mut best: Option<(Vec<c64>, f64)> = None;
-    for shift in [0.0, 1e-12, 1e-9] {
-        let lu = matrix_at(lam * (1.0 + shift)).partial_piv_lu();
-        let mut w = Mat::<c64>::from_fn(m, 1, |i, _| start[i]);
-        for _ in 0..2 {
-            w = lu.solve(&w);
-            let s = (0..m).map(|i| w[(i, 0)].norm_sqr()).sum::<f64>().sqrt();
-            if !(s.is_finite() && s > 0.0) {
-                break;
-            }
-            for i in 0..m {
-                w[(i, 0)] /= s;
-            }
-        }
-        let wv: Vec<c64> = (0..m).map(|i| w[(i, 0)]).collect();
-        let finite = wv.iter().all(|v| v.re.is_finite() && v.im.is_finite());
-        if finite && wv.iter().any(|v| v.norm_sqr() > 0.0) {
-            let e = error(&wv);
-            if best.as_ref().is_none_or(|b| e < b.1) {
-                best = Some((wv, e));
-            }
-            if e < tol {
-                break;
-            }
-        }
-    }
-    best
 }
