@@ -154,9 +154,7 @@ def test_enriched_shapes_at_the_operating_point_and_the_warning():
     case = rm.paper.case("I", modes=(4, 7, 2))
     blade = case.blade.with_basis("enriched")
     assert (blade.reference_collective_deg, blade.reference_coning_deg) == (0.0, 0.0)
-    explicit = blade.with_basis(
-        "enriched", reference_collective_deg=10.0, reference_coning_deg=4.0
-    )
+    explicit = blade.with_basis("enriched", reference_collective_deg=10.0, reference_coning_deg=4.0)
     assert (explicit.reference_collective_deg, explicit.reference_coning_deg) == (10.0, 4.0)
     follows = rm.Rotor(blade, case.retention).with_operating(**op)
     assert follows.blade.reference_collective_deg == 10.0
@@ -181,9 +179,7 @@ def test_enriched_shapes_at_the_operating_point_and_the_warning():
 def test_cli_check_warns_far_from_the_reference_point(tmp_path):
     case = rm.paper.case("I", modes=(4, 7, 2))
     rotor = rm.Rotor(
-        case.blade.with_basis(
-            "enriched", reference_collective_deg=0.0, reference_coning_deg=0.0
-        ),
+        case.blade.with_basis("enriched", reference_collective_deg=0.0, reference_coning_deg=0.0),
         case.retention,
     )
     path = tmp_path / "rotor.toml"
