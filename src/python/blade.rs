@@ -304,10 +304,16 @@ impl Blade {
         Ok(d)
     }
 
-    /// The same blade with the shapes of another basis ("cantilever" or
-    /// "enriched", with its `reference_rpm` and the collective and coning
-    /// (deg) its shapes are built at: by default those of the rotor's
-    /// operating point, zero for a blade alone), same mode counts.
+    /// The same blade with the shapes of another basis, same mode counts.
+    ///
+    /// Args:
+    ///     basis: "cantilever" or "enriched".
+    ///     reference_rpm: speed of the enriched basis's rotating shapes (rpm, default 350).
+    ///     reference_collective_deg: collective pitch the enriched shapes are built at
+    ///         (deg); None: the rotor's operating collective (`Rotor.with_operating`),
+    ///         zero for a blade alone.
+    ///     reference_coning_deg: coning the enriched shapes are built at (deg); None:
+    ///         the rotor's operating coning, zero for a blade alone.
     #[pyo3(signature = (basis, reference_rpm=None, reference_collective_deg=None, reference_coning_deg=None))]
     fn with_basis(
         &self,
