@@ -29,7 +29,7 @@ pub enum Error {
         expected: usize,
     },
     /// An unknown name (parameter, degree of freedom, case, method …).
-    #[error("unknown {what} `{name}`{}; expected one of: {expected}", did_you_mean(name, &expected.split(", ").collect::<Vec<_>>()))]
+    #[error("unknown {what} `{name}`{}; expected one of (nearest first): {}", did_you_mean(name, &expected.split(", ").collect::<Vec<_>>()), nearest_first(name, expected))]
     UnknownName {
         /// What kind of name (e.g. "parameter").
         what: String,
@@ -154,6 +154,14 @@ pub fn did_you_mean(name: &str, candidates: &[&str]) -> String {
         .filter(|(d, c)| *d > 0 && *d <= (name.len().max(c.len()) / 3).max(1))
         .min_by_key(|(d, _)| *d);
     best.map(|(_, c)| format!(" (did you mean `{c}`?)")).unwrap_or_default()
+}
+
+/// The comma-separated `candidates` ordered by edit distance to `name`
+/// (ties in their given order).
+pub fn nearest_first(name: &str, candidates: &str) -> String {
+    let mut c: Vec<&str> = candidates.split(", ").collect();
+    c.sort_by_key(|x| edit_distance(name, x));
+    c.join(", ")
 }
 
 /// Levenshtein distance.

@@ -344,12 +344,33 @@ impl Modes {
             .collect()
     }
 
-    /// A printable table of the lowest `n` modes (all when `None`); modes
-    /// above the highest retained cantilever frequency are marked `*`,
-    /// unstable modes (`Re λ > 0`) `unstable`, and a line below names each
-    /// static divergence (positive real root) and its direction.
+    /// A printable table of the lowest `n` modes; when `None`, the
+    /// converged ones (natural frequency within the basis's highest retained
+    /// cantilever frequency), with a line saying how many above it are left
+    /// out ([`Modes::table_all`] prints every mode). Modes above that
+    /// frequency are marked `*`, unstable modes (`Re λ > 0`) `unstable`, and
+    /// a line below names each static divergence (positive real root) and
+    /// its direction. The name column is as wide as the longest name.
     pub fn table_n(&self, n: Option<usize>) -> String {
-        let count = n.unwrap_or(self.len()).min(self.len());
+        self.table_rows(n, false)
+    }
+
+    /// A printable table of every mode, converged or not (as
+    /// [`Modes::table_n`] otherwise).
+    pub fn table_all(&self) -> String {
+        self.table_rows(None, true)
+    }
+
+    /// How many of the lowest modes are converged (all of them up to the
+    /// first above the basis's highest retained frequency).
+    pub fn n_converged(&self) -> usize {
+        self.converged().iter().take_while(|&&c| c).count()
+    }
+
+    fn table_rows(&self, n: Option<usize>, all: bool) -> String {
+        let shown = if all { self.len() } else { n.unwrap_or_else(|| self.n_converged()) };
+        let count = shown.min(self.len());
+        let left_out = if n.is_none() && !all { self.len() - count } else { 0 };
         let mut s = String::new();
         s.push_str(&format!(
             "rotor speed {:.2} rad/s ({:.1} rpm), collective {:.2} deg, coning {:.2} deg\n",
@@ -358,12 +379,16 @@ impl Modes {
             self.collective.to_degrees(),
             self.coning.to_degrees()
         ));
-        s.push_str(" #  mode        freq (rad/s)     freq (Hz)    per rev   damping ratio\n");
         let f = self.frequency();
         let z = self.damping_ratio();
         let labels = self.labels();
         let ok = self.converged();
         let stable = self.stable();
+        let w = labels[..count].iter().map(|l| l.chars().count()).max().unwrap_or(0).max(10);
+        s.push_str(&format!(
+            " #  {:<w$} {:>14} {:>13} {:>9} {:>15}\n",
+            "mode", "freq (rad/s)", "freq (Hz)", "per rev", "damping ratio"
+        ));
         for i in 0..count {
             let kind = labels.get(i).cloned().unwrap_or_default();
             let pr = if self.omega > 0.0 { format!("{:9.4}", f[i] / self.omega) } else { "        -".into() };
@@ -374,7 +399,7 @@ impl Modes {
                 (false, false) => "  * unstable",
             };
             s.push_str(&format!(
-                "{:2}  {:<10} {:14.4} {:13.4} {} {:>15}{mark}\n",
+                "{:2}  {:<w$} {:14.4} {:13.4} {} {:>15}{mark}\n",
                 i + 1,
                 kind,
                 f[i],
@@ -386,6 +411,12 @@ impl Modes {
         if ok[..count].iter().any(|x| !x) {
             s.push_str(&format!(
                 "* above the basis's highest retained frequency ({:.1} rad/s): not converged; add modes\n",
+                self.blade.highest_retained_frequency()
+            ));
+        }
+        if left_out > 0 {
+            s.push_str(&format!(
+                "{left_out} mode(s) above the basis's highest retained frequency ({:.1} rad/s, not converged) not shown\n",
                 self.blade.highest_retained_frequency()
             ));
         }
@@ -403,7 +434,7 @@ impl Modes {
         s
     }
 
-    /// A printable table of the modes ([`Modes::table_n`] with all modes).
+    /// A printable table of the converged modes ([`Modes::table_n`] with `None`).
     pub fn table(&self) -> String {
         self.table_n(None)
     }

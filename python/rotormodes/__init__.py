@@ -19,7 +19,7 @@ SI units throughout; angles are degrees only where the name says so
 'flap 1'
 """
 
-from . import formats, paper
+from . import _keywords, formats, paper
 from ._core import (
     Blade,
     InputError,
@@ -38,6 +38,10 @@ from .io import load, save
 from .placement import Placement
 from .results import Campbell, Sweep
 from .sensitivity import Sensitivities, Solved
+
+for _cls in (Blade, Retention, Rotor, Modes, GroundResonance, Aerodynamics, Campbell, Sweep):
+    _keywords.check_keywords(_cls)
+del _cls
 
 __all__ = [
     "Aerodynamics",

@@ -4,7 +4,8 @@
 report; ``modes``, ``campbell``, ``sweep`` and ``divergence`` work on an input
 file (TOML, see docs/input-format.md) or a built-in paper case
 (``--case I``); ``ground-resonance`` puts N such blades on a hub (a ``[hub]``
-table). Exit codes: 0 done, 2 bad input (a message, no traceback).
+table); ``sensitivities`` and ``solve-for`` are the design studies
+(``cli_study``). Exit codes: 0 done, 2 bad input (a message, no traceback).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import warnings
 
 import numpy as np
 
-from . import _core, cli_hover, paper
+from . import _core, cli_hover, cli_study, paper
 from ._output import write_csv as _write_csv
 from .io import DESIGN_EXAMPLES, load, load_example
 
@@ -106,7 +107,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_source(m)
     _add_operating(m)
     m.add_argument(
-        "--n-modes", type=int, help="print only the lowest N modes (default: all the basis gives)"
+        "--n-modes",
+        type=int,
+        help="print only the lowest N modes (default: the converged ones; --json: all)",
+    )
+    m.add_argument(
+        "--all",
+        action="store_true",
+        help="print every mode the basis gives, converged or not (marked *)",
     )
     m.add_argument(
         "--check",
@@ -213,10 +221,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument(
         "--required-damping",
         nargs="?",
-        const="c_xi",
+        const="",
         metavar="PARAM",
-        help="also find the smallest lag damper rate (retention parameter PARAM, "
-        "default c_xi) that keeps every mode stable over the --rpm range",
+        help="also find the smallest lag damper rate (retention parameter PARAM; without "
+        "one, the rotor's lag damping element: a lag_damper's c_xi, an in-plane point "
+        "damper's c, a lag_snubber's c or an angular damper's c on xi, named in the "
+        "output) that keeps every mode stable over the --rpm range",
     )
     g.add_argument(
         "--margin",
@@ -226,6 +236,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
 
     cli_hover.add_parser(sub, _add_source, parse_values)
+    cli_study.add_parsers(sub, _add_source, _add_operating)
 
     e = sub.add_parser(
         "example",
@@ -343,7 +354,7 @@ def _cmd_modes(args) -> None:
         )
         print()
     else:
-        print(m.table(n_modes=n), end="")
+        print(m.table(n_modes=args.n_modes, all_modes=args.all), end="")
         if acc is not None:
             print(
                 f"basis {rotor.blade.basis} {acc['modes']}: estimated error of the lowest "
@@ -527,11 +538,11 @@ def _cmd_ground_resonance(args) -> None:
     )
     c = gr.coleman(args.rpm)
     need = None
-    if args.required_damping:
+    if args.required_damping is not None:
         need = gr.required_lag_damping(
             (float(args.rpm[0]), float(args.rpm[-1])),
             margin=args.margin,
-            parameter=args.required_damping,
+            parameter=args.required_damping or None,
         )
     if args.csv:
         _write_csv(args.csv, *c.rows())
@@ -557,6 +568,8 @@ def _cmd_ground_resonance(args) -> None:
         if need is not None:
             out["required_damping"] = {
                 "parameter": need.parameter,
+                "element": need.element,
+                "unit": need.unit,
                 "value": need.value,
                 "angular_rate_n_m_s_rad": need.angular_rate,
                 "margin": need.margin,
@@ -586,9 +599,11 @@ def _cmd_ground_resonance(args) -> None:
     else:
         print(f"stable from {c.rpm[0]:g} to {c.rpm[-1]:g} rpm")
     if need is not None:
+        unit = f" {need.unit}" if need.unit else ""
+        what = f"{need.element}; " if need.element else ""
         print(
-            f"required lag damping: {need.parameter} = {need.value:.6g} "
-            f"({need.angular_rate:.6g} N.m.s/rad on the lag angle) for a damping ratio of at "
+            f"required lag damping: {need.parameter} = {need.value:.6g}{unit} "
+            f"({what}{need.angular_rate:.6g} N.m.s/rad on the lag angle) for a damping ratio of at "
             f"least {need.margin:g} from {c.rpm[0]:g} to {c.rpm[-1]:g} rpm; least damped there: "
             f"{need.worst_label} at {need.worst_rpm:.2f} rpm"
         )
@@ -608,6 +623,11 @@ def _cmd_hover(args) -> None:
     rotor = _rotor(args)
     text = open(args.file).read() if args.file else None
     cli_hover.run(args, rotor, text, CliError)
+
+
+def _cmd_study(args) -> None:
+    rotor = _rotor(args)
+    cli_study.run(args, rotor, _op(args, rotor), CliError)
 
 
 def _cmd_paper(args) -> None:
@@ -645,6 +665,8 @@ def _run(args) -> int:
             "paper": _cmd_paper,
             "ground-resonance": _cmd_ground_resonance,
             "hover": _cmd_hover,
+            "sensitivities": _cmd_study,
+            "solve-for": _cmd_study,
         }[args.command](args)
     except (_core.InputError, _core.InputTypeError, _core.SolverError, CliError, OSError) as e:
         print(f"rotormodes: error: {e}", file=sys.stderr)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import pathlib
+import re
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -97,10 +98,78 @@ class GroundResonanceModes:
         return self.labels[j], float(self.damping_ratio[j])
 
 
+def _parts(retention) -> list[dict]:
+    """Each retention part's ``name``, ``type`` and ``dof`` (an angular
+    element's root angle), read from its TOML form."""
+    parts = []
+    for block in retention.to_toml().split("[[retention]]")[1:]:
+        fields = dict(re.findall(r'^(name|type|dof) = "([^"]*)"', block, re.M))
+        parts.append(fields)
+    return parts
+
+
+# A part type's lag damping parameter, its unit and how it acts, in the order
+# the default prefers them.
+_LAG_DAMPERS = {
+    "lag_damper": ("c_xi", "N·s/m", "the lag damper `{}`'s viscous rate, along the damper"),
+    "point": ("c", "N·s/m", "the point damper `{}`'s viscous rate, at its point along its direction"),
+    "lag_snubber": ("c", "N·s/m", "the lag snubber `{}`'s viscous rate, along the snubber"),
+    "angular": ("c", "N·m·s/rad", "the angular damper `{}`'s rate on the lag angle"),
+}
+
+
+def _lag_candidates(rotor) -> list[tuple[str, str, str, float]]:
+    params = rotor.retention.params
+    out = []
+    for kind in _LAG_DAMPERS:
+        short, unit, what = _LAG_DAMPERS[kind]
+        for p in _parts(rotor.retention):
+            if p.get("type") != kind or "name" not in p:
+                continue
+            name = p["name"]
+            if kind == "angular" and p.get("dof") != "xi":
+                continue
+            if kind == "point":
+                d = [abs(params.get(f"{name}.d{a}", 0.0)) for a in "xyz"]
+                if d[1] < max(d[0], d[2]):
+                    continue  # mostly radial or out of plane: not a lag damper
+            key = f"{name}.{short}"
+            if key in params:
+                out.append((key, what.format(name), unit, params[key]))
+    return out
+
+
+def lag_damping_parameter(rotor) -> tuple[str, str, str]:
+    """The rotor's lag damping element: ``(parameter, description, unit)``
+    of the first of a ``lag_damper``'s ``c_xi``, an in-plane ``point``
+    damper's ``c`` (N·s/m at its point), a ``lag_snubber``'s ``c`` or an
+    ``angular`` damper's ``c`` on the lag angle (N·m·s/rad), preferring
+    one that damps already. A rotor with none raises
+    :class:`rotormodes.InputError` naming the retention's parts."""
+    found = _lag_candidates(rotor)
+    if not found:
+        raise _core.InputError(
+            "no lag damping element in the retention (a lag_damper, an in-plane point damper, "
+            "a lag_snubber or an angular damper on xi); parts: "
+            + ", ".join(rotor.retention.part_names)
+            + "; name the parameter to vary"
+        )
+    damping = [c for c in found if c[3] > 0.0]
+    key, what, unit, _ = (damping or found)[0]
+    return key, what, unit
+
+
+def _describe(rotor, parameter) -> tuple[str, str]:
+    for key, what, unit, _ in _lag_candidates(rotor):
+        if parameter == key or (parameter == key.split(".")[-1] == "c_xi"):
+            return what, unit
+    return "", ""
+
+
 @dataclass(frozen=True)
 class LagDamping:
     """The lag damper rate :meth:`GroundResonance.required_lag_damping`
-    finds: ``value`` in the parameter's own units (``c_xi``: N·s/m), its
+    finds: ``value`` in the parameter's own units (``unit``; ``c_xi``: N·s/m), its
     equivalent rate on the lag angle ``angular_rate`` (N·m·s/rad), and the
     least damping ratio over the speed range at that value (``worst_*``)
     and with the parameter at 0 (``undamped_worst``). ``float(x)`` is
@@ -120,6 +189,11 @@ class LagDamping:
     margin: float
     undamped_worst: float
     evaluations: int
+    unit: str = ""
+    """The unit of ``value`` (e.g. ``N·s/m`` for a point damper, at its
+    point along its direction)."""
+    element: str = ""
+    """What the parameter is, in words (the damper it belongs to)."""
 
     def __float__(self) -> float:
         return float(self.value)
@@ -353,20 +427,27 @@ class GroundResonance:
         fixed-frame mode tracked, and the unstable bands with refined edges."""
         return Coleman(**self._core.coleman(np.asarray(rpm, dtype=float)))
 
-    def required_lag_damping(self, rpm, margin=0.0, parameter="c_xi", n_rpm=41) -> LagDamping:
-        """The smallest value of the lag damper parameter ``parameter``
-        (``c_xi`` of a ``lag_damper``, N·s/m, by default; any retention
-        damping parameter by name, e.g. ``angular.c``) for which every mode
-        keeps a damping ratio of at least ``margin`` over ``rpm = (lo, hi)``
-        (``n_rpm`` speeds, the least damped points refined). Root finding on
-        the damping of the least stable mode (docs/theory.md §7)."""
+    def required_lag_damping(self, rpm, margin=0.0, parameter=None, n_rpm=41) -> LagDamping:
+        """The smallest value of the lag damper parameter ``parameter`` for
+        which every mode keeps a damping ratio of at least ``margin`` over
+        ``rpm = (lo, hi)`` (``n_rpm`` speeds, the least damped points
+        refined). Root finding on the damping of the least stable mode
+        (docs/theory.md §7). ``parameter`` is any retention damping
+        parameter by name (``c_xi``, ``angular.c``, ``snubber_damper.c``);
+        None: the rotor's lag damping element (:func:`lag_damping_parameter`),
+        named in the result's ``parameter``, ``element`` and ``unit``."""
         try:
             lo, hi = rpm
         except (TypeError, ValueError):
             raise _core.InputTypeError(
                 f"`rpm`: expected a (lo, hi) pair of rotor speeds, got {rpm!r}"
             ) from None
-        return LagDamping(**self._core.required_lag_damping(lo, hi, margin, parameter, n_rpm))
+        if parameter is None:
+            parameter, element, unit = lag_damping_parameter(self.rotor)
+        else:
+            element, unit = _describe(self.rotor, parameter)
+        d = self._core.required_lag_damping(lo, hi, margin, parameter, n_rpm)
+        return LagDamping(**d, unit=unit, element=element)
 
     def __repr__(self) -> str:
         return (

@@ -62,6 +62,7 @@ class Sensitivities:
     coning_deg: float = 0.0
     normalized_frequency: np.ndarray = field(default=None, repr=False)
     normalized_damping_ratio: np.ndarray = field(default=None, repr=False)
+    converged: np.ndarray = field(default=None, repr=False)
     _table: str = field(default="", repr=False)
 
     def normalized(self) -> Normalized:
@@ -70,9 +71,49 @@ class Sensitivities:
         percent of the parameter); 0 for a parameter whose value is 0."""
         return Normalized(self.normalized_frequency, self.normalized_damping_ratio)
 
-    def table(self) -> str:
-        """A printable table: one row per mode and parameter."""
-        return self._table
+    def table(self, n_modes: int | None = None, all_modes: bool = False) -> str:
+        """A printable table, one row per mode and parameter: ``dω/dp``,
+        ``dζ/dp`` and the normalized ``%ω per %p``, ``Δζ per %p``. The lowest
+        ``n_modes`` modes; when None, the converged ones (``converged``: within
+        the basis's reach, a line says how many are left out), every mode with
+        ``all_modes=True``. Columns are as wide as the longest name."""
+        n = len(self.kind)
+        if all_modes:
+            count = n
+        elif n_modes is not None:
+            if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)):
+                raise _core.InputTypeError(f"`n_modes`: expected an integer, got {n_modes!r}")
+            if n_modes < 1:
+                raise _core.InputError(f"invalid value for `n_modes`: {n_modes} (at least 1)")
+            count = min(int(n_modes), n)
+        else:
+            conv = np.ones(n, bool) if self.converged is None else np.asarray(self.converged)
+            count = n if conv.all() else int(np.argmin(conv))
+        wk = max([10, *(len(k) for k in self.kind[:count])])
+        wp = max([9, *(len(p) for p in self.parameters)])
+        head = (
+            f" #  {'mode':<{wk}} {'parameter':<{wp}} {'dω/dp':>14} {'dζ/dp':>14} "
+            f"{'%ω per %p':>12} {'Δζ per %p':>12}"
+        )
+        lines = [head]
+        for i in range(count):
+            for j, p in enumerate(self.parameters):
+                why = self.reasons[i][j]
+                if why is not None and not self.valid[i, j]:
+                    row = f"  masked: {why}"
+                else:
+                    row = (
+                        f"{self.d_frequency[i, j]:14.6e} {self.d_damping_ratio[i, j]:14.6e} "
+                        f"{self.normalized_frequency[i, j]:12.6f} "
+                        f"{self.normalized_damping_ratio[i, j]:12.3e}"
+                    )
+                lines.append(f"{i + 1:2}  {self.kind[i]:<{wk}} {p:<{wp}} {row}")
+        if n_modes is None and not all_modes and count < n:
+            lines.append(
+                f"{n - count} mode(s) above the basis's highest retained frequency "
+                "(not converged) not shown (all_modes=True or --all shows them)"
+            )
+        return "\n".join(lines) + "\n"
 
     def to_pandas(self):
         """A long-format DataFrame: one row per mode and parameter."""

@@ -197,6 +197,12 @@ impl BladeModel {
     }
 }
 
+/// The mass one blade moves with the hub (kg): the blade's, its root
+/// hardware's point masses and its flexbeams'.
+pub(crate) fn moving_mass(rotor: &Rotor, op: &Operating) -> Result<f64> {
+    Ok(first_moment_rows(rotor, op)?.2)
+}
+
 /// A blade mode candidate: natural frequency, roots, vector, name.
 type Candidate = (f64, (c64, c64), Vec<c64>, String);
 

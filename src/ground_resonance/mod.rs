@@ -143,9 +143,19 @@ impl GroundResonance {
         Operating { rpm, collective_deg: self.collective_deg, coning_deg: self.coning_deg }
     }
 
-    /// Hub masses with the blades: `(m_x + N m_b, m_y + N m_b)` (kg).
+    /// The mass one blade moves with the hub (kg): the blade's, plus the
+    /// root hardware's point masses (a cuff) and any flexbeam's, as the
+    /// coupled solve adds it (docs/theory.md §7).
+    pub fn blade_mass(&self) -> Result<f64> {
+        blade_model::moving_mass(&self.rotor, &self.op(0.0))
+    }
+
+    /// Hub masses with the blades: `(m_x + N m_b, m_y + N m_b)` (kg), `m_b`
+    /// the mass each blade moves ([`GroundResonance::blade_mass`]: blade,
+    /// root hardware and flexbeam), as the solve uses it.
     pub fn hub_masses(&self) -> (f64, f64) {
-        let nb = self.blades as f64 * self.rotor.blade().total_mass();
+        let mb = self.blade_mass().unwrap_or_else(|_| self.rotor.blade().total_mass());
+        let nb = self.blades as f64 * mb;
         (self.hub.m_x + nb, self.hub.m_y + nb)
     }
 

@@ -261,7 +261,7 @@ impl Hover {
         self.inner.point.collective_deg
     }
     /// A printable table of the steady state and the lowest ``n_modes``
-    /// modes (all when None).
+    /// modes (the converged ones when None).
     #[pyo3(signature = (n_modes=None))]
     fn table(&self, n_modes: Option<usize>) -> String {
         let e = &self.inner.equilibrium;

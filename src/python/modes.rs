@@ -123,13 +123,19 @@ impl Modes {
             |m: &Vec<Vec<Complex64>>| Array2::from_shape_fn((m.len(), s.len()), |(i, j)| m[i][j]).into_pyarray(py);
         PyTuple::new(py, [conv(&sh.v), conv(&sh.w), conv(&sh.phi)])
     }
-    /// A printable table of the lowest `n_modes` modes (all when None):
-    /// names with kinetic-energy shares where no family holds 60 %, modes
-    /// above the highest retained cantilever frequency marked `*` (not
-    /// converged), real roots below.
-    #[pyo3(signature = (n_modes=None))]
-    fn table(&self, n_modes: Option<usize>) -> String {
-        self.inner.table_n(n_modes)
+    /// A printable table of the lowest `n_modes` modes; when None, the
+    /// converged ones (a line says how many above the basis's reach are
+    /// left out), every mode with `all_modes=True`. Names with
+    /// kinetic-energy shares where no family holds 60 %, modes above the
+    /// highest retained cantilever frequency marked `*` (not converged),
+    /// real roots below; the name column as wide as the longest name.
+    #[pyo3(signature = (n_modes=None, all_modes=false))]
+    fn table(&self, n_modes: Option<usize>, all_modes: bool) -> String {
+        if all_modes {
+            self.inner.table_all()
+        } else {
+            self.inner.table_n(n_modes)
+        }
     }
     /// Names with kinetic-energy shares beside them where no family holds
     /// 60 % of a mode's kinetic energy, e.g. "flap 2 (flap 52%, torsion 45%)".

@@ -79,6 +79,7 @@ pub(crate) fn sensitivities_dict<'py>(
     d.set_item("reasons", reasons)?;
     d.set_item("warnings", s.warnings.clone())?;
     d.set_item("residual", s.residual)?;
+    d.set_item("converged", s.converged.clone().into_pyarray(py))?;
     d.set_item("table", s.table())?;
     d.set_item("rpm", rpm)?;
     d.set_item("collective_deg", collective_deg)?;

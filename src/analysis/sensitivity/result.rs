@@ -74,6 +74,9 @@ pub struct Sensitivities {
     /// Largest normwise backward error of the right and left eigenvectors
     /// used (on the null space of the constraints).
     pub residual: f64,
+    /// Whether each mode is within the basis's reach (as
+    /// [`crate::Modes::converged`]).
+    pub converged: Vec<bool>,
 }
 
 impl Sensitivities {
@@ -107,9 +110,10 @@ impl Sensitivities {
     /// normalized sensitivities.
     pub fn table(&self) -> String {
         let (nf, nz) = self.normalized();
-        let w = self.params.iter().map(|p| p.len()).max().unwrap_or(9).max(9);
+        let w = self.params.iter().map(|p| p.chars().count()).max().unwrap_or(9).max(9);
+        let wk = self.kinds.iter().map(|k| k.chars().count()).max().unwrap_or(10).max(10);
         let mut s = format!(
-            " #  {:<10} {:<w$} {:>14} {:>14} {:>12} {:>12}\n",
+            " #  {:<wk$} {:<w$} {:>14} {:>14} {:>12} {:>12}\n",
             "mode", "parameter", "dω/dp", "dζ/dp", "%ω per %p", "Δζ per %p"
         );
         for (m, k) in self.kinds.iter().enumerate() {
@@ -121,7 +125,7 @@ impl Sensitivities {
                     ),
                     Some(r) => format!("  masked: {r}"),
                 };
-                s.push_str(&format!("{:2}  {:<10} {:<w$} {row}\n", m + 1, k, p));
+                s.push_str(&format!("{:2}  {:<wk$} {:<w$} {row}\n", m + 1, k, p));
             }
         }
         s
@@ -202,6 +206,7 @@ pub(crate) fn finish(
             validity,
             warnings,
             residual,
+            converged: modes.converged(),
         }
     }
 }

@@ -1,0 +1,243 @@
+"""A bearingless design study end to end, through the API and the command
+line (the shipped bearingless example, docs/bearingless-example.md):
+tables a person reads, "did you mean" for a misspelt keyword, the hub's
+mass with the root hardware, the default lag damping element, and the
+``sensitivities`` and ``solve-for`` subcommands.
+
+References this project did not write:
+
+- the hub's added mass is the blade's ``m (R - e_a)`` (a uniform blade,
+  the file's numbers) plus the cuff's point mass, by hand;
+- each derivative the CLI prints is checked against a fourth-order central
+  difference of the solve through the public API (any numerical-analysis
+  text: its error is ``O(h⁴)``);
+- ``solve-for``'s value is checked by solving the rotor again with it.
+"""
+
+import csv
+import json
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import rotormodes as rm
+from rotormodes.ground_resonance import lag_damping_parameter
+
+def _file(tmp_path):
+    f = tmp_path / "bearingless.toml"
+    f.write_text(rm.io.example_text("bearingless"))
+    return str(f)
+
+
+def _cli(*args, check=True):
+    p = subprocess.run(
+        [sys.executable, "-m", "rotormodes.cli", *args], capture_output=True, text=True, timeout=300
+    )
+    if check:
+        assert p.returncode == 0, p.stderr
+    return p
+
+
+@pytest.fixture(scope="module")
+def rotor():
+    return rm.io.load_example("bearingless")
+
+
+def _mode_rows(table):
+    return [ln for ln in table.splitlines() if re.match(r"^\s*\d+  ", ln)]
+
+
+def test_modes_table_defaults_to_the_converged_modes(rotor):
+    m = rotor.modes(rpm=400.0)
+    n_conv = int(np.argmin(m.converged)) if not m.converged.all() else len(m)
+    assert 0 < n_conv < len(m)  # the example has modes beyond the basis
+    t = m.table()
+    rows = _mode_rows(t)
+    assert len(rows) == n_conv and not any(r.endswith("*") for r in rows)
+    assert f"{len(m) - n_conv} mode(s) above the basis's highest retained frequency" in t
+    full = _mode_rows(m.table(all_modes=True))
+    assert len(full) == len(m) and full[-1].endswith("*")
+    assert len(_mode_rows(m.table(n_modes=3))) == 3
+    # Long names ("torsion 3 (torsion 48%, flap 45%, lag 7%)") keep the
+    # columns aligned: every row's numbers end where the header's do.
+    header = t.splitlines()[1]
+    assert max(len(k) for k in m.labels[:n_conv]) > 10
+    for r in rows:
+        assert len(r) == len(header), (r, header)
+    assert repr(m) == t
+
+
+def test_sensitivities_table_takes_n_modes(rotor):
+    s = rotor.sensitivities(400.0, ["k_c", "snubber_damper.k"])
+    rows = _mode_rows(s.table(n_modes=2))
+    assert len(rows) == 4 and rows[0].split()[1:3] == ["lag", "1"]
+    n_conv = int(np.argmin(s.converged)) if not s.converged.all() else len(s.kind)
+    default = s.table()
+    assert len(_mode_rows(default)) == 2 * n_conv
+    assert n_conv < len(s.kind) and "not shown" in default
+    assert len(_mode_rows(s.table(all_modes=True))) == 2 * len(s.kind)
+    widths = {len(r) for r in _mode_rows(default)}
+    assert len(widths) == 1, widths
+    with pytest.raises(rm.InputError, match="n_modes"):
+        s.table(n_modes=0)
+
+
+def test_a_misspelt_keyword_answers_did_you_mean(rotor):
+    cases = [
+        (lambda: rotor.modes(rmp=300.0), "Rotor.modes", "rpm"),
+        (lambda: rotor.modes(300.0, colective_deg=2.0), "Rotor.modes", "collective_deg"),
+        (lambda: rotor.campbell([100.0, 200.0], n_mode=3), "Rotor.campbell", "n_modes"),
+        (lambda: rotor.sensitivities(300.0, ["k_c"], methd="lagrange"), "", "method"),
+        (lambda: rm.Blade.uniform(radius=1.0, atachment=0.0), "Blade.uniform", "attachment"),
+        (
+            lambda: rm.GroundResonance(rotor, 4, rm.ground_resonance.EXAMPLE_HUB, blade_mode=2),
+            "GroundResonance",
+            "blade_modes",
+        ),
+    ]
+    for call, where, right in cases:
+        with pytest.raises(TypeError, match=rf"did you mean `{right}`\?") as e:
+            call()
+        assert where in str(e.value)
+    # nothing near: Python's own message, unchanged
+    with pytest.raises(TypeError, match="unexpected keyword argument 'zzz'$"):
+        rotor.modes(300.0, zzz=1.0)
+    # the methods keep their signatures and docs
+    import inspect
+
+    assert "rpm" in inspect.signature(rm.Rotor.modes).parameters
+    assert rm.Rotor.modes.__doc__
+
+
+def test_unknown_parameter_lists_what_exists_nearest_first(rotor):
+    with pytest.raises(rm.InputError) as e:
+        rotor.sweep("flexbeam.ei_lg", [1.0, 2.0], rpm=300.0)
+    listed = str(e.value).split("nearest first): ")[1].split(", ")
+    assert set(listed) >= set(rotor.retention.params) and listed[0].startswith("flexbeam.")
+
+
+def test_hub_masses_include_the_cuff(rotor):
+    # The file: a uniform blade of 7 kg/m from e_a = 0.8 m to R = 5 m and a
+    # 4 kg cuff; the flexbeam has no mass. By hand: 29.4 + 4 = 33.4 kg.
+    per_blade = 7.0 * (5.0 - 0.8) + 4.0
+    hub = dict(m_x=300.0, m_y=250.0, k_x=1.0e6, k_y=0.8e6, c_x=0.0, c_y=0.0)
+    gr = rm.GroundResonance(rotor, 4, hub)
+    np.testing.assert_allclose(gr.hub_masses, (300 + 4 * per_blade, 250 + 4 * per_blade))
+    assert gr.blade_model(300.0)["blade_mass"] == pytest.approx(per_blade)
+    np.testing.assert_allclose(
+        gr.hub_frequencies, np.sqrt(np.array([1.0e6, 0.8e6]) / np.array(gr.hub_masses))
+    )
+
+
+def test_default_lag_damping_element():
+    b = rm.io.load_example("bearingless")
+    assert lag_damping_parameter(b)[0] == "snubber_damper.c"
+    assert "N·s/m" == lag_damping_parameter(b)[2]
+    assert lag_damping_parameter(rm.paper.case("II"))[0] == "lag_damper.c_xi"
+    with pytest.raises(rm.InputError, match="no lag damping element"):
+        lag_damping_parameter(rm.Rotor(b.blade, rm.Retention.clamped()))
+
+
+HUB = dict(m_x=300.0, m_y=300.0, k_x=5.0e4, k_y=5.0e4, c_x=500.0, c_y=500.0)
+
+
+def test_cli_study_end_to_end(tmp_path):
+    """The study of docs/bearingless-example.md from the command line: the
+    modes, the sensitivities, a retention value solved for, and the lag
+    damping the hub needs, each against the API or an independent check."""
+    f = _file(tmp_path)
+    rotor = rm.load(f)
+    # modes: the converged ones by default, --all for every one
+    out = _cli("modes", f).stdout
+    m = rotor.modes(rpm=400.0, collective_deg=6.0)
+    assert out == m.table()
+    assert len(_mode_rows(_cli("modes", f, "--all").stdout)) == len(m)
+
+    # sensitivities: JSON equals the API and a central difference
+    names = ["snubber_damper.k", "pitch_link.k_c"]
+    data = json.loads(_cli("sensitivities", f, "--param", ",".join(names), "--json").stdout)
+    s = rotor.sensitivities(400.0, names, collective_deg=6.0)
+    assert data["parameters"] == names and data["rpm"] == 400.0
+    assert data["kind"] == s.kind[: len(data["kind"])] and all(data["converged"])
+    rows = {(r["mode"], r["parameter"]): r for r in data["rows"]}
+    for i in range(len(data["kind"])):
+        for j, p in enumerate(names):
+            assert rows[(i + 1, p)]["d_frequency"] == pytest.approx(s.d_frequency[i, j], rel=1e-12)
+    p0 = rotor.retention.params["snubber_damper.k"]
+    h = 3e-4 * p0
+
+    def lag1(value):
+        return rotor.with_params(**{"snubber_damper.k": value}).modes(
+            rpm=400.0, collective_deg=6.0
+        ).frequency[0]
+
+    fd = (-lag1(p0 + 2 * h) + 8 * lag1(p0 + h) - 8 * lag1(p0 - h) + lag1(p0 - 2 * h)) / (12 * h)
+    assert rows[(1, "snubber_damper.k")]["d_frequency"] == pytest.approx(fd, rel=1e-6)
+    text = _cli("sensitivities", f, "--param", "snubber_damper.k", "--n-modes", "2").stdout
+    assert len(_mode_rows(text)) == 2 and "lag 1" in text
+    path = tmp_path / "s.csv"
+    _cli("sensitivities", f, "--param", "snubber_damper.k", "--param", "k_c", "--csv", str(path))
+    table = list(csv.DictReader(path.open()))
+    assert len(table) == 2 * len(data["kind"]) and table[0]["parameter"] == "snubber_damper.k"
+
+    # solve-for: the snubber rate that puts lag 1 at 0.7/rev, checked by a solve
+    out = json.loads(
+        _cli(
+            "solve-for", f, "--param", "snubber_damper.k", "--mode", "lag 1", "--per-rev", "0.7",
+            "--bounds", "1e5:5e5", "--json",
+        ).stdout
+    )
+    k = out["value"]
+    again = rotor.with_params(**{"snubber_damper.k": k}).modes(rpm=400.0, collective_deg=6.0)
+    i = again.kind.index("lag 1")
+    assert again.frequency[i] / (400.0 * np.pi / 30.0) == pytest.approx(0.7, rel=1e-9)
+    text = _cli(
+        "solve-for", f, "--param", "snubber_damper.k", "--damping-ratio", "0.03",
+        "--bounds", "1e5:5e5", "--rpm", "400",
+    ).stdout
+    assert text.startswith("snubber_damper.k = ") and "damping_ratio 0.03" in text
+    path = tmp_path / "f.csv"
+    _cli(
+        "solve-for", f, "--param", "snubber_damper.k", "--frequency", "29.0", "--bounds",
+        "1e5:5e5", "--csv", str(path),
+    )
+    (row,) = csv.DictReader(path.open())
+    assert float(row["achieved"]) == pytest.approx(29.0, rel=1e-9)
+
+    # bad input: one line, exit 2
+    bad = _cli("sensitivities", f, "--param", "flexbeam.ei_lg", check=False)
+    assert bad.returncode == 2 and "nearest first" in bad.stderr and "Traceback" not in bad.stderr
+    bad = _cli("solve-for", f, "--param", "k_c", "--frequency", "1", "--bounds", "1", check=False)
+    assert bad.returncode == 2 and "LO:HI" in bad.stderr
+
+
+def test_required_damping_defaults_to_the_lag_element(tmp_path):
+    """``--required-damping`` without a value on the bearingless rotor
+    varies its in-plane snubber-damper and says so, in N·s/m at its point;
+    the value found leaves the least damped mode at the margin (checked by
+    the Coleman diagram just above and below it)."""
+    f = tmp_path / "bare.toml"
+    bare = rm.io.load_example("bearingless").with_params(
+        **{"snubber_damper.c": 0.0, "snubber_damper.loss_factor": 0.0}
+    )
+    rm.save(bare, f)
+    hub = tmp_path / "hub.toml"
+    hub.write_text("[hub]\n" + "".join(f"{k} = {v!r}\n" for k, v in HUB.items()))
+    args = ["ground-resonance", str(f), "--blades", "4", "--hub", str(hub), "--rpm", "200:450:11"]
+    out = _cli(*args, "--required-damping", "--json").stdout
+    need = json.loads(out)["required_damping"]
+    assert need["parameter"] == "snubber_damper.c" and need["unit"] == "N·s/m"
+    assert "point damper `snubber_damper`" in need["element"]
+    text = _cli(*args, "--required-damping").stdout
+    assert f"snubber_damper.c = {need['value']:.6g} N·s/m" in text
+    assert f"M_x = {300 + 4 * 33.4:.1f} kg" in text  # the cuff counted
+
+    def worst(c):
+        gr = rm.GroundResonance(bare.with_params(**{"snubber_damper.c": c}), 4, HUB)
+        return gr.coleman(np.linspace(200.0, 450.0, 11)).damping_ratio.min()
+
+    assert worst(0.0) < 0.0
+    assert worst(1.02 * need["value"]) >= 0.0 > worst(0.9 * need["value"])
