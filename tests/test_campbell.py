@@ -269,14 +269,18 @@ def test_cli_modes_n_modes_converged_marks_and_no_negative_zero(tmp_path):
     )  # fmt: skip
     f = tmp_path / "bir.toml"
     rm.save(rm.Rotor(blade).with_operating(rpm=50.0), f)
-    p = _cli("modes", str(f))
+    p = _cli("modes", str(f), "--all")
     assert p.returncode == 0, p.stderr
     assert "-0.0" not in p.stdout and " 0.000000" in p.stdout
     # modes above the highest retained cantilever frequency are marked
+    # (--all), and left out by default with a line saying how many
     m = rm.load(f).modes(rpm=50.0)
     assert not m.converged.all() and m.converged[0]
     marked = [ln for ln in p.stdout.splitlines() if ln.endswith("*")]
     assert len(marked) == int((~m.converged).sum()) and "not converged" in p.stdout
+    short = _cli("modes", str(f)).stdout
+    assert not any(ln.endswith("*") for ln in short.splitlines())
+    assert f"{int((~m.converged).sum())} mode(s) above" in short
     data = __import__("json").loads(_cli("modes", str(f), "--json").stdout)
     assert data["converged"] == m.converged.tolist()
 

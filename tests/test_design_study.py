@@ -26,6 +26,7 @@ import pytest
 import rotormodes as rm
 from rotormodes.ground_resonance import lag_damping_parameter
 
+
 def _file(tmp_path):
     f = tmp_path / "bearingless.toml"
     f.write_text(rm.io.example_text("bearingless"))
@@ -136,7 +137,7 @@ def test_default_lag_damping_element():
     b = rm.io.load_example("bearingless")
     assert lag_damping_parameter(b)[0] == "snubber_damper.c"
     assert "N·s/m" == lag_damping_parameter(b)[2]
-    assert lag_damping_parameter(rm.paper.case("II"))[0] == "lag_damper.c_xi"
+    assert lag_damping_parameter(rm.paper.case("II"))[0] == "c_xi"  # Table 1's name
     with pytest.raises(rm.InputError, match="no lag damping element"):
         lag_damping_parameter(rm.Rotor(b.blade, rm.Retention.clamped()))
 
@@ -170,9 +171,11 @@ def test_cli_study_end_to_end(tmp_path):
     h = 3e-4 * p0
 
     def lag1(value):
-        return rotor.with_params(**{"snubber_damper.k": value}).modes(
-            rpm=400.0, collective_deg=6.0
-        ).frequency[0]
+        return (
+            rotor.with_params(**{"snubber_damper.k": value})
+            .modes(rpm=400.0, collective_deg=6.0)
+            .frequency[0]
+        )
 
     fd = (-lag1(p0 + 2 * h) + 8 * lag1(p0 + h) - 8 * lag1(p0 - h) + lag1(p0 - 2 * h)) / (12 * h)
     assert rows[(1, "snubber_damper.k")]["d_frequency"] == pytest.approx(fd, rel=1e-6)
@@ -186,8 +189,17 @@ def test_cli_study_end_to_end(tmp_path):
     # solve-for: the snubber rate that puts lag 1 at 0.7/rev, checked by a solve
     out = json.loads(
         _cli(
-            "solve-for", f, "--param", "snubber_damper.k", "--mode", "lag 1", "--per-rev", "0.7",
-            "--bounds", "1e5:5e5", "--json",
+            "solve-for",
+            f,
+            "--param",
+            "snubber_damper.k",
+            "--mode",
+            "lag 1",
+            "--per-rev",
+            "0.7",
+            "--bounds",
+            "1e5:5e5",
+            "--json",
         ).stdout
     )
     k = out["value"]
@@ -195,14 +207,30 @@ def test_cli_study_end_to_end(tmp_path):
     i = again.kind.index("lag 1")
     assert again.frequency[i] / (400.0 * np.pi / 30.0) == pytest.approx(0.7, rel=1e-9)
     text = _cli(
-        "solve-for", f, "--param", "snubber_damper.k", "--damping-ratio", "0.03",
-        "--bounds", "1e5:5e5", "--rpm", "400",
+        "solve-for",
+        f,
+        "--param",
+        "snubber_damper.k",
+        "--damping-ratio",
+        "0.03",
+        "--bounds",
+        "1e5:5e5",
+        "--rpm",
+        "400",
     ).stdout
     assert text.startswith("snubber_damper.k = ") and "damping_ratio 0.03" in text
     path = tmp_path / "f.csv"
     _cli(
-        "solve-for", f, "--param", "snubber_damper.k", "--frequency", "29.0", "--bounds",
-        "1e5:5e5", "--csv", str(path),
+        "solve-for",
+        f,
+        "--param",
+        "snubber_damper.k",
+        "--frequency",
+        "29.0",
+        "--bounds",
+        "1e5:5e5",
+        "--csv",
+        str(path),
     )
     (row,) = csv.DictReader(path.open())
     assert float(row["achieved"]) == pytest.approx(29.0, rel=1e-9)
@@ -241,3 +269,86 @@ def test_required_damping_defaults_to_the_lag_element(tmp_path):
 
     assert worst(0.0) < 0.0
     assert worst(1.02 * need["value"]) >= 0.0 > worst(0.9 * need["value"])
+
+
+def _uniform(e, ei):
+    return rm.Blade.uniform(
+        radius=5.0,
+        attachment=e,
+        mass=10.0,
+        i_yy=1e-4,
+        i_zz=1e-3,
+        ei_flap=ei,
+        ei_lag=10 * ei,
+        gj=1e3 * ei,
+    )
+
+
+def test_equivalent_hinges_give_back_an_articulated_blades_offset():
+    """A uniform blade hinged in flap and lag at e = 0.3 m: for a rigid
+    blade ``ν_β² = 1 + 3e/(2(R−e))`` and ``ν_ζ² = 3e/(2(R−e))`` exactly
+    (Coleman & Feingold, NACA Report 1351, ``ν² = e S_b/I_b`` with a uniform
+    blade's ``S_b``, ``I_b``), so the offsets come back as e; the elastic
+    blade's error falls with its stiffness (about as 1/EI)."""
+    e = 0.3
+    ret = rm.Retention().hinge(at=0.0, kind="both").pitch_link(k_c=1e9, e_theta=0.2)
+    errors = []
+    for ei in (1e8, 1e10):
+        h = rm.Rotor(_uniform(e, ei), ret).equivalent_hinges(rpm=300.0)
+        errors.append(max(abs(h["flap_offset"] - e), abs(h["lag_offset"] - e)) / e)
+        nu2 = 1 + 1.5 * e / (5.0 - e)
+        assert h["flap_per_rev"] ** 2 == pytest.approx(nu2, rel=10 * errors[-1] + 1e-12)
+    assert errors[1] < 1e-5 and errors[1] < errors[0] / 30, errors
+
+
+def test_equivalent_springs_give_back_a_hinge_springs_rates():
+    """A uniform blade on flap and lag springs at the rotor axis (e = 0):
+    ``ν_β² = 1 + K_β/(I_b Ω²)``, ``ν_ζ² = K_ζ/(I_b Ω²)``, ``I_b = mR³/3``
+    (a rigid blade, the same references), so the springs come back."""
+    kb, kz = 2.0e5, 5.0e5
+    inf = float("inf")
+    ret = (
+        rm.Retention()
+        .root_springs(k_y=inf, k_z=inf, k_xi=kz, k_beta=kb)
+        .pitch_link(k_c=1e9, e_theta=0.2)
+    )
+    h = rm.Rotor(_uniform(0.0, 1e10), ret).equivalent_hinges(rpm=300.0)
+    assert h["inertia"] == pytest.approx(10.0 * 5.0**3 / 3, rel=1e-12)
+    assert h["flap_spring"] == pytest.approx(kb, rel=1e-4)
+    assert h["lag_spring"] == pytest.approx(kz, rel=1e-4)
+
+
+def test_equivalent_hinges_of_the_bearingless_rotor(rotor):
+    # The inversion of the uniform-blade relations, by hand, from the solve's
+    # own per-rev frequencies.
+    h = rotor.equivalent_hinges(rpm=400.0)
+    m = rotor.modes(rpm=400.0)
+    nb = m.per_rev[m.kind.index("flap 1")]
+    nz = m.per_rev[m.kind.index("lag 1")]
+    assert (h["flap_per_rev"], h["lag_per_rev"]) == pytest.approx((nb, nz), rel=1e-12)
+    assert h["flap_offset"] == pytest.approx(10 * (nb**2 - 1) / (2 * nb**2 + 1), rel=1e-12)
+    assert h["lag_offset"] == pytest.approx(10 * nz**2 / (2 * nz**2 + 3), rel=1e-12)
+    assert 0.0 < h["flap_offset"] < h["lag_offset"] < 5.0
+    with pytest.raises(rm.InputError, match="rpm"):
+        rotor.equivalent_hinges(rpm=0.0)
+
+
+def test_coleman_warns_where_a_blade_modes_real_shape_leaves_much_out(rotor):
+    """The Coleman diagram keeps what each blade mode's real shape leaves
+    out of its complex mode at every speed (the blade model's own
+    ``imag_fraction`` there) and warns, naming the speed, where it passes
+    0.01."""
+    gr = rm.GroundResonance(rotor, 4, HUB)
+    rpm = np.linspace(100.0, 450.0, 8)
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        c = gr.coleman(rpm)
+    for i, r in enumerate(rpm):
+        np.testing.assert_array_equal(c.left_out[i], gr.blade_model(r)["imag_fraction"])
+    worst = c.left_out.max()
+    assert (worst > 0.01) == bool(c.warnings)
+    assert [str(w.message) for w in caught if "real shape" in str(w.message)] == c.warnings
+    for w in caught:
+        assert w.filename == __file__  # attributed to the caller's line

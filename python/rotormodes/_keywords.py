@@ -7,10 +7,27 @@ from __future__ import annotations
 
 import functools
 import inspect
+import os
 import re
+import sys
 import types
 
 _UNEXPECTED = re.compile(r"unexpected keyword argument '(\w+)'")
+_PACKAGE = os.path.dirname(os.path.abspath(__file__)) + os.sep
+
+
+def stacklevel() -> int:
+    """The ``stacklevel`` for a ``warnings.warn`` by this function's caller
+    (or by native code called from the innermost Python frame) that
+    attributes the warning to the first frame outside this package: the
+    user's line, however many of the package's frames (the keyword check's
+    among them) stand between."""
+    f = sys._getframe(1)
+    n = 1
+    while f is not None and f.f_code.co_filename.startswith(_PACKAGE):
+        f = f.f_back
+        n += 1
+    return n
 
 
 def _distance(a: str, b: str) -> int:
@@ -19,7 +36,8 @@ def _distance(a: str, b: str) -> int:
     d = [[i + j if i * j == 0 else 0 for j in range(len(b) + 1)] for i in range(len(a) + 1)]
     for i in range(1, len(a) + 1):
         for j in range(1, len(b) + 1):
-            d[i][j] = min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1]))
+            swap = a[i - 1] != b[j - 1]
+            d[i][j] = min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + swap)
             if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
                 d[i][j] = min(d[i][j], d[i - 2][j - 2] + 1)
     return d[-1][-1]

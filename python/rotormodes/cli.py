@@ -583,7 +583,8 @@ def _cmd_ground_resonance(args) -> None:
     mx, my = gr.hub_masses
     wx, wy = gr.hub_frequencies
     print(
-        f"{gr.blades} blades, {gr.blade_modes} lag mode(s) each; hub with the blades' mass: "
+        f"{gr.blades} blades, {gr.blade_modes} lag mode(s) each; hub with the blades' mass "
+        "(root hardware and flexbeams included): "
         f"M_x = {mx:.1f} kg, M_y = {my:.1f} kg; uncoupled hub frequencies "
         f"{wx:.3f}, {wy:.3f} rad/s"
     )

@@ -50,9 +50,7 @@ def add_parsers(sub, add_source, add_operating) -> None:
         type=_names,
         help="parameter names, comma-separated or the option repeated (e.g. k_c,delta3_deg)",
     )
-    s.add_argument(
-        "--n-modes", type=int, help="the lowest N modes (default: the converged ones)"
-    )
+    s.add_argument("--n-modes", type=int, help="the lowest N modes (default: the converged ones)")
     s.add_argument(
         "--all", action="store_true", help="every mode, converged or not (default: converged)"
     )

@@ -430,7 +430,7 @@ def _read_sections(path: pathlib.Path):
     return cols, lines
 
 
-def _construct(ctor, file, kwargs, basis, lines=None, stacklevel=5):
+def _construct(ctor, file, kwargs, basis, lines=None):
     """``ctor(**kwargs)``, its errors on ``file``; an error on station ``i``
     of a column (``mass[3]``) at ``lines[i]`` when the stations' lines are
     given."""
@@ -439,7 +439,7 @@ def _construct(ctor, file, kwargs, basis, lines=None, stacklevel=5):
     if basis is not None:
         kwargs["basis"] = basis
     try:
-        return _from_file(file, lambda: ctor(**kwargs), stacklevel=stacklevel)
+        return _from_file(file, lambda: ctor(**kwargs))
     except _core.InputError as e:
         line = None
         station = re.fullmatch(r"[A-Za-z_]\w*\[(\d+)\]", e.field or "")
@@ -881,7 +881,7 @@ def blade_from_elastodyn(
         **extra,
     )
     lines = [head + 3 + i for i in range(n)]
-    return _construct(_core.Blade, path, kwargs, basis, lines, stacklevel=4)
+    return _construct(_core.Blade, path, kwargs, basis, lines)
 
 
 # The SI units of the ElastoDyn columns read, as ElastoDyn's own files spell

@@ -112,7 +112,7 @@ def _parts(retention) -> list[dict]:
 # the default prefers them.
 _LAG_DAMPERS = {
     "lag_damper": ("c_xi", "N·s/m", "the lag damper `{}`'s viscous rate, along the damper"),
-    "point": ("c", "N·s/m", "the point damper `{}`'s viscous rate, at its point along its direction"),
+    "point": ("c", "N·s/m", "the point damper `{}`'s viscous rate at its point, along its axis"),
     "lag_snubber": ("c", "N·s/m", "the lag snubber `{}`'s viscous rate, along the snubber"),
     "angular": ("c", "N·m·s/rad", "the angular damper `{}`'s rate on the lag angle"),
 }
@@ -134,9 +134,15 @@ def _lag_candidates(rotor) -> list[tuple[str, str, str, float]]:
                 if d[1] < max(d[0], d[2]):
                     continue  # mostly radial or out of plane: not a lag damper
             key = f"{name}.{short}"
+            if kind == "lag_damper" and "c_xi" in params and _count(rotor, kind) == 1:
+                key = "c_xi"  # the Table-1 name, when one damper has it
             if key in params:
                 out.append((key, what.format(name), unit, params[key]))
     return out
+
+
+def _count(rotor, kind) -> int:
+    return sum(p.get("type") == kind for p in _parts(rotor.retention))
 
 
 def lag_damping_parameter(rotor) -> tuple[str, str, str]:
@@ -161,7 +167,7 @@ def lag_damping_parameter(rotor) -> tuple[str, str, str]:
 
 def _describe(rotor, parameter) -> tuple[str, str]:
     for key, what, unit, _ in _lag_candidates(rotor):
-        if parameter == key or (parameter == key.split(".")[-1] == "c_xi"):
+        if parameter == key or parameter.split(".")[-1] == key.split(".")[-1] == "c_xi":
             return what, unit
     return "", ""
 
@@ -236,6 +242,12 @@ class Coleman:
     bands: list[dict] = field(default_factory=list)
     reference: int = 0
     blades: int = 0
+    left_out: np.ndarray = field(default=None, repr=False)
+    """What each blade mode's real shape leaves out of its complex mode
+    (rpm x blade mode)."""
+    warnings: list[str] = field(default_factory=list, repr=False)
+    """Blade modes whose real shape leaves out more than 0.01 somewhere on
+    the range (a flap-lag veer; also issued as warnings)."""
 
     @property
     def omega(self) -> np.ndarray:
@@ -399,12 +411,15 @@ class GroundResonance:
 
     @property
     def hub_masses(self) -> tuple[float, float]:
-        """Hub masses with the blades' mass added (kg)."""
+        """Hub masses with the mass each blade moves added (kg): the blade's,
+        its root hardware's point masses (a cuff) and any flexbeam's, as the
+        coupled solve adds it."""
         return self._core.hub_masses
 
     @property
     def hub_frequencies(self) -> tuple[float, float]:
-        """Uncoupled hub frequencies ``√(k/M)`` with the blades' mass (rad/s)."""
+        """Uncoupled hub frequencies ``√(k/M)`` with the masses of
+        :attr:`hub_masses` (rad/s)."""
         return self._core.hub_frequencies
 
     def modes(self, rpm) -> GroundResonanceModes:
@@ -425,7 +440,11 @@ class GroundResonance:
     def coleman(self, rpm) -> Coleman:
         """A Coleman diagram over ``rpm`` (strictly increasing): every
         fixed-frame mode tracked, and the unstable bands with refined edges."""
-        return Coleman(**self._core.coleman(np.asarray(rpm, dtype=float)))
+        c = Coleman(**self._core.coleman(np.asarray(rpm, dtype=float)))
+        from .results import _warn
+
+        _warn(c.warnings)
+        return c
 
     def required_lag_damping(self, rpm, margin=0.0, parameter=None, n_rpm=41) -> LagDamping:
         """The smallest value of the lag damper parameter ``parameter`` for

@@ -48,9 +48,11 @@ def read_toml_text(path: pathlib.Path) -> str:
         ) from None
 
 
-def _from_file(path, make, stacklevel=3):
+def _from_file(path, make):
     """``make()``, its plausibility warnings re-issued naming ``path`` and
-    attributed to the caller ``stacklevel`` frames up."""
+    attributed to the first caller outside the package."""
+    from ._keywords import stacklevel
+
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always", _core.PlausibilityWarning)
         out = make()
@@ -60,7 +62,7 @@ def _from_file(path, make, stacklevel=3):
             again = _core.PlausibilityWarning(f"{path}: {m}")
             for k in ("field", "value", "unit", "usual"):
                 setattr(again, k, getattr(m, k))
-            warnings.warn(again, stacklevel=stacklevel)
+            warnings.warn(again, stacklevel=stacklevel())
         else:
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     return out

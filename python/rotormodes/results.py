@@ -55,8 +55,10 @@ def _check_units(units: str) -> None:
 
 
 def _warn(messages) -> None:
+    from ._keywords import stacklevel
+
     for m in messages:
-        warnings.warn(m, stacklevel=3)
+        warnings.warn(m, stacklevel=stacklevel())
 
 
 @dataclass(frozen=True)

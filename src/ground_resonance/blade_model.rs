@@ -59,8 +59,12 @@ impl BladeModel {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
         }
         let m = rotor.modes(op, method)?;
-        let (_, sys) = rotor.system(op, method)?;
-        let (st_q, sr_q, moving_mass) = first_moment_rows(rotor, op)?;
+        // The retention's rows once per speed (a flexbeam's reduction is
+        // the costly part): for the system and for the first moments.
+        let bm = rotor.blade_matrices(op.collective(), op.coning())?;
+        let rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
+        let sys = crate::assembly::assemble(&bm, &rows, op.omega(), method)?;
+        let (st_q, sr_q, moving_mass) = first_moment_rows_from(rotor, op, &bm, rows)?;
         // Over every coordinate: the blade's and the retention's own (a
         // flexbeam with mass), the root hardware's mass included.
         let a = &sys.a;
@@ -212,13 +216,23 @@ type Candidate = (f64, (c64, c64), Vec<c64>, String);
 /// vertical displacement) and a flexbeam with mass (docs/theory.md §7);
 /// with the mass they move, the blade's plus the hardware's and flexbeams'.
 fn first_moment_rows(rotor: &Rotor, op: &Operating) -> Result<(Vec<f64>, Vec<f64>, f64)> {
+    let bm = rotor.blade_matrices(op.collective(), op.coning())?;
+    let rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
+    first_moment_rows_from(rotor, op, &bm, rows)
+}
+
+/// [`first_moment_rows`] from the retention's rows at `op`.
+fn first_moment_rows_from(
+    rotor: &Rotor,
+    op: &Operating,
+    bm: &crate::blade::BladeMatrices,
+    mut rows: crate::retention::RootRows,
+) -> Result<(Vec<f64>, Vec<f64>, f64)> {
     let lay = rotor.blade().layout();
     let (fv, fw) = rotor.blade().first_moment_rows();
     let sb = op.coning().sin();
-    let bm = rotor.blade_matrices(op.collective(), op.coning())?;
-    let mut rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
     rows.check()?;
-    rows.keep_resolved(crate::assembly::blade_top(&bm, op.omega()));
+    rows.keep_resolved(crate::assembly::blade_top(bm, op.omega()));
     let n = lay.n() + rows.attached_len();
     let mut st = vec![0.0; n];
     let mut sw = vec![0.0; n];

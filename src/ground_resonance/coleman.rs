@@ -62,7 +62,19 @@ pub struct Coleman {
     pub reference: usize,
     /// Number of blades.
     pub blades: usize,
+    /// What each blade mode's real shape leaves out of its complex mode
+    /// ([`crate::ground_resonance::BladeModel::imag_fraction`]),
+    /// `[rpm][blade mode]`.
+    pub left_out: Vec<Vec<f64>>,
+    /// Notes: blade modes whose real shape leaves out more than
+    /// [`LEFT_OUT_LEVEL`] somewhere on the range (near a flap-lag veer).
+    pub warnings: Vec<String>,
 }
+
+/// The fraction of a blade mode's complex shape its real shape may leave
+/// out before the Coleman diagram warns: the multiblade model represents the
+/// blade by real shapes (docs/theory.md §7, "Blade modes").
+pub const LEFT_OUT_LEVEL: f64 = 0.01;
 
 impl GroundResonance {
     /// A Coleman diagram over `rpms` (strictly increasing, ≥ 0): every
@@ -71,7 +83,9 @@ impl GroundResonance {
     /// with their edges refined.
     pub fn coleman(&self, rpms: &[f64]) -> Result<Coleman> {
         check_rpms(rpms)?;
-        let steps: Vec<GrModes> = rpms.iter().map(|&r| self.modes(r)).collect::<Result<_>>()?;
+        use rayon::prelude::*;
+        // The speeds are independent solves: in parallel.
+        let steps: Vec<GrModes> = rpms.par_iter().map(|&r| self.modes(r)).collect::<Result<_>>()?;
         let n_real = |s: &GrModes| s.modes.iter().filter(|m| m.eigenvalue.im == 0.0).count();
         let reference = (0..steps.len()).rev().min_by_key(|&i| n_real(&steps[i])).unwrap_or(0);
         let curves: Vec<&GrMode> = steps[reference].modes.iter().collect();
@@ -104,6 +118,8 @@ impl GroundResonance {
             bands: vec![],
             reference,
             blades: self.blades,
+            left_out: vec![],
+            warnings: vec![],
         };
         for (s, p) in steps.iter().zip(&pick) {
             let get = |f: &dyn Fn(&GrMode) -> f64| -> Vec<f64> {
@@ -114,6 +130,20 @@ impl GroundResonance {
             c.real_part.push(get(&|m| m.real_part()));
             c.label_at.push(p.iter().map(|k| k.map_or_else(String::new, |k| s.modes[k].label.clone())).collect());
             c.rotating.push((0..nb).map(|j| s.blade.roots.get(j).map_or(f64::NAN, |r| r.0.im)).collect());
+        }
+        c.left_out = steps.iter().map(|s| s.blade.imag_fraction.clone()).collect();
+        for j in 0..nb {
+            let worst = (0..steps.len())
+                .filter_map(|i| c.left_out[i].get(j).map(|&f| (f, rpms[i])))
+                .max_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((f, r)) = worst.filter(|w| w.0 > LEFT_OUT_LEVEL) {
+                c.warnings.push(format!(
+                    "blade mode {} ({}): its real shape leaves out {f:.3} of the complex mode at {r:.1} rpm \
+                     (more than {LEFT_OUT_LEVEL}; a flap-lag veer): the coupled modes near there are approximate",
+                    j + 1,
+                    c.blade_names.get(j).map_or("", String::as_str),
+                ));
+            }
         }
         c.bands = self.bands(rpms, &steps)?;
         Ok(c)

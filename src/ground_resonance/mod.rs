@@ -21,7 +21,7 @@ mod hub;
 mod multiblade;
 
 pub use blade_model::BladeModel;
-pub use coleman::{Band, Coleman};
+pub use coleman::{Band, Coleman, LEFT_OUT_LEVEL};
 pub use hub::{Hub, HUB_DAMPING_RATIO, HUB_KEYS, HUB_MASS_RATIO};
 pub use multiblade::{fixed_frame, GrKind, GrMode, GrModes};
 
@@ -190,8 +190,9 @@ impl GroundResonance {
     /// e.g. `angular.c`) for which every fixed-frame mode keeps a damping
     /// ratio of at least `margin` over `[lo, hi]` rpm (`n_rpm` speeds, local
     /// minima refined). Root finding on the least damping ratio: bracketed
-    /// from the rotor's value by doubling or halving, then bisection to a
-    /// relative 1e-6 (docs/theory.md §7, "Required lag damping").
+    /// from the rotor's value by halving or by secant steps upwards (at
+    /// least doubling), then the Illinois method to a relative 1e-6
+    /// (docs/theory.md §7, "Required lag damping").
     pub fn required_lag_damping(
         &self,
         lo: f64,
@@ -255,9 +256,17 @@ impl GroundResonance {
                 (fail, pass) = (f, p);
             } else {
                 let mut f = (probe, h(&w));
+                let mut last = (0.0, h(&zero));
                 let mut found = None;
                 for _ in 0..80 {
-                    probe *= 2.0;
+                    // The secant through the last two failing values, half
+                    // as far again beyond its root (the damping ratio grows
+                    // about linearly with a small rate), between doubling
+                    // and a thousandfold step: few solves to a bracket.
+                    let slope = (f.1 - last.1) / (f.0 - last.0);
+                    let guess = if slope > 0.0 { f.0 - 1.5 * f.1 / slope } else { 2.0 * probe };
+                    last = f;
+                    probe = guess.clamp(2.0 * probe, 1000.0 * probe);
                     w = worst(probe)?;
                     if h(&w) > 0.0 {
                         found = Some((probe, h(&w), w.clone()));
@@ -332,20 +341,23 @@ fn check_rpms(rpms: &[f64]) -> Result<()> {
 }
 
 fn least_damping_of(
-    solve: &dyn Fn(f64) -> Result<GrModes>,
+    solve: &(dyn Fn(f64) -> Result<GrModes> + Sync),
     lo: f64,
     hi: f64,
     n_rpm: usize,
 ) -> Result<(f64, f64, String, usize)> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
     let n = if hi > lo { n_rpm.max(2) } else { 1 };
     let grid: Vec<f64> = (0..n).map(|i| if n == 1 { lo } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect();
-    let evals = std::cell::Cell::new(0usize);
+    let evals = AtomicUsize::new(0);
     let at = |r: f64| -> Result<(f64, String)> {
-        evals.set(evals.get() + 1);
+        evals.fetch_add(1, Ordering::Relaxed);
         let s = solve(r)?;
         Ok(s.least_damped().map(|(z, m)| (z, m.label.clone())).unwrap_or((f64::INFINITY, String::new())))
     };
-    let vals: Vec<(f64, String)> = grid.iter().map(|&r| at(r)).collect::<Result<_>>()?;
+    // The grid's speeds are independent solves: in parallel.
+    let vals: Vec<(f64, String)> = grid.par_iter().map(|&r| at(r)).collect::<Result<_>>()?;
     let mut best = (f64::INFINITY, lo, String::new());
     for i in 0..n {
         if vals[i].0 < best.0 {
@@ -366,5 +378,5 @@ fn least_damping_of(
             }
         }
     }
-    Ok((best.0, best.1, best.2, evals.get()))
+    Ok((best.0, best.1, best.2, evals.load(Ordering::Relaxed)))
 }

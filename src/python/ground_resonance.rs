@@ -108,6 +108,8 @@ fn coleman_dict<'py>(py: Python<'py>, c: &Coleman) -> PyResult<Bound<'py, PyDict
     d.set_item("hub_frequencies", c.hub_frequencies)?;
     d.set_item("reference", c.reference)?;
     d.set_item("blades", c.blades)?;
+    d.set_item("left_out", grid(py, &c.left_out))?;
+    d.set_item("warnings", c.warnings.clone())?;
     let bands = pyo3::types::PyList::empty(py);
     for b in &c.bands {
         let e = PyDict::new(py);

@@ -56,8 +56,15 @@ pub(crate) fn warn_implausible(
         w.setattr("value", n.value)?;
         w.setattr("unit", n.unit)?;
         w.setattr("usual", n.usual)?;
+        // Attributed to the first frame outside the package (the caller's
+        // line, past the keyword check's wrapper).
+        let level = py
+            .import("rotormodes._keywords")
+            .and_then(|m| m.getattr("stacklevel")?.call0())
+            .and_then(|x| x.extract::<i64>())
+            .unwrap_or(1);
         let kw = PyDict::new(py);
-        kw.set_item("stacklevel", 1)?;
+        kw.set_item("stacklevel", level)?;
         warn.call((w,), Some(&kw))?;
     }
     Ok(())

@@ -117,6 +117,41 @@ impl Rotor {
         Ok(Modes { inner: modes })
     }
 
+    /// Equivalent hinge offsets and root spring rates at `rpm` (> 0) from
+    /// the rotating first flap and lag frequencies, the uniform-blade
+    /// relations the industry quotes them with (docs/theory.md, "Equivalent
+    /// hinges"): a dict of `rpm`, `flap_per_rev`, `lag_per_rev`,
+    /// `flap_offset`, `lag_offset` (m from the rotor axis), `flap_spring`,
+    /// `lag_spring` (N·m/rad, a hinge on the rotor axis) and `inertia` (the
+    /// blade's `∫ m r² dr`, kg·m²). `collective_deg`, `coning_deg` default to
+    /// the stored operating point.
+    #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
+    fn equivalent_hinges<'py>(
+        &self,
+        py: Python<'py>,
+        rpm: &Bound<'py, PyAny>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
+        let method = Method::parse(method)?;
+        let rotor = &self.inner;
+        op.check()?;
+        super::warn_speed(py, rotor, [op.rpm])?;
+        let h = py.detach(|| rotor.equivalent_hinges(&op, method))?;
+        let d = PyDict::new(py);
+        d.set_item("rpm", h.rpm)?;
+        d.set_item("flap_per_rev", h.flap_per_rev)?;
+        d.set_item("lag_per_rev", h.lag_per_rev)?;
+        d.set_item("flap_offset", h.flap_offset)?;
+        d.set_item("lag_offset", h.lag_offset)?;
+        d.set_item("flap_spring", h.flap_spring)?;
+        d.set_item("lag_spring", h.lag_spring)?;
+        d.set_item("inertia", h.inertia)?;
+        Ok(d)
+    }
+
     /// The same blade (sharing its modal matrices) on another retention.
     fn with_retention(&self, retention: &Bound<'_, PyAny>) -> PyResult<Rotor> {
         let r =

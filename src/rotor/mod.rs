@@ -12,9 +12,11 @@ use crate::error::{Error, Result};
 use crate::modes::Modes;
 use crate::retention::{Retention, RootInertia, RootRows};
 
+mod hinges;
 mod operating;
 mod reduced;
 
+pub use hinges::EquivalentHinges;
 pub use operating::{Operating, MAX_RPM};
 pub(crate) use reduced::{product, Light, Reduced};
 
