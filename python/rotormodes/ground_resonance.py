@@ -184,7 +184,8 @@ class LagDamping:
     ``parameter`` is the damper parameter's name; ``worst_damping_ratio``,
     ``worst_rpm`` (rpm) and ``worst_label`` the least damped mode at
     ``value``; ``margin`` the damping ratio asked for; ``evaluations`` the
-    number of damper values solved."""
+    number of speed solves spent; ``element`` the damper the parameter
+    belongs to, in words, and ``unit`` the unit of ``value``."""
 
     parameter: str
     value: float
@@ -196,10 +197,7 @@ class LagDamping:
     undamped_worst: float
     evaluations: int
     unit: str = ""
-    """The unit of ``value`` (e.g. ``N·s/m`` for a point damper, at its
-    point along its direction)."""
     element: str = ""
-    """What the parameter is, in words (the damper it belongs to)."""
 
     def __float__(self) -> float:
         return float(self.value)
@@ -224,7 +222,11 @@ class Coleman:
     "regressing lag", ...); ``blade_mode``, ``harmonic`` and ``blade_kind``
     each curve's blade mode (from 1; 0 for hub), multiblade harmonic and the blade
     mode's name; ``reference`` the index of the reference speed;
-    ``blades`` the number of blades.
+    ``blades`` the number of blades. ``left_out`` (rpm x blade mode) is
+    what each blade mode's real shape leaves out of its complex mode, and
+    ``warnings`` names each blade mode where that passes 0.01 (near a
+    flap-lag veer the coupled modes there are approximate; also issued as
+    warnings by :meth:`GroundResonance.coleman`).
     """
 
     rpm: np.ndarray
@@ -243,11 +245,7 @@ class Coleman:
     reference: int = 0
     blades: int = 0
     left_out: np.ndarray = field(default=None, repr=False)
-    """What each blade mode's real shape leaves out of its complex mode
-    (rpm x blade mode)."""
     warnings: list[str] = field(default_factory=list, repr=False)
-    """Blade modes whose real shape leaves out more than 0.01 somewhere on
-    the range (a flap-lag veer; also issued as warnings)."""
 
     @property
     def omega(self) -> np.ndarray:

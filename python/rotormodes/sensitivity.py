@@ -42,8 +42,10 @@ class Sensitivities:
     modes' names), ``eigenvalues`` (``λ``, rad/s), ``warnings`` (the masked
     entries and other notes), ``residual`` (the largest normwise backward
     error of the right and left eigenvectors), the operating point ``rpm``,
-    ``collective_deg``, ``coning_deg``, and ``normalized_frequency``,
-    ``normalized_damping_ratio`` (as :meth:`normalized` returns them).
+    ``collective_deg``, ``coning_deg``, ``normalized_frequency``,
+    ``normalized_damping_ratio`` (as :meth:`normalized` returns them), and
+    ``converged`` (each mode within the basis's reach, as
+    ``Modes.converged``; :meth:`table` shows those by default).
     """
 
     parameters: list[str]

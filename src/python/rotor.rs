@@ -124,7 +124,7 @@ impl Rotor {
     /// `flap_offset`, `lag_offset` (m from the rotor axis), `flap_spring`,
     /// `lag_spring` (N·m/rad, a hinge on the rotor axis) and `inertia` (the
     /// blade's `∫ m r² dr`, kg·m²). `collective_deg`, `coning_deg` default to
-    /// the stored operating point.
+    /// the stored operating point; `method` is the solve's, as in `modes`.
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn equivalent_hinges<'py>(
         &self,

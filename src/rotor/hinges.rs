@@ -64,7 +64,11 @@ impl Rotor {
     pub fn equivalent_hinges(&self, op: &Operating, method: Method) -> Result<EquivalentHinges> {
         op.check()?;
         if !(op.rpm > 0.0) {
-            return Err(Error::invalid("rpm", op.rpm, "a rotor speed > 0 (the offsets follow from per-rev frequencies)"));
+            return Err(Error::invalid(
+                "rpm",
+                op.rpm,
+                "a rotor speed > 0 (the offsets follow from per-rev frequencies)",
+            ));
         }
         let m = self.modes(op, method)?;
         let f = m.frequency();
