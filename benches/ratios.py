@@ -1,6 +1,7 @@
-"""Prints the ratios of the criterion benchmarks (run `cargo bench` first):
-each of our timings over the faer baseline of the same group, and thread
-scaling. Reads target/criterion/*/*/new/estimates.json (point estimates)."""
+"""Prints the ratios of the criterion benchmarks (run
+`cargo bench -p rotormodes-benches` first): each of our timings over the
+faer baseline of the same group, and thread scaling. Reads
+target/criterion/*/*/new/estimates.json (point estimates)."""
 
 import json
 import pathlib

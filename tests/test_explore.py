@@ -57,6 +57,22 @@ def test_slider_ranges_follow_the_declared_kind():
     assert not parameter_range("snubber_damper.loss_factor", 0.5).log
 
 
+def test_slider_ranges_follow_the_declared_units():
+    # The units come from the elements' declarations (docs/input-format.md's
+    # table): a flexbeam's mass and inertias never go below zero, a pitch
+    # link's rate is on a log scale, an angle moves by degrees.
+    rotor = load(example_path("bearingless"))
+    units = rotor.retention.param_units
+    assert units["pitch_link.k_c"] == "N/m" and units["pitch_link.delta3_deg"] == "deg"
+    ex = Explorer(rotor)
+    for name, p in ex.parameters.items():
+        if units.get(name, "").startswith("kg"):
+            assert p.lo >= 0.0, (name, p)
+    assert ex.parameters["pitch_link.k_c"].log
+    d = ex.parameters["pitch_link.delta3_deg"]
+    assert not d.log and d.hi - d.lo == 60.0
+
+
 def test_compute_is_the_rotors_own_solve():
     rotor = load_example("bearingless")
     ex = Explorer(rotor, n_speeds=9)
@@ -95,6 +111,19 @@ def test_save_writes_the_design_as_toml(tmp_path):
     assert back.operating == {"rpm": 380.0, "collective_deg": 6.0, "coning_deg": 0.0}
     m0 = ex.rotor().modes(rpm=380.0, collective_deg=6.0)
     np.testing.assert_allclose(back.modes(rpm=380.0).frequency, m0.frequency, rtol=1e-12)
+
+
+def test_save_keeps_the_source_files_other_tables(tmp_path):
+    # The rotor's TOML holds no [aerodynamics]; the saved design keeps the
+    # source file's, so its blade count and hover inputs survive a reload.
+    tomllib = pytest.importorskip("tomllib")
+    src = example_path("bearingless")
+    ex = Explorer(load(src), source=src)
+    ex.set("pitch_link.k_c", 2.0e6)
+    saved = tomllib.loads(ex.save(tmp_path / "d.toml").read_text())
+    original = tomllib.loads(pathlib.Path(src).read_text())
+    assert saved["aerodynamics"] == original["aerodynamics"]
+    assert Explorer(load(tmp_path / "d.toml"), source=tmp_path / "d.toml").blades == ex.blades
 
 
 def test_mode_rows_format():

@@ -64,18 +64,39 @@ def _short(name: str) -> str:
     return name.rsplit(".", 1)[-1].split("[", 1)[0]
 
 
-def parameter_range(name: str, value: float, steps: int = 41) -> Parameter:
-    """The slider of a retention parameter ``name`` at ``value``: the rule
-    (docs/explore.md) by the parameter's name — rates and stiffnesses
-    (``k…``, ``c…``, ``ei…``, ``gj…``, inertias) on a log scale over two
-    decades around the value (from 1 to 10⁶ with 0 first when the value is
-    0); angles (``…_deg``) ±30° around it; dimensionless shares from 0 to
-    twice the value (at least 1); anything else (positions, masses,
-    lengths) from 0 to twice the value, or ±(abs(v) + 0.1) around it when the
-    value is negative or may change sign."""
+#: Units (from the elements' declarations) of rates and stiffnesses.
+LOG_UNITS = ("N/m", "N·m/rad", "N·s/m", "N·m·s/rad", "N·m²", "N")
+
+
+def parameter_range(name: str, value: float, steps: int = 41, unit: str | None = None) -> Parameter:
+    """The slider of a retention parameter ``name`` at ``value``, by its SI
+    ``unit`` (``Retention.param_units``, the element's declaration; by the
+    name when None): the rule of docs/explore.md — rates and stiffnesses
+    (N/m, N·m/rad, N·s/m, N·m², N; names ``k…``, ``c…``, ``ei…``, ``gj…``)
+    on a log scale over two decades around the value (from 1 to 10⁶ with 0
+    first when the value is 0); masses and inertias (kg…) never below 0
+    (two decades around the value, or 0 to 10 kg / 1 kg·m² from 0); angles
+    (deg) ±30° around the value; dimensionless shares from 0 to twice the
+    value (at least 1); anything else (positions, lengths) from 0 to twice
+    the value, or ±(abs(v) + 0.1) around it when the value is negative or
+    may change sign."""
     short = _short(name)
     v = float(value)
-    if short.startswith(LOG_PREFIXES) and short not in RATIOS:
+    if unit is not None and unit.startswith("kg"):
+        if v > 0:
+            opts = np.geomspace(v / 10, v * 10, steps)
+            opts[steps // 2] = v
+            return Parameter(name, v, float(opts[0]), float(opts[-1]), True, opts.tolist())
+        return Parameter(name, v, 0.0, 10.0 if unit == "kg" else 1.0, False)
+    if unit is not None:
+        log = unit in LOG_UNITS
+        if unit == "deg":
+            short = "_deg"
+        elif unit == "1" and short not in SKIPPED:
+            return Parameter(name, v, 0.0, max(1.0, 2 * v), False)
+    else:
+        log = short.startswith(LOG_PREFIXES) and short not in RATIOS
+    if log:
         if v > 0:
             opts = np.geomspace(v / 10, v * 10, steps)
             opts[steps // 2] = v
@@ -166,8 +187,9 @@ class Explorer:
         self.n_speeds = int(n_speeds)
         self.n_modes = int(n_modes)
         self.parameters: dict[str, Parameter] = {}
+        units = rotor.retention.param_units
         for name, value in design_parameters(rotor).items():
-            self.parameters[name] = parameter_range(name, value)
+            self.parameters[name] = parameter_range(name, value, unit=units.get(name))
         self.parameters["rpm"] = Parameter("rpm", rpm, 0.3 * rpm, self.rpm_max, False)
         coll, con = float(op["collective_deg"]), float(op["coning_deg"])
         self.parameters["collective_deg"] = Parameter(
@@ -274,7 +296,9 @@ class Explorer:
     def to_toml(self) -> str:
         """The current design as an input file (docs/input-format.md): the
         rotor's TOML with the retention's parameters and the ``[operating]``
-        point set here."""
+        point set here, followed by the source file's tables the rotor does
+        not hold (``[aerodynamics]``: the blade count and the hover inputs),
+        as written there."""
         text = self.rotor().to_toml()
         op = self.operating
         table = (
@@ -291,7 +315,10 @@ class Explorer:
             if not skip:
                 out.append(line)
         body = "".join(out).rstrip("\n")
-        return f"{body}\n\n{table}"
+        kept = _other_tables(
+            self.source, {_top(s) for s in map(str.strip, lines) if s.startswith("[")}
+        )
+        return f"{body}\n\n{table}" + (f"\n{kept}" if kept else "")
 
     def save(self, path) -> pathlib.Path:
         """Writes :meth:`to_toml` to ``path``; returns the path."""
@@ -617,3 +644,24 @@ def serve(
 
 
 _core.Rotor.explore = _explore
+
+
+def _top(header: str) -> str:
+    """The top-level table of a TOML header line (``[[retention]]`` →
+    ``retention``, ``[blade.uniform]`` → ``blade``)."""
+    return header.strip("[] \t").split(".")[0].strip()
+
+
+def _other_tables(source, skip: set[str]) -> str:
+    """The text of the tables of the file ``source`` (None: none) whose
+    top-level name is not in ``skip``, in the file's order."""
+    if not source:
+        return ""
+    out, keep = [], False
+    for line in pathlib.Path(source).read_text().splitlines(keepends=True):
+        s = line.strip()
+        if s.startswith("["):
+            keep = _top(s.split("#")[0]) not in skip
+        if keep:
+            out.append(line)
+    return "".join(out).strip("\n") + "\n" if out else ""

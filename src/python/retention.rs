@@ -461,6 +461,18 @@ impl Retention {
         Ok(d)
     }
 
+    /// The SI unit of each design parameter, by name (as `params`), from
+    /// its element's declaration: `"1"` dimensionless, `"deg"` where the
+    /// name says so.
+    #[getter]
+    fn param_units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for n in self.inner.param_names() {
+            d.set_item(&n, self.inner.param_unit(&n)?)?;
+        }
+        Ok(d)
+    }
+
     /// The retention as `[[retention]]` TOML tables.
     fn to_toml(&self) -> PyResult<String> {
         Ok(self.inner.to_toml()?)

@@ -111,7 +111,7 @@ impl HardwareMass {
 }
 
 impl super::Declared for HardwareMass {
-    const DOC: &'static str = "Root hardware: a rigid mass with rotary inertia on the root body, its centrifugal force added to the tension a flexstrap or hinge cuff carries (docs/theory.md §3, \"Root hardware mass\").";
+    const DOC: &'static str = "Root hardware: a rigid mass with rotary inertia on the root body, its centrifugal force added to the tension a flexstrap or hinge cuff carries.";
     const PARAMS: &'static [super::Param] = {
         use super::{Fallback, Param, Shape};
         &[

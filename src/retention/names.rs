@@ -21,6 +21,21 @@ impl Retention {
         out
     }
 
+    /// The SI unit of a named design parameter, from its element's
+    /// declaration (`"1"`: dimensionless; `"deg"` where the name says so).
+    pub fn param_unit(&self, name: &str) -> Result<&'static str> {
+        for p in &self.parts {
+            for (n, _) in p.kind.element().params() {
+                if matches_name(p, n, name) {
+                    let declared = PartKind::entry(p.kind.type_name())
+                        .and_then(|e| e.params.iter().find(|q| q.design.contains(&n)));
+                    return Ok(declared.map_or("1", |q| q.unit));
+                }
+            }
+        }
+        Err(self.unknown(name))
+    }
+
     /// The value of a named parameter (the first part that has it).
     pub fn param(&self, name: &str) -> Result<f64> {
         for p in &self.parts {

@@ -1,6 +1,5 @@
 //! Analyses: divergence, tracking, coupling ratios, rigid references, input files.
 
-
 use approx::assert_relative_eq;
 use rotormodes::analysis::{self, assign, campbell, divergence, rigid_divergence_2dof};
 use rotormodes::retention::{LagDamper, LagSnubber, RootSprings};

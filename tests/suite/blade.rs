@@ -1,9 +1,8 @@
 #![allow(clippy::needless_range_loop)]
 //! Blade model and solver against published values and closed forms.
 
-
-use approx::assert_relative_eq;
 use crate::common::{log_slope, rel, FeBeam};
+use approx::assert_relative_eq;
 use rotormodes::{paper, Blade, Family, Method, ModeCounts, Operating, Retention, Rotor, Sections};
 use std::f64::consts::PI;
 

@@ -3,7 +3,6 @@
 //! finite-element model written in `tests/suite/common`, the published tables of
 //! Wright et al. (1982) and Bir (2010), and the converged cantilever basis.
 
-
 use crate::common::{log_slope, rel, FeBeam};
 use rotormodes::blade::Basis;
 use rotormodes::retention::RootSprings;

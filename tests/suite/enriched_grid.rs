@@ -4,7 +4,6 @@
 //! frequencies (relative) and damping ratios (absolute), against the
 //! converged cantilever basis (30, 30, 20) — an independent discretization.
 
-
 /// A blade of the grid as a function of its mode counts.
 type BladeOf = Box<dyn Fn(ModeCounts) -> Blade>;
 

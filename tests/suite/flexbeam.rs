@@ -2,7 +2,6 @@
 //! The flexbeam (docs/theory.md §3, "Flexbeam") and the tension shared by
 //! parallel tension paths ("Load paths").
 
-
 use crate::common::rel;
 use faer::prelude::Solve;
 use rotormodes::retention::{tension_beam, Flexbeam, Flexstrap, PitchLink, Profile, RootStiffness};

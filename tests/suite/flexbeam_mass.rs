@@ -6,7 +6,6 @@
 //! blade tip; the closed-form two-segment torsion shaft; and the massless
 //! flexbeam's Riccati condensation.
 
-
 use crate::common::{rel, FeBeam};
 use rotormodes::blade::Basis;
 use rotormodes::ground_resonance::{GroundResonance, Hub};

@@ -1,7 +1,6 @@
 //! Root hardware mass (docs/theory.md §3, "Root hardware mass") against
 //! closed-form rigid-blade results.
 
-
 use crate::common::rel;
 use rotormodes::retention::{Angular, Flexstrap, HardwareMass, Hinge};
 use rotormodes::{AngularDof, Blade, Error, Family, HingeKind, Method, ModeCounts, Modes, Operating, Retention, Rotor};

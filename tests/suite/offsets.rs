@@ -5,7 +5,6 @@
 //! (`tests/suite/common/coupled.rs`), itself checked against Dokumaci's exact
 //! solution.
 
-
 use crate::common::coupled::{gyroscopic_frequencies, symmetric_frequencies, CoupledBeam, Dokumaci};
 use crate::common::rel;
 use faer::Mat;

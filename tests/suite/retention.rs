@@ -1,9 +1,8 @@
 #![allow(clippy::needless_range_loop)]
 //! Root retention systems: elements, both formulations, the paper's cases.
 
-
-use approx::assert_relative_eq;
 use crate::common::{rel, FeBeam};
+use approx::assert_relative_eq;
 use rotormodes::analysis::{rigid_divergence_2dof, rigid_lag_sdof};
 use rotormodes::retention::{tension_beam, HingeKind};
 use rotormodes::retention::{Angular, Hinge, LagDamper, LagSnubber, PitchLink, Point, RootSprings, RootStiffness};
