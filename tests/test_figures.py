@@ -136,6 +136,21 @@ def test_campbell_figures(campbell, units, damping):
     plt.close(fig)
 
 
+def test_blade_count_checked_and_its_line_drawn_past_six(campbell):
+    _, _, c = campbell
+    ax = c.plot(blades=7)
+    lw = {ln.get_gid(): ln.get_linewidth() for ln in ax.lines if ln.get_gid()}
+    assert lw["per-rev-7"] > lw["per-rev-6"]
+    plt.close(ax.figure)
+    for bad, cls in ((0, rm.InputError), (-2, rm.InputError), ("x", rm.InputTypeError)):
+        with pytest.raises(cls, match="blades") as e:
+            c.plot(blades=bad)
+        assert e.value.field == "blades"
+    with pytest.raises(rm.InputTypeError, match="blades"):
+        c.plot(blades=2.5)
+    plt.close("all")
+
+
 def test_veering_marked_where_the_branches_exchange_character():
     from test_campbell import _twisted_blade
 

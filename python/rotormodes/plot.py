@@ -243,6 +243,17 @@ def campbell(
     """A Campbell diagram of ``c`` (a :class:`rotormodes.Campbell`); the
     arguments are :meth:`rotormodes.Campbell.plot`'s. Returns the frequency
     axes."""
+    if blades is not None:
+        if isinstance(blades, bool) or not isinstance(blades, (int, np.integer)):
+            err = _core.InputTypeError(f"`blades` must be a whole number of blades, got {blades!r}")
+            err.field, err.value = "blades", repr(blades)
+            raise err
+        if blades < 1:
+            err = _core.InputError(f"`blades` = {blades}: a rotor has at least one blade")
+            err.field, err.value = "blades", str(blades)
+            raise err
+        # The blade-count line is drawn even beyond the default 1-6/rev.
+        per_rev = tuple(sorted(set(per_rev) | {int(blades)}))
     op = c.operating_rpm if operating_rpm is None else operating_rpm
     if units is None:
         units = "per_rev" if op else "rad/s"
