@@ -18,7 +18,7 @@ import numpy as np
 from . import _core
 
 # BModes section columns and tip-mass fields we now read (the rest of the
-# deck is read by formats.py).
+# deck is read by rotormodes.formats).
 OFFSET_COLUMNS = {"cg_offst": "cg_offset", "tc_offst": "tension_offset", "sc_offst": "shear_offset"}
 TIP_PRODUCTS = ("ixy_tip", "izx_tip", "iyz_tip")
 
