@@ -1,7 +1,9 @@
-"""What the package writes besides numbers: CSV files and progress bars.
+"""What the package writes besides numbers: CSV files, table cells and
+progress bars.
 
-One CSV writer (``rotormodes campbell/sweep --csv`` and the paper report)
-and one progress bar (the report and :func:`rotormodes.distributed.sweep`).
+One CSV writer (``rotormodes campbell/sweep --csv`` and the paper report),
+one fixed-point cell format (the command line's tables) and one progress bar
+(the report and :func:`rotormodes.distributed.sweep`).
 """
 
 from __future__ import annotations
@@ -19,6 +21,12 @@ def write_csv(path, header, rows) -> None:
         w = csv.writer(f)
         w.writerow(header)
         w.writerows(rows)
+
+
+def fixed(x: float, digits: int) -> str:
+    """``x`` with ``digits`` decimals, never a negative zero."""
+    t = f"{x:.{digits}f}"
+    return t[1:] if t.startswith("-") and not t.strip("-0.") else t
 
 
 class Progress:
