@@ -158,7 +158,7 @@ def main():
     bm = rotor.blade.matrices()
     S = case_i_numpy(bm, 0.1749e7, 0.0, OM)
     t_lapack, _ = fastest("scipy.linalg.eig", lambda: scipy.linalg.eig(S), repeat=7, number=200)
-    t_faer = best(lambda: _core._faer_eig(S), repeat=7, number=200)
+    t_faer = best(lambda: _core._bench.faer_eig(S), repeat=7, number=200)
     row("faer bare eig (values + vectors)", t_faer, t_lapack, "scipy.linalg.eig (LAPACK)")
     t_modes = best(lambda: rotor.modes(rpm=RPM), repeat=7, number=200)
     row("rotor.modes(rpm) with shapes and names", t_modes, t_lapack, "scipy.linalg.eig (LAPACK)")

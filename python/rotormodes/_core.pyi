@@ -3,6 +3,7 @@
 from collections.abc import Iterable, Sequence
 from os import PathLike
 from pathlib import Path
+from types import ModuleType
 from typing import Any, final
 
 import numpy as np
@@ -13,6 +14,9 @@ from .results import Campbell, Sweep
 from .sensitivity import Sensitivities, Solved
 
 __version__: str
+# Benchmark hooks (benches/compare.py): `_bench.faer_eig(a)`, faer's bare
+# eigenvalues of a square float64 matrix (complex128 array).
+_bench: ModuleType
 __all__ = [
     "Aerodynamics",
     "Hover",
@@ -26,7 +30,7 @@ __all__ = [
     "Modes",
     "_GroundResonance",
     "paper_case",
-    "_faer_eig",
+    "_bench",
     "_placement",
     "_sensitivities",
     "_solve_for",
@@ -589,7 +593,6 @@ class Rotor:
 
 def paper_case(name: str, modes: _Modes3 | None = None, **overrides: float) -> Rotor: ...
 def paper_tables() -> dict[str, dict[str, dict[str, float | tuple[float, ...]]]]: ...
-def _faer_eig(a: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]: ...
 def _placement(
     rpm: _ArrayLike,
     frequency: _ArrayLike,

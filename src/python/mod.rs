@@ -1,6 +1,7 @@
 //! PyO3 bindings (feature `python`): conversion, GIL release and
 //! exceptions only; every number is computed by the Rust core.
 
+mod bench;
 mod blade;
 mod blade_geometry;
 mod convert;
@@ -14,7 +15,6 @@ mod retention;
 mod rotor;
 mod sensitivity;
 
-use numpy::{Complex64, IntoPyArray, PyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
@@ -118,18 +118,6 @@ fn paper_case(
     Ok(rotor::Rotor { inner: crate::paper::case(name, modes, &refs)? })
 }
 
-/// Benchmark hook: faer's bare eigen-decomposition (values and right
-/// vectors) of a square matrix, for `benches/compare.py` to time against
-/// LAPACK in the same process. Returns the eigenvalues.
-#[pyfunction]
-fn _faer_eig<'py>(py: Python<'py>, a: numpy::PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
-    let a = a.as_array();
-    let m = faer::Mat::<f64>::from_fn(a.nrows(), a.ncols(), |i, j| a[(i, j)]);
-    let e = py.detach(|| m.eigen()).map_err(|e| SolverError::new_err(format!("{e:?}")))?;
-    let s: Vec<Complex64> = (0..m.nrows()).map(|i| e.S().column_vector()[i]).collect();
-    Ok(s.into_pyarray(py))
-}
-
 /// The native module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -139,12 +127,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<modes::Modes>()?;
     m.add_class::<ground_resonance::GroundResonance>()?;
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
-    m.add_function(wrap_pyfunction!(_faer_eig, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
     hover::register(m)?;
     placement::register(m)?;
+    bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.
     for attr in ["field", "value", "line"] {
