@@ -8,6 +8,7 @@ use pyo3::types::PyDict;
 
 use super::convert::{num, operating_on, type_err, vec1};
 use super::rotor::Rotor;
+use crate::rotor::{Operating, Rotor as CoreRotor};
 use crate::Method;
 
 pub(crate) fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
@@ -20,6 +21,22 @@ pub(crate) fn names(obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
         out.push(item?.extract::<String>().map_err(|_| err())?);
     }
     Ok(out)
+}
+
+/// What both design studies check first, in this order: the rotor, its
+/// operating point at `rpm` (collective and coning in deg, default the
+/// stored ones) and the solution method.
+fn study_args<'a>(
+    rotor: &'a Bound<'_, PyAny>,
+    rpm: &Bound<'_, PyAny>,
+    collective_deg: Option<&Bound<'_, PyAny>>,
+    coning_deg: Option<&Bound<'_, PyAny>>,
+    method: &str,
+) -> PyResult<(&'a CoreRotor, Operating, Method)> {
+    let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
+    let inner = &rotor.get().inner;
+    let op = operating_on(inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
+    Ok((inner, op, Method::parse(method)?))
 }
 
 /// Data of `Rotor.sensitivities`: derivatives of every mode (the order of
@@ -35,11 +52,8 @@ pub(crate) fn _sensitivities<'py>(
     coning_deg: Option<&Bound<'py, PyAny>>,
     method: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
-    let op = operating_on(&rotor.get().inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-    let method = Method::parse(method)?;
+    let (inner, op, method) = study_args(rotor, rpm, collective_deg, coning_deg, method)?;
     let params = names(parameters)?;
-    let inner = &rotor.get().inner;
     let s = py.detach(|| {
         let refs: Vec<&str> = params.iter().map(String::as_str).collect();
         inner.sensitivities(&op, &refs, method)
@@ -108,9 +122,7 @@ pub(crate) fn _solve_for<'py>(
     method: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     use crate::analysis::Target;
-    let rotor = rotor.cast::<Rotor>().map_err(|_| type_err("rotor", "a rotormodes.Rotor", rotor))?;
-    let op = operating_on(&rotor.get().inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-    let method = Method::parse(method)?;
+    let (inner, op, method) = study_args(rotor, rpm, collective_deg, coning_deg, method)?;
     let targets: Vec<Target> =
         [damping_ratio.map(Target::DampingRatio), frequency.map(Target::Frequency), per_rev.map(Target::PerRev)]
             .into_iter()
@@ -124,7 +136,6 @@ pub(crate) fn _solve_for<'py>(
         )
         .into());
     }
-    let inner = &rotor.get().inner;
     let s = py.detach(|| inner.solve_for(&op, parameter, mode, targets[0], bounds, method))?;
     let d = PyDict::new(py);
     d.set_item("parameter", s.parameter)?;
