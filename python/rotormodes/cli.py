@@ -55,6 +55,17 @@ def parse_values(text: str) -> np.ndarray:
         ) from e
 
 
+def _add_values(p: argparse.ArgumentParser, flag: str, default: str, what: str) -> None:
+    """An option taking several values (``start:stop:count``, inclusive, or
+    ``a,b,c``; default ``default``): ``what`` they are, in its help."""
+    p.add_argument(
+        flag,
+        type=parse_values,
+        default=parse_values(default),
+        help=f"{what}: start:stop:count (inclusive) or a,b,c (default {default})",
+    )
+
+
 def _add_source(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", nargs="?", help="input file (TOML); or use --case")
     p.add_argument("--case", choices=paper.CASES, help="a built-in paper case instead of FILE")
@@ -129,12 +140,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Modes tracked over rotor speed (by shape correlation).",
     )
     _add_source(c)
-    c.add_argument(
-        "--rpm",
-        type=parse_values,
-        default=parse_values("0:400:41"),
-        help="speeds: start:stop:count (inclusive) or a,b,c (default 0:400:41)",
-    )
+    _add_values(c, "--rpm", "0:400:41", "speeds")
     _add_operating(c, rpm=False)
     c.add_argument("--n-modes", type=int, default=8, help="modes to track (default 8)")
     c.add_argument("--plot", help="write the diagram to this PNG")
@@ -200,9 +206,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_source(d)
     _add_operating(d, rpm=False)
 
-    cli_ground_resonance.add_parser(sub, _add_source, _add_operating, parse_values)
+    cli_ground_resonance.add_parser(sub, _add_source, _add_operating, _add_values)
 
-    cli_hover.add_parser(sub, _add_source, parse_values)
+    cli_hover.add_parser(sub, _add_source, _add_values)
     cli_explore.add_parser(sub)
     cli_study.add_parsers(sub, _add_source, _add_operating)
 

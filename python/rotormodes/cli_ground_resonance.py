@@ -13,7 +13,7 @@ from ._output import fixed as _fixed
 from ._output import write_csv
 
 
-def add_parser(sub, add_source, add_operating, parse_values) -> None:
+def add_parser(sub, add_source, add_operating, add_values) -> None:
     """Registers the ``ground-resonance`` subcommand."""
     g = sub.add_parser(
         "ground-resonance",
@@ -28,12 +28,7 @@ def add_parser(sub, add_source, add_operating, parse_values) -> None:
     g.add_argument(
         "--hub", required=True, help="TOML file with a [hub] table: m_x, m_y, k_x, k_y, c_x, c_y"
     )
-    g.add_argument(
-        "--rpm",
-        type=parse_values,
-        default=parse_values("0:400:81"),
-        help="speeds: start:stop:count (inclusive) or a,b,c (default 0:400:81)",
-    )
+    add_values(g, "--rpm", "0:400:81", "speeds")
     g.add_argument(
         "--blade-modes", type=int, default=1, help="rotating lag modes per blade (default 1)"
     )

@@ -11,7 +11,7 @@ import math
 from . import _core
 
 
-def add_parser(sub, add_source, parse_values) -> None:
+def add_parser(sub, add_source, add_values) -> None:
     h = sub.add_parser(
         "hover",
         help="hover aeroelastic stability over collective",
@@ -20,12 +20,7 @@ def add_parser(sub, add_source, parse_values) -> None:
     )
     add_source(h)
     h.add_argument("--rpm", type=float, help="rotor speed, rpm (default: the file's [operating])")
-    h.add_argument(
-        "--collective",
-        type=parse_values,
-        default=parse_values("0:12:13"),
-        help="collectives (deg): start:stop:count (inclusive) or a,b,c (default 0:12:13)",
-    )
+    add_values(h, "--collective", "0:12:13", "collectives (deg)")
     h.add_argument(
         "--precone-deg",
         type=float,
