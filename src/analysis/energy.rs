@@ -17,7 +17,7 @@ use crate::retention::{Retention, RootFrame, RootRows};
 /// modal matrices (shared, not copied).
 #[derive(Debug, Clone)]
 pub(crate) struct EnergyContext {
-    pub(crate) retention: Retention,
+    pub(crate) retention: std::sync::Arc<Retention>,
     /// The root tension per `Ω²` of the blade alone (kg·m).
     pub(crate) blade_tension: f64,
     pub(crate) omega: f64,

@@ -43,7 +43,9 @@ fn constraint_key(collective: f64, coning: f64, rows: &RootRows) -> Vec<u64> {
 #[derive(Debug, Clone)]
 pub struct Rotor {
     blade: Arc<Blade>,
-    retention: Retention,
+    /// Shared, not copied, by the rotors made from this one and by the
+    /// energy context of each solve's [`Modes`].
+    retention: Arc<Retention>,
     cache: Arc<Mutex<Cache>>,
     operating: Option<Operating>,
 }
@@ -51,18 +53,23 @@ pub struct Rotor {
 impl Rotor {
     /// A rotor of `blade` on `retention` ([`Retention::clamped`] for a cantilever).
     pub fn new(blade: Blade, retention: Retention) -> Self {
-        Rotor { blade: Arc::new(blade), retention, cache: Arc::default(), operating: None }
+        Rotor { blade: Arc::new(blade), retention: Arc::new(retention), cache: Arc::default(), operating: None }
     }
 
     /// The same blade (and its cached modal matrices) on another retention.
     pub fn with_retention(&self, retention: Retention) -> Rotor {
-        Rotor { blade: self.blade.clone(), retention, cache: self.cache.clone(), operating: self.operating }
+        Rotor {
+            blade: self.blade.clone(),
+            retention: Arc::new(retention),
+            cache: self.cache.clone(),
+            operating: self.operating,
+        }
     }
 
     /// The same blade and retention with another basis size (a new blade,
     /// so a new matrix cache).
     pub fn with_modes(&self, modes: crate::blade::ModeCounts) -> Result<Rotor> {
-        Ok(Rotor::new(self.blade.with_modes(modes)?, self.retention.clone()).with_operating_opt(self.operating))
+        Ok(self.on_blade(self.blade.with_modes(modes)?).with_operating_opt(self.operating))
     }
 
     /// The same rotor with a default operating point (the one an input file
@@ -78,11 +85,16 @@ impl Rotor {
         if b.basis().follows_operating() {
             if let Ok(nb) = b.at_operating(operating.collective_deg, operating.coning_deg) {
                 if nb.reference_basis() != b.reference_basis() {
-                    return Rotor::new(nb, self.retention.clone()).with_operating_opt(Some(operating));
+                    return self.on_blade(nb).with_operating_opt(Some(operating));
                 }
             }
         }
         self.with_operating_opt(Some(operating))
+    }
+
+    /// Another blade (so a new matrix cache) on this rotor's retention.
+    fn on_blade(&self, blade: Blade) -> Rotor {
+        Rotor { blade: Arc::new(blade), retention: self.retention.clone(), cache: Arc::default(), operating: None }
     }
 
     fn with_operating_opt(&self, operating: Option<Operating>) -> Rotor {
