@@ -1,6 +1,28 @@
 """Shared fixtures of the Python tests."""
 
+import subprocess
+import sys
+
 import pytest
+from shared_build import built_once
+
+
+@pytest.fixture(scope="session")
+def paper_report(tmp_path_factory):
+    """``(directory, stdout)`` of ``rotormodes paper --out DIR``, run once per
+    test run (the command-line test and the browser check read the same
+    report)."""
+    with built_once(tmp_path_factory, "report") as (out, done):
+        if not done:
+            p = subprocess.run(
+                [sys.executable, "-m", "rotormodes.cli", "paper", "--out", str(out)],
+                capture_output=True,
+                text=True,
+                timeout=600,
+            )
+            assert p.returncode == 0, p.stderr
+            (out / ".stdout").write_text(p.stdout)
+    return out, (out / ".stdout").read_text()
 
 
 @pytest.fixture

@@ -13,8 +13,6 @@ as errors."""
 
 from __future__ import annotations
 
-import contextlib
-import fcntl
 import functools
 import html.parser
 import http.server
@@ -29,6 +27,7 @@ import threading
 import urllib.parse
 
 import pytest
+from shared_build import built_once
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 REQUIRED = os.environ.get("ROTORMODES_REQUIRE_BROWSER") == "1"
@@ -204,38 +203,9 @@ def profile(tmp_path_factory):
     return tmp_path_factory.mktemp("chromium-profile")
 
 
-@contextlib.contextmanager
-def built_once(tmp_path_factory, name):
-    """``(directory, done)`` for an output built once per test run: under
-    pytest-xdist the workers share one directory (the run's base temporary
-    directory, which they have in common), the first builds it while the
-    others wait on a lock, and the rest reuse it (``done`` true). The build
-    counts as done when the ``with`` block exits without an error."""
-    base = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        base = base.parent
-    out = base / f"shared-{name}"
-    with open(base / f"shared-{name}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        done = (out / ".built").exists()
-        if not done:
-            shutil.rmtree(out, ignore_errors=True)
-            out.mkdir()
-        yield out, done
-        (out / ".built").touch()
-
-
 @pytest.fixture(scope="module")
-def report_site(tmp_path_factory, profile):
-    with built_once(tmp_path_factory, "report") as (out, done):
-        if not done:
-            p = subprocess.run(
-                [sys.executable, "-m", "rotormodes.cli", "paper", "--out", str(out)],
-                capture_output=True,
-                text=True,
-                timeout=600,
-            )
-            assert p.returncode == 0, p.stderr
+def report_site(paper_report, profile):
+    out, _ = paper_report
     site = Site(out)
     yield site
     site.close()

@@ -109,10 +109,9 @@ def test_help_explains_each_option():
     assert "start:stop:count" in run("campbell", "--help").stdout
 
 
-def test_paper_report_produces_every_promised_file(tmp_path):
-    out = tmp_path / "report"
-    p = run("paper", "--out", str(out))
-    assert "report written" in p.stdout
+def test_paper_report_produces_every_promised_file(paper_report):
+    out, stdout = paper_report
+    assert "report written" in stdout
     for f in report.FIGURES:
         assert (out / f).stat().st_size > 10_000, f
     csvs = sorted(pathlib.Path(out).glob("*.csv"))
