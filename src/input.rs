@@ -244,8 +244,18 @@ fn part_from_value(v: toml::Value) -> std::result::Result<(Option<String>, PartK
         Some(other) => return Err(("type".into(), format!("expected a string, got {}", other.type_str()))),
         None => return Err(("type".into(), format!("missing `type` (one of: {})", PartKind::TYPES.join(", ")))),
     };
-    let kind = PartKind::from_table(&ty, t).map_err(|(path, msg)| (path, with_hint(&msg)))?;
+    let kind = part_of_type(&ty, t).map_err(|e| match e {
+        Error::Input { field, message, .. } => (field, message),
+        other => (String::new(), other.to_string()),
+    })?;
     Ok((name, kind))
+}
+
+/// The element of input file `type` `ty` from its parameters by name (a
+/// `[[retention]]` table without `type` and `name`): the one reader of an
+/// element's parameters, for the input file and the generic builder.
+pub(crate) fn part_of_type(ty: &str, t: toml::Table) -> Result<PartKind> {
+    PartKind::from_table(ty, t).map_err(|(path, msg)| Error::input(path, with_hint(&msg), None))
 }
 
 /// A serde message with a "did you mean" for an unknown field or variant:

@@ -15,6 +15,23 @@ def test_docstring_examples_run():
         assert result.failed == 0
 
 
+def test_native_docstring_examples_run():
+    # doctest.testmod skips the native module's classes (their methods are
+    # not Python functions): their examples are run here.
+    parser = doctest.DocTestParser()
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    ran = []
+    for cls in (rm.Blade, rm.Retention, rm.Rotor, rm.Modes):
+        for name in [None, *dir(cls)]:
+            doc = cls.__doc__ if name is None else getattr(getattr(cls, name), "__doc__", None)
+            if doc and ">>>" in doc:
+                label = cls.__name__ if name is None else f"{cls.__name__}.{name}"
+                runner.run(parser.get_doctest(doc, {}, label, None, 0))
+                ran.append(label)
+    assert "Retention.add" in ran
+    assert runner.failures == 0, ran
+
+
 def test_modes_contract_and_units(bir):
     # Bir's blade at Ω = 6 rad/s; first flap 7.3604 rad/s (Wright et al. 1982).
     rotor = rm.Rotor(rm.Blade.uniform(**bir, modes=(8, 8, 2)))

@@ -28,6 +28,44 @@ fn profile(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Profile> {
     }
 }
 
+/// A keyword argument of the generic builder as a value of an input file's
+/// table: a number, a string, a boolean or a sequence (or array) of them.
+fn toml_value(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Option<toml::Value>> {
+    use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
+    if obj.is_none() {
+        return Ok(None);
+    }
+    let v = if obj.is_instance_of::<PyBool>() {
+        toml::Value::Boolean(obj.extract()?)
+    } else if obj.is_instance_of::<PyInt>() {
+        match obj.extract::<i64>() {
+            Ok(i) => toml::Value::Integer(i),
+            Err(_) => toml::Value::Float(num(field, obj)?),
+        }
+    } else if obj.is_instance_of::<PyFloat>() {
+        toml::Value::Float(num(field, obj)?)
+    } else if obj.is_instance_of::<PyString>() {
+        toml::Value::String(obj.extract()?)
+    } else if let Ok(x) = obj.extract::<f64>() {
+        // numpy scalars
+        toml::Value::Float(x)
+    } else {
+        let items = if obj.hasattr("tolist")? { obj.call_method0("tolist")? } else { obj.clone() };
+        let Ok(iter) = items.try_iter() else {
+            return Err(type_err(field, "a number, a string, a boolean or a sequence of them", obj));
+        };
+        let mut out = Vec::new();
+        for item in iter {
+            match toml_value(field, &item?)? {
+                Some(v) => out.push(v),
+                None => return Err(type_err(field, "a sequence without None", obj)),
+            }
+        }
+        toml::Value::Array(out)
+    };
+    Ok(Some(v))
+}
+
 /// Adds a part to the retention and returns it (the builders chain).
 fn push<'py>(
     slf: Bound<'py, Retention>,
@@ -53,6 +91,41 @@ pub struct Retention {
 
 #[pymethods]
 impl Retention {
+    /// Adds a part of any element type, named by its input file `type`,
+    /// with its parameters as keywords: the same names, units and defaults
+    /// as in a `[[retention]]` table of an input file (docs/input-format.md
+    /// lists every type with its parameters), so every element type has a
+    /// builder, whether or not it also has a method of its own.
+    ///
+    /// Args:
+    ///     element_type: the input file's `type`, e.g. "elastomeric_bearing".
+    ///     name: the part's name (default its type, numbered if repeated), for `part.param` names.
+    ///     **params: the element's parameters (numbers, strings, sequences or arrays).
+    ///
+    /// >>> import rotormodes as rm
+    /// >>> r = rm.Retention().add("elastomeric_bearing", k_radial=5e6, k_cocking=3e4, k_torsion=2e3)
+    /// >>> r.params["elastomeric_bearing.k_torsion"]
+    /// 2000.0
+    #[pyo3(signature = (element_type, /, *, name=None, **params))]
+    fn add<'py>(
+        slf: Bound<'py, Self>,
+        element_type: &str,
+        name: Option<&str>,
+        params: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, Self>> {
+        let mut table = toml::Table::new();
+        if let Some(params) = params {
+            for (k, v) in params.iter() {
+                let key: String = k.extract()?;
+                if let Some(value) = toml_value(&key, &v)? {
+                    table.insert(key, value);
+                }
+            }
+        }
+        let kind = crate::input::part_of_type(element_type, table)?;
+        push(slf, name, kind)
+    }
+
     /// An empty retention: a free root.
     #[new]
     fn new() -> Self {

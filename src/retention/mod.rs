@@ -53,6 +53,7 @@ registry::elements! {
     Flexstrap(flexstrap::Flexstrap) = "flexstrap",
     Mass(mass::HardwareMass) = "mass",
     Flexbeam(flexbeam::Flexbeam) = "flexbeam",
+    ElastomericBearing(elastomeric_bearing::ElastomericBearing) = "elastomeric_bearing",
 }
 
 /// Index of each root DOF in the five-vector `(v₀, ξ, w₀, β, φ₀)`.
