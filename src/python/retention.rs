@@ -282,6 +282,7 @@ impl Retention {
                 Some(x) if !x.is_none() => num("ea", x)?,
                 _ => crate::retention::DEFAULT_EA,
             },
+            scales: Default::default(),
         };
         push(slf, name, kind)
     }

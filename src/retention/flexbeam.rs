@@ -73,6 +73,24 @@ pub struct Flexbeam {
     /// among parallel tension paths.
     #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
     pub ea: f64,
+    /// The scale on each table (`ei_lag_scale`, …, [`Flexbeam::SCALES`])
+    /// and the tables as given: the design parameters that scale a whole
+    /// table (docs/theory.md §8). The tables above are the scaled ones (what
+    /// every computation and the input file see).
+    #[serde(skip)]
+    pub(crate) scales: TableScales,
+}
+
+/// The scales a flexbeam's tables are multiplied by, and the tables they
+/// multiply (set by [`Element::set`] of a `*_scale` name; none: every
+/// scale 1).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct TableScales(Option<Box<([f64; 7], [Profile; 7])>>);
+
+impl TableScales {
+    fn factor(&self, i: usize) -> f64 {
+        self.0.as_ref().map_or(1.0, |b| b.0[i])
+    }
 }
 
 impl Flexbeam {
@@ -95,7 +113,41 @@ impl Flexbeam {
             twist_deg: Profile::default(),
             modes: default_modes(),
             ea: super::DEFAULT_EA,
+            scales: TableScales::default(),
         }
+    }
+
+    /// The design parameters that scale a whole table, in the order of
+    /// [`Flexbeam::profiles`]: `ei_lag_scale` multiplies `ei_lag` at every
+    /// station, and so on (dimensionless, 1 as given).
+    pub const SCALES: [&'static str; 7] = [
+        "ei_lag_scale",
+        "ei_flap_scale",
+        "gj_scale",
+        "mass_scale",
+        "i_yy_scale",
+        "i_zz_scale",
+        "twist_deg_scale",
+    ];
+
+    /// The scale on table `i` of [`Flexbeam::SCALES`].
+    pub fn scale(&self, i: usize) -> f64 {
+        self.scales.factor(i)
+    }
+
+    /// Sets the scale named `name` ([`Flexbeam::SCALES`]) to `s`: the table
+    /// becomes the table as given times `s`. False for another name.
+    fn set_scale(&mut self, name: &str, s: f64) -> bool {
+        let Some(i) = Self::SCALES.iter().position(|n| *n == name) else { return false };
+        if self.scales.0.is_none() {
+            let given = self.profiles().map(|(_, p)| p.clone());
+            self.scales.0 = Some(Box::new(([1.0; 7], given)));
+        }
+        let Some(b) = self.scales.0.as_mut() else { return false };
+        b.0[i] = s;
+        let table = b.1[i].scaled(s);
+        *self.profiles()[i].1 = table;
+        true
     }
 
     /// The fixed-interface modes `(lag, flap, torsion)` of a flexbeam with
@@ -324,19 +376,19 @@ impl super::Declared for Flexbeam {
         use super::{Fallback, Param, Shape};
         &[
             Param::new("span", Shape::Stations, "m", "stations from the hub clamp (0) to the attachment e_a"),
-            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag"]),
-            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap"]),
-            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj"]),
-            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass"]),
+            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag", "ei_lag_scale"]),
+            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap", "ei_flap_scale"]),
+            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj", "gj_scale"]),
+            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass", "mass_scale"]),
             Param::new("i_yy", Shape::Profile, "kg·m", "flapwise rotary inertia per length")
                 .or_number(0.0)
-                .design(&["i_yy"]),
+                .design(&["i_yy", "i_yy_scale"]),
             Param::new("i_zz", Shape::Profile, "kg·m", "lagwise rotary inertia per length")
                 .or_number(0.0)
-                .design(&["i_zz"]),
+                .design(&["i_zz", "i_zz_scale"]),
             Param::new("twist_deg", Shape::Profile, "deg", "built-in pitch of the principal axes")
                 .or_number(0.0)
-                .design(&["twist_deg"]),
+                .design(&["twist_deg", "twist_deg_scale"]),
             Param::new(
                 "modes",
                 Shape::Counts,
@@ -382,7 +434,9 @@ impl Element for Flexbeam {
         }
         Ok(())
     }
-    /// `ea` and every property given as one number (a table has no single value).
+    /// `ea`, every property given as one number (a table has no single
+    /// value) and the scale on each table (`ei_lag_scale`, …,
+    /// [`Flexbeam::SCALES`]).
     fn params(&self) -> Vec<(&'static str, f64)> {
         let named = [
             ("ei_lag", &self.ei_lag),
@@ -393,21 +447,35 @@ impl Element for Flexbeam {
             ("i_zz", &self.i_zz),
             ("twist_deg", &self.twist_deg),
         ];
-        let mut out: Vec<(&'static str, f64)> = named
-            .into_iter()
-            .filter_map(|(n, p)| if let Profile::Uniform(x) = p { Some((n, *x)) } else { None })
-            .collect();
+        let mut out: Vec<(&'static str, f64)> = vec![];
+        for (i, (n, p)) in named.into_iter().enumerate() {
+            if let Profile::Uniform(x) = p {
+                out.push((n, *x));
+            }
+            out.push((Self::SCALES[i], self.scale(i)));
+        }
         out.push(("ea", self.ea));
         out
     }
+    /// A property given as one number becomes that number with its scale
+    /// 1; a `*_scale` multiplies the table as given.
     fn set(&mut self, name: &str, value: f64) {
         if name == "ea" {
             self.ea = value;
         }
-        for (n, p) in self.profiles() {
+        if self.set_scale(name, value) {
+            return;
+        }
+        let mut hit = None;
+        for (i, (n, p)) in self.profiles().into_iter().enumerate() {
             if n == name {
                 *p = Profile::Uniform(value);
+                hit = Some(i);
             }
+        }
+        if let (Some(i), Some(b)) = (hit, self.scales.0.as_mut()) {
+            b.0[i] = 1.0;
+            b.1[i] = Profile::Uniform(value);
         }
     }
     /// Part-qualified names only (`flexbeam.ei_lag`): the blade has the same names.
@@ -415,6 +483,15 @@ impl Element for Flexbeam {
         false
     }
     fn validate(&self, part: &str) -> Result<()> {
+        for (i, name) in Self::SCALES.iter().enumerate() {
+            let s = self.scale(i);
+            finite(Field(part, name), s)?;
+            if i < 3 {
+                positive(&Field(part, name).to_string(), s)?;
+            } else if i < 6 {
+                non_negative(&Field(part, name).to_string(), s)?;
+            }
+        }
         let n = self.span.len();
         if n < 2 {
             return Err(Error::invalid(
@@ -491,6 +568,8 @@ impl Element for Flexbeam {
                 difference(|t| self.stiffness(t, load.collective), load.t0, h, load.t0 < 2.0 * h)
             }
             Wrt::Param("ea") => return Ok(()),
+            // Massless, its mass scales leave it massless.
+            Wrt::Param("mass_scale" | "i_yy_scale" | "i_zz_scale") => return Ok(()),
             Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
                 return Err(Error::NoDerivative {
                     field: Field(part, n).to_string(),
@@ -499,7 +578,8 @@ impl Element for Flexbeam {
             }
             Wrt::Param(n) => {
                 let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };
-                let h = 3e-3 * v.abs().max(if n == "twist_deg" { 1.0 } else { 1e-300 });
+                let floor = if n == "twist_deg" || n == "twist_deg_scale" { 1.0 } else { 1e-300 };
+                let h = 3e-3 * v.abs().max(floor);
                 difference(
                     |x| {
                         let mut b = self.clone();

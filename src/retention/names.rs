@@ -22,13 +22,18 @@ impl Retention {
     }
 
     /// The SI unit of a named design parameter, from its element's
-    /// declaration (`"1"`: dimensionless; `"deg"` where the name says so).
+    /// declaration (`"1"`: dimensionless, as every `*_scale` is; `"deg"`
+    /// where the name says so).
     pub fn param_unit(&self, name: &str) -> Result<&'static str> {
         for p in &self.parts {
             for (n, _) in p.kind.element().params() {
                 if matches_name(p, n, name) {
                     let declared = PartKind::entry(p.kind.type_name())
                         .and_then(|e| e.params.iter().find(|q| q.design.contains(&n)));
+                    // A table's scale (`ei_lag_scale`) is dimensionless.
+                    if n.ends_with("_scale") {
+                        return Ok("1");
+                    }
                     return Ok(declared.map_or("1", |q| q.unit));
                 }
             }

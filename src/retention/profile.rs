@@ -43,6 +43,13 @@ impl Profile {
             Profile::Stations(v) => v[i],
         }
     }
+    /// Every value times `s`.
+    pub fn scaled(&self, s: f64) -> Profile {
+        match self {
+            Profile::Uniform(x) => Profile::Uniform(x * s),
+            Profile::Stations(v) => Profile::Stations(v.iter().map(|x| x * s).collect()),
+        }
+    }
     /// The smallest value along the span.
     pub(super) fn min(&self) -> f64 {
         match self {

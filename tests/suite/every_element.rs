@@ -237,6 +237,8 @@ fn declarations_match_the_elements() {
                 Fallback::Number(x) => {
                     for &n in d.design {
                         let v = values.iter().find(|p| p.0 == n).unwrap().1;
+                        // A table's scale is 1 whatever the table's default.
+                        let x = if n.ends_with("_scale") { 1.0 } else { x };
                         assert!(v == x, "{}.{n}: default {x}, read {v}", entry.tag);
                     }
                 }

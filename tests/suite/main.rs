@@ -25,3 +25,4 @@ mod properties;
 mod retention;
 mod rigid_limits;
 mod sensitivity;
+mod table_scales;
