@@ -91,7 +91,7 @@ fn variant(rotor: &Rotor, op: &Operating, designs: &Designs, i: usize) -> Result
         }
     }
     if !retention_changes.is_empty() {
-        r = r.with_retention(r.retention().with_params(&retention_changes)?);
+        r = r.with_params(&retention_changes)?;
     }
     Ok((r, o))
 }

@@ -352,3 +352,76 @@ def test_coleman_warns_where_a_blade_modes_real_shape_leaves_much_out(rotor):
     assert [str(w.message) for w in caught if "real shape" in str(w.message)] == c.warnings
     for w in caught:
         assert w.filename == __file__  # attributed to the caller's line
+
+
+def test_cli_sweeps_and_differentiates_tables(tmp_path):
+    """Tabulated properties as parameters from the command line
+    (docs/theory.md §8, "Table scales"): a sweep over the flexbeam's lag
+    rigidity scale against the flexbeam built with its table multiplied by
+    hand, and the sensitivities and ``solve-for`` of the blade's scales
+    against a central difference and a re-solve."""
+    f = _file(tmp_path)
+    rotor = rm.load(f)
+    values = [0.5, 1.0, 2.0]
+    data = json.loads(
+        _cli(
+            "sweep",
+            f,
+            "--param",
+            "flexbeam.ei_lag_scale",
+            "--values",
+            ",".join(map(str, values)),
+            "--n-modes",
+            "3",
+            "--json",
+        ).stdout
+    )
+    assert data["parameter"] == "flexbeam.ei_lag_scale" and data["values"] == values
+    text = rm.io.example_text("bearingless")
+    table = "ei_lag = [1.6e5, 1.2e5, 1.0e5]"
+    assert table in text
+    for i, v in enumerate(values):
+        new = f"ei_lag = [{1.6e5 * v!r}, {1.2e5 * v!r}, {1.0e5 * v!r}]"
+        by_hand = rm.Rotor.from_toml(text.replace(table, new))
+        m = by_hand.modes(rpm=400.0, collective_deg=6.0)
+        for j, kind in enumerate(data["kind"]):
+            k = m.kind.index(kind)
+            assert data["frequency_rad_s"][i][j] == pytest.approx(m.frequency[k], rel=1e-10)
+            assert data["damping_ratio"][i][j] == pytest.approx(m.damping_ratio[k], abs=1e-12)
+    # A stiffer lag flexbeam raises the lag mode.
+    lag = data["kind"].index("lag 1")
+    assert data["frequency_rad_s"][0][lag] < data["frequency_rad_s"][2][lag]
+
+    names = ["blade.ei_lag_scale", "blade.mass_scale", "flexbeam.ei_lag_scale"]
+    s = json.loads(_cli("sensitivities", f, "--param", ",".join(names), "--json").stdout)
+    rows = {(r["mode"], r["parameter"]): r for r in s["rows"]}
+    for p in names:
+        h = 1e-4
+
+        def lag1(value, p=p):
+            m = rotor.with_params(**{p: value}).modes(rpm=400.0, collective_deg=6.0)
+            return m.frequency[m.kind.index("lag 1")]
+
+        fd = (-lag1(1 + 2 * h) + 8 * lag1(1 + h) - 8 * lag1(1 - h) + lag1(1 - 2 * h)) / (12 * h)
+        assert rows[(1, p)]["d_frequency"] == pytest.approx(fd, rel=1e-6), p
+    out = json.loads(
+        _cli(
+            "solve-for",
+            f,
+            "--param",
+            "blade.ei_lag_scale",
+            "--mode",
+            "lag 1",
+            "--frequency",
+            "28.6",
+            "--bounds",
+            "0.5:3",
+            "--json",
+        ).stdout
+    )
+    again = rotor.with_params(**{"blade.ei_lag_scale": out["value"]}).modes(
+        rpm=400.0, collective_deg=6.0
+    )
+    assert again.frequency[again.kind.index("lag 1")] == pytest.approx(28.6, rel=1e-9)
+    bad = _cli("sweep", f, "--param", "blade.ei_lag_scal", "--values", "1,2", check=False)
+    assert bad.returncode == 2 and "blade.ei_lag_scale" in bad.stderr

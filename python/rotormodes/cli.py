@@ -160,7 +160,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="sweep a retention or operating parameter",
         description="Modes tracked over the values of one parameter: any "
         "retention parameter by name (k_c, delta3_deg, h, k_xi, k_y, ...; "
-        "part.param for any part) or rpm, collective_deg, coning_deg.",
+        "part.param for any part; a table's scale such as flexbeam.ei_lag_scale or "
+        "blade.ei_flap_scale; blade.point_masses[k].mass) or rpm, collective_deg, coning_deg.",
     )
     _add_source(s)
     s.add_argument("--param", required=True, help="parameter name, e.g. k_c or delta3_deg")

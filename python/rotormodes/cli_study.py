@@ -39,7 +39,8 @@ def add_parsers(sub, add_source, add_operating) -> None:
         help="design sensitivities of every mode at one operating point",
         description="First derivatives of each mode's frequency and damping ratio with "
         "respect to named parameters (any retention parameter, part.param for any part, "
-        "rpm, collective_deg, coning_deg), analytic from one solve (docs/sensitivities.md).",
+        "a table's scale such as flexbeam.ei_lag_scale or blade.mass_scale, "
+        "blade.point_masses[k].mass, rpm, collective_deg, coning_deg), analytic from one solve (docs/sensitivities.md).",
     )
     add_source(s)
     add_operating(s)

@@ -363,8 +363,10 @@ def _sweep(
     coning_deg=None,
     method="lagrange",
 ) -> Sweep:
-    """Sweep over a named parameter (any retention parameter, ``rpm``,
-    ``collective_deg``, ``coning_deg``), optionally on a grid with a second
+    """Sweep over a named parameter (any retention parameter; a table's
+    scale such as ``flexbeam.ei_lag_scale`` or ``blade.mass_scale``;
+    ``blade.point_masses[k].mass``; ``rpm``, ``collective_deg``,
+    ``coning_deg``), optionally on a grid with a second
     one; modes tracked like the Campbell diagram (the curves are the lowest
     modes at the first value). Returns a :class:`Sweep`.
 

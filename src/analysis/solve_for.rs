@@ -177,6 +177,6 @@ fn op_value(rotor: &Rotor, op: &Operating, param: &str) -> Option<f64> {
         "rpm" => Some(op.rpm),
         "collective_deg" => Some(op.collective_deg),
         "coning_deg" => Some(op.coning_deg),
-        _ => rotor.retention().param(param).ok(),
+        _ => rotor.param(param).ok(),
     }
 }

@@ -11,12 +11,14 @@ mod accuracy;
 mod extras;
 mod matrices;
 mod offsets;
+mod scales;
 mod sections;
 mod shapes;
 
 pub use accuracy::Accuracy;
 pub use extras::{PointMass, SectionExtras};
 pub use matrices::BladeMatrices;
+pub use scales::{DMatrices, BLADE_SCALES};
 pub use sections::Sections;
 pub use shapes::clamped_free_roots;
 
@@ -321,6 +323,8 @@ pub struct Blade {
     torsion: ShapeFamily,
     quad: Quadrature,
     tip: BasisValues,
+    /// The scales on the section columns (design parameters, `scales.rs`).
+    scales: scales::Scales,
 }
 
 impl Blade {
@@ -504,6 +508,7 @@ impl Blade {
             torsion,
             quad,
             tip: empty,
+            scales: scales::Scales::default(),
         };
         blade.tip = blade.eval_basis(length);
         blade.quad.basis = blade.quad.s.iter().map(|&s| blade.eval_basis(s)).collect();
@@ -585,6 +590,12 @@ impl Blade {
     }
 
     fn rebuilt_at(&self, modes: ModeCounts, basis: Basis, point: (f64, f64)) -> Result<Blade> {
+        let mut b = self.rebuilt_from_tables(modes, basis, point)?;
+        b.scales = self.scales.clone();
+        Ok(b)
+    }
+
+    fn rebuilt_from_tables(&self, modes: ModeCounts, basis: Basis, point: (f64, f64)) -> Result<Blade> {
         Blade::from_parts_at(
             self.radius,
             self.attachment,

@@ -161,13 +161,16 @@ impl Rotor {
         Ok(Rotor { inner: self.inner.with_retention(r) })
     }
 
-    /// A copy with retention design parameters changed by name:
-    /// `**params` as in `Retention.with_params` (SI units, deg for `_deg`).
+    /// A copy with design parameters changed by name: the retention's as
+    /// in `Retention.with_params` (SI units, deg for `_deg`) and the
+    /// blade's (`blade.ei_lag_scale`, …, `blade.point_masses[k].mass`, its
+    /// basis rebuilt from the scaled tables; docs/theory.md §8, "Table
+    /// scales"), e.g. `rotor.with_params(**{"blade.mass_scale": 1.1})`.
     #[pyo3(signature = (**params))]
     fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
         let changes = dict_params(params)?;
         let refs: Vec<(&str, f64)> = changes.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-        Ok(Rotor { inner: self.inner.with_retention(self.inner.retention().with_params(&refs)?) })
+        Ok(Rotor { inner: self.inner.with_params(&refs)? })
     }
 
     /// Campbell diagram data (wrapped by `rotormodes.Campbell` in
@@ -204,7 +207,8 @@ impl Rotor {
     }
 
     /// Sweep data (wrapped by `rotormodes.Sweep` in `Rotor.sweep`): modes
-    /// tracked over a named parameter (any retention parameter, `rpm`,
+    /// tracked over a named parameter (any retention or blade design
+    /// parameter, e.g. `flexbeam.ei_lag_scale`, `blade.mass_scale`, `rpm`,
     /// `collective_deg`, `coning_deg`), optionally on a grid with a second.
     #[pyo3(signature = (parameter, values, rpm=None, n_modes=None, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method="lagrange"))]
     #[allow(clippy::too_many_arguments)]

@@ -51,7 +51,7 @@ impl Rotor {
                     "rpm" => self.modes(&Operating { rpm: x, ..*op }, method),
                     "collective_deg" => self.modes(&Operating { collective_deg: x, ..*op }, method),
                     "coning_deg" => self.modes(&Operating { coning_deg: x, ..*op }, method),
-                    _ => self.with_retention(self.retention().with_params(&[(p, x)])?).modes(op, method),
+                    _ => self.with_params(&[(p, x)])?.modes(op, method),
                 }
             };
             // Central where v − h is accepted, else forward (second order):

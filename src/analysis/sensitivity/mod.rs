@@ -74,14 +74,15 @@ impl Pencil {
 }
 
 pub(super) fn unknown(rotor: &Rotor, name: &str) -> Error {
-    let mut names = rotor.retention().param_names();
+    let mut names = rotor.param_names();
     names.extend(OPERATING_PARAMS.iter().map(|s| s.to_string()));
     Error::UnknownName { what: "sensitivity parameter".into(), name: name.into(), expected: names.join(", ") }
 }
 
 impl Rotor {
     /// First derivatives of every oscillatory mode at `op` with respect to
-    /// `params`: any name of [`crate::Retention::param_names`], `"rpm"`,
+    /// `params`: any name of [`Rotor::param_names`] (the retention's and the
+    /// blade's, docs/theory.md §8 "Table scales"), `"rpm"`,
     /// `"collective_deg"` or `"coning_deg"` (docs/theory.md §8). Analytic
     /// from one solve (left and right eigenvectors, each element's
     /// [`crate::retention::Element::d_rows`]); for the collective and the
@@ -99,7 +100,7 @@ impl Rotor {
                 "rpm" => op.rpm,
                 "collective_deg" => op.collective_deg,
                 "coning_deg" => op.coning_deg,
-                _ => self.retention().param(p).map_err(|_| unknown(self, p))?,
+                _ => self.param(p).map_err(|_| unknown(self, p))?,
             });
         }
         let mut warnings = Vec::new();
@@ -110,6 +111,14 @@ impl Rotor {
                     "`{p}` addresses {} parts with different values ({}): its derivative moves them all together; name a part (`part.{p}`) for one",
                     v.len(),
                     v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
+                ));
+            }
+        }
+        for &p in params {
+            if self.blade().param(p).is_some() && !self.blade().basis_fixed_under(p) {
+                warnings.push(format!(
+                    "`{p}`: the derivative keeps the blade's basis fixed (exact for that model); the {} changes with it, so a blade rebuilt at another value differs from it by the basis's error (`Blade.accuracy`)",
+                    if self.blade().basis() == crate::blade::Basis::Cantilever { "torsion basis (i_yy and i_zz not in a constant ratio)" } else { "enriched basis" }
                 ));
             }
         }
@@ -181,6 +190,25 @@ impl Rotor {
                             s * (p1.k_e[(i, j)] - m1.k_e[(i, j)]
                                 + omega * omega * (p1.k_omega[(i, j)] - m1.k_omega[(i, j)]))
                         }),
+                    ));
+                    pen
+                }
+                _ if self.blade().param(p).is_some() => {
+                    // docs/theory.md §8, "Table scales": the blade's matrices
+                    // on its basis, and the tension they put on the root.
+                    let dm = self.blade().d_matrices(p, op.collective(), op.coning())?;
+                    let mut pen = if dm.tension_root != 0.0 {
+                        Pencil::root(ret.d_rows(&load, None)?, omega * omega * dm.tension_root, omega)
+                    } else {
+                        let mut d = crate::retention::RootRows::new();
+                        d.constraints = vec![[0.0; 5]; rows.constraints.len()];
+                        Pencil::root(crate::retention::DRows { rows: d, undefined: None }, 1.0, omega)
+                    };
+                    let n = lay.n();
+                    pen.full = Some((
+                        dm.a,
+                        Mat::from_fn(n, n, |i, j| omega * dm.g[(i, j)]),
+                        Mat::from_fn(n, n, |i, j| dm.k_e[(i, j)] + omega * omega * dm.k_omega[(i, j)]),
                     ));
                     pen
                 }

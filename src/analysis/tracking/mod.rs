@@ -231,14 +231,14 @@ pub const OPERATING_PARAMS: [&str; 3] = ["rpm", "collective_deg", "coning_deg"];
 
 /// The rotor and operating point with one named parameter set: an
 /// operating parameter (`rpm`, `collective_deg`, `coning_deg`) or any
-/// retention parameter.
+/// design parameter of the retention or the blade ([`Rotor::with_params`]).
 pub fn with_param(rotor: &Rotor, op: &Operating, name: &str, value: f64) -> Result<(Rotor, Operating)> {
     let mut op = *op;
     match name {
         "rpm" => op.rpm = value,
         "collective_deg" => op.collective_deg = value,
         "coning_deg" => op.coning_deg = value,
-        _ => return Ok((rotor.with_retention(rotor.retention().with_params(&[(name, value)])?), op)),
+        _ => return Ok((rotor.with_params(&[(name, value)])?, op)),
     }
     Ok((rotor.clone(), op))
 }
