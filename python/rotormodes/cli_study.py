@@ -40,7 +40,8 @@ def add_parsers(sub, add_source, add_operating) -> None:
         description="First derivatives of each mode's frequency and damping ratio with "
         "respect to named parameters (any retention parameter, part.param for any part, "
         "a table's scale such as flexbeam.ei_lag_scale or blade.mass_scale, "
-        "blade.point_masses[k].mass, rpm, collective_deg, coning_deg), analytic from one solve (docs/sensitivities.md).",
+        "blade.point_masses[k].mass, rpm, collective_deg, coning_deg), analytic from one "
+        "solve (docs/sensitivities.md).",
     )
     add_source(s)
     add_operating(s)
