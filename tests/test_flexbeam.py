@@ -93,6 +93,34 @@ def test_uniform_flexbeam_is_the_closed_form_strap():
         np.testing.assert_allclose(a, b, rtol=1e-10)
 
 
+def test_flexbeam_from_a_hub_radius_is_the_shorter_strap():
+    """Clamped at a hub radius r_h > 0 a uniform flexbeam is the tension
+    beam of length e_a - r_h (closed form above) and the flexstrap of that
+    length, at rest and at speed (docs/theory.md §3, "Hub radius")."""
+    hub = 0.3 * E_A
+    beam = alone(
+        lambda r: r.flexbeam(span=[hub, 0.7 * E_A, E_A], ei_lag=EI_LAG, ei_flap=EI_FLAP, gj=GJ)
+    )
+    strap = alone(lambda r: r.flexstrap(length=E_A - hub, ei_lag=EI_LAG, ei_flap=EI_FLAP, gj=GJ))
+    for rpm in (0.0, 150.0, RPM):
+        k = beam.root_stiffness(rpm)[:5, :5]
+        t = t0_at(beam, rpm)
+        want = np.zeros((5, 5))
+        for (a, b), ei in (((0, 1), EI_LAG), ((2, 3), EI_FLAP)):
+            if t > 0:
+                k11, k12, k22 = tension_beam(ei, E_A - hub, t)
+            else:
+                ell = E_A - hub
+                k11, k12, k22 = 12 * ei / ell**3, -6 * ei / ell**2, 4 * ei / ell
+            want[a, a], want[a, b], want[b, a], want[b, b] = k11, k12, k12, k22
+        want[4, 4] = GJ / (E_A - hub)
+        scale = np.sqrt(np.outer(np.diag(want), np.diag(want)))
+        assert np.max(np.abs(k - want) / scale) < 1e-9, rpm
+        a = beam.modes(rpm=rpm).frequency[:8]
+        b = strap.modes(rpm=rpm).frequency[:8]
+        np.testing.assert_allclose(a, b, rtol=1e-9)
+
+
 def fe_compliance(span, ei_lag, ei_flap, twist_deg, t, n_el):
     """End compliance over (v, v', w, w') of a hub-clamped tension beam by a
     plain cubic-Hermite FE model (Przemieniecki ch. 5 and 11: bending
@@ -200,7 +228,7 @@ def test_parallel_flexbeams_share_tension_by_axial_stiffness():
 
 def test_flexbeam_errors_name_the_field():
     with pytest.raises(rm.InputError, match=r"flexbeam\.span\[0\]"):
-        rm.Retention().flexbeam(span=[0.1, E_A], ei_lag=1e5, ei_flap=1e4, gj=1e4)
+        rm.Retention().flexbeam(span=[-0.1, E_A], ei_lag=1e5, ei_flap=1e4, gj=1e4)
     with pytest.raises(rm.InputError, match=r"flexbeam\.gj"):
         rm.Retention().flexbeam(span=[0, 1, E_A], ei_lag=1e5, ei_flap=1e4, gj=[1e4, 2e4])
     with pytest.raises(rm.InputError, match=r"flexbeam\.mass"):

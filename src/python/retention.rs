@@ -223,7 +223,7 @@ impl Retention {
         push(slf, name, kind)
     }
 
-    /// A flexbeam from the hub clamp (`span[0] = 0`) to the attachment
+    /// A flexbeam from the hub clamp (`span[0]`, the hub radius ≥ 0) to the attachment
     /// (`span[-1] = e_a`, m): rigidities `ei_lag`, `ei_flap`, `gj` (N·m²),
     /// each a number or one value per station; `twist_deg` the built-in pitch
     /// of its principal axes; `ea` (N, `inf` by default) shares the tension
@@ -233,7 +233,7 @@ impl Retention {
     /// coordinates of the system (docs/theory.md §3, "Flexbeam with mass").
     ///
     /// Args:
-    ///     span: stations from the hub clamp (0) to the attachment e_a (m), increasing.
+    ///     span: stations (radii) from the hub clamp (the hub radius, ≥ 0) to the attachment e_a (m), increasing.
     ///     ei_lag: lagwise bending stiffness (N·m²), a number or one per station.
     ///     ei_flap: flapwise bending stiffness (N·m²), a number or one per station.
     ///     gj: torsional stiffness (N·m²), a number or one per station.

@@ -31,8 +31,8 @@ fn finite_value(field: &str, x: f64) -> Result<()> {
     finite(field, x)
 }
 
-/// A beam clamped at the hub (`s = 0`) and ending at the blade attachment
-/// (`s = e_a`), with section properties along `span`, the principal axes of
+/// A beam clamped at the hub (`s = r_h = span[0]`, the hub radius, 0 at
+/// the rotor axis) and ending at the blade attachment (`s = e_a`), with section properties along `span`, the principal axes of
 /// its sections pitched by `twist_deg(s) + θ₀ τ(s)` (the collective twists
 /// it elastically from the hub to the clevis, `τ(s) = ∫₀ˢdσ/GJ / ∫₀^{e_a}dσ/GJ`),
 /// carrying its share of the blade's centrifugal tension (by `ea`,
@@ -44,8 +44,10 @@ fn finite_value(field: &str, x: f64) -> Result<()> {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Flexbeam {
-    /// Stations from the hub clamp (`0`) to the attachment `e_a` (m,
-    /// strictly increasing; the last must be the blade's attachment).
+    /// Stations, radii from the rotor axis, from the hub clamp
+    /// (`span[0] ≥ 0`, the hub radius; 0 by default in the examples) to the
+    /// attachment `e_a` (m, strictly increasing; the last must be the
+    /// blade's attachment).
     pub span: Vec<f64>,
     /// Lag bending rigidity, about the section's vertical principal axis (N·m²).
     pub ei_lag: Profile,
@@ -165,7 +167,7 @@ impl Flexbeam {
     /// An error naming `part.ei_lag`/`ei_flap` when `√(t0/EI_min) e_a`
     /// exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
     pub fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
-        let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.length();
+        let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.beam_length();
         if a > Self::MAX_TENSION_NUMBER || a.is_nan() {
             let which = if self.ei_lag.min() <= self.ei_flap.min() { "ei_lag" } else { "ei_flap" };
             return Err(Error::invalid(
@@ -180,9 +182,19 @@ impl Flexbeam {
         Ok(())
     }
 
-    /// Its length `e_a` (m, the last station).
+    /// Its outer end `e_a` (m from the rotor axis, the last station).
     pub fn length(&self) -> f64 {
         self.span.last().copied().unwrap_or(0.0)
+    }
+
+    /// The radius of its hub clamp (m, the first station; 0 at the rotor axis).
+    pub fn hub_radius(&self) -> f64 {
+        self.span.first().copied().unwrap_or(0.0)
+    }
+
+    /// The beam's own length `e_a − r_h` (m), hub clamp to attachment.
+    pub fn beam_length(&self) -> f64 {
+        self.length() - self.hub_radius()
     }
 
     fn profiles(&mut self) -> [(&'static str, &mut Profile); 7] {
@@ -243,7 +255,7 @@ impl Flexbeam {
     /// `F' = AF + FAᵀ + B(s) − F Q F`, `F(0) = 0`.
     fn compliance(&self, t0: f64, theta0: f64, g: &[f64], refine: f64) -> [[f64; 4]; 4] {
         let t = t0.max(0.0);
-        let len = self.length();
+        let len = self.beam_length();
         let gl = *g.last().unwrap_or(&1.0);
         let mut f = [[0.0; 4]; 4];
         for i in 0..self.span.len() - 1 {
@@ -375,7 +387,12 @@ impl super::Declared for Flexbeam {
     const PARAMS: &'static [super::Param] = {
         use super::{Fallback, Param, Shape};
         &[
-            Param::new("span", Shape::Stations, "m", "stations from the hub clamp (0) to the attachment e_a"),
+            Param::new(
+                "span",
+                Shape::Stations,
+                "m",
+                "stations (radii) from the hub clamp (the hub radius ≥ 0) to the attachment e_a",
+            ),
             Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag", "ei_lag_scale"]),
             Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap", "ei_flap_scale"]),
             Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj", "gj_scale"]),
@@ -503,8 +520,12 @@ impl Element for Flexbeam {
         for (i, &s) in self.span.iter().enumerate() {
             finite(format!("{part}.span[{i}]"), s)?;
         }
-        if self.span[0] != 0.0 {
-            return Err(Error::invalid(format!("{part}.span[0]"), self.span[0], "0 (the hub clamp)"));
+        if !(self.span[0] >= 0.0) {
+            return Err(Error::invalid(
+                format!("{part}.span[0]"),
+                self.span[0],
+                "the hub clamp's radius, ≥ 0 (0: at the rotor axis)",
+            ));
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
@@ -563,7 +584,7 @@ impl Element for Flexbeam {
         }
         let d = match wrt {
             Wrt::Tension => {
-                let scale = self.ei_min() / (self.length() * self.length());
+                let scale = self.ei_min() / (self.beam_length() * self.beam_length());
                 let h = 3e-3 * load.t0.abs().max(scale);
                 difference(|t| self.stiffness(t, load.collective), load.t0, h, load.t0 < 2.0 * h)
             }
@@ -600,7 +621,7 @@ impl Element for Flexbeam {
         Ok(())
     }
     fn axial_stiffness(&self) -> Option<f64> {
-        Some(self.ea / self.length())
+        Some(self.ea / self.beam_length())
     }
 }
 

@@ -86,12 +86,12 @@ impl Flexbeam {
     /// with more than half as many intervals as elements the mesh is
     /// uniform and the sections are interpolated inside the elements.
     fn nodes(&self, t_max: f64, refine: usize) -> Vec<f64> {
-        let len = self.length();
+        let (hub, len) = (self.hub_radius(), self.beam_length());
         let kappa = (t_max.max(0.0) / self.ei_min()).sqrt();
         let total = (ELEMENTS as f64).max((2.0 * kappa * len).min(MAX_ELEMENTS as f64)) * refine as f64;
         let intervals = self.span.len() - 1;
         if (2 * intervals) as f64 <= total {
-            let mut out = vec![0.0];
+            let mut out = vec![hub];
             for i in 0..intervals {
                 let (a, b) = (self.span[i], self.span[i + 1]);
                 let ne = (((b - a) / len * total).ceil() as usize).max(2);
@@ -100,7 +100,7 @@ impl Flexbeam {
             out
         } else {
             let ne = total.ceil() as usize;
-            (0..=ne).map(|k| len * k as f64 / ne as f64).collect()
+            (0..=ne).map(|k| hub + len * k as f64 / ne as f64).collect()
         }
     }
 

@@ -90,12 +90,10 @@ impl Rotor {
         }
     }
 
+    /// An unknown name's error, listing every name (nearest first when shown).
     fn unknown_param(&self, name: &str) -> Error {
-        Error::UnknownName {
-            what: "design parameter".into(),
-            name: name.into(),
-            expected: self.param_names().join(", "),
-        }
+        let what = if name.starts_with("blade.") { "blade parameter" } else { "retention parameter" };
+        Error::UnknownName { what: what.into(), name: name.into(), expected: self.param_names().join(", ") }
     }
 
     /// A copy with the named design parameters changed, in order: a

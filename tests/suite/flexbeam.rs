@@ -373,8 +373,9 @@ fn flexbeam_under_collective_twists_elastically() {
 #[test]
 fn flexbeam_input_errors_name_the_field() {
     let mut r = Retention::free();
+    // A hub clamp at a negative radius.
     let mut b = uniform_beam(3);
-    b.span[0] = 0.1;
+    b.span[0] = -0.1;
     let e = r.add(None, PartKind::Flexbeam(b)).unwrap_err();
     assert_eq!(e.field(), Some("flexbeam.span[0]"), "{e}");
     let mut b = uniform_beam(3);
@@ -423,4 +424,122 @@ fn a_string_like_flexbeam_is_an_error_naming_its_rigidity() {
     let err = r.check_tension(1e6).unwrap_err();
     assert!(err.to_string().contains("beam.ei_lag"), "{err}");
     assert!(r.check_tension(0.0).is_ok());
+}
+
+// ------------------------------------------------------- hub clamp radius
+
+/// The bearingless example with its flexbeam (tables at `[0, 0.4, 0.8]`)
+/// clamped at `hub`: the same tables at `[hub, 0.4, 0.8]`, or (`rigid`)
+/// clamped at the axis with a segment from 0 to `hub` of `rigid` times the
+/// beam's first rigidities, then the beam's tables from `hub + 1e-7` on.
+fn bearingless_flexbeam(hub: f64, rigid: Option<f64>) -> String {
+    let text = include_str!("../../python/rotormodes/examples/bearingless.toml");
+    let tables: [(&str, [f64; 3]); 4] = [
+        ("ei_lag", [1.6e5, 1.2e5, 1.0e5]),
+        ("ei_flap", [4.0e3, 3.0e3, 2.5e3]),
+        ("gj", [1000.0, 800.0, 700.0]),
+        ("twist_deg", [4.0, 2.0, 0.0]),
+    ];
+    let list = |v: &[f64]| v.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join(", ");
+    let mut lines = vec![];
+    match rigid {
+        None => {
+            lines.push(format!("span = [{}]", list(&[hub, 0.4, 0.8])));
+            for (k, v) in tables {
+                lines.push(format!("{k} = [{}]", list(&v)));
+            }
+        }
+        Some(r) => {
+            lines.push(format!("span = [{}]", list(&[0.0, hub, hub + 1e-7, 0.4, 0.8])));
+            for (k, v) in tables {
+                let f = if k == "twist_deg" { 1.0 } else { r };
+                lines.push(format!("{k} = [{}]", list(&[v[0] * f, v[0] * f, v[0], v[1], v[2]])));
+            }
+        }
+    }
+    let start = text.find("span = [0.0, 0.4, 0.8]").unwrap();
+    let end = start + text[start..].find("\n\n").unwrap();
+    format!("{}{}{}", &text[..start], lines.join("\n"), &text[end..])
+}
+
+#[test]
+fn a_hub_radius_clamp_is_a_rigid_inboard_segment() {
+    // Clamped at r_h = 0.15 m against the same beam clamped at the axis
+    // with a segment 0 … r_h of 1e8 times the rigidity (an independent
+    // construction: nothing there is special to a hub radius). Their
+    // difference is the stiff segment's compliance, r_h/(1e8 (e_a − r_h))
+    // of the beam's, and the 1e-7 m transition's, ~1e-7/(e_a − r_h): 2e-7
+    // in all (tolerance 1e-6).
+    let hub = 0.15;
+    let a = Rotor::from_toml(&bearingless_flexbeam(hub, None)).unwrap();
+    let b = Rotor::from_toml(&bearingless_flexbeam(hub, Some(1e8))).unwrap();
+    let fa = a.retention().find::<Flexbeam>().unwrap().1;
+    assert_eq!((fa.hub_radius(), fa.beam_length()), (hub, 0.8 - hub));
+    let mut worst = 0.0f64;
+    for rpm in [0.0, 266.0, 400.0] {
+        let op = Operating { rpm, collective_deg: 6.0, coning_deg: 0.0 };
+        let ma = a.modes(&op, Method::Lagrange).unwrap();
+        let mb = b.modes(&op, Method::Lagrange).unwrap();
+        let n = ma.n_converged().min(mb.n_converged());
+        assert!(n >= 4, "{}", ma.table());
+        for k in 0..n {
+            let (x, y) = (ma.eigenvalues[k], mb.eigenvalues[k]);
+            worst = worst.max((x - y).norm() / y.norm());
+            assert!((x - y).norm() <= 1e-6 * y.norm(), "{rpm} rpm, mode {k}: {x} vs {y}");
+        }
+    }
+    eprintln!("hub clamp vs stiff inboard segment: worst relative difference {worst:.2e}");
+    // Clamped further out, the beam is shorter and stiffer: the lag mode rises.
+    let at = |hub: f64| {
+        let r = Rotor::from_toml(&bearingless_flexbeam(hub, None)).unwrap();
+        r.modes(&Operating::rpm(400.0), Method::Lagrange).unwrap().frequency()[0]
+    };
+    assert!(at(0.2) > at(0.0));
+}
+
+#[test]
+fn a_flexbeam_with_mass_from_a_hub_radius_is_the_same_beam_moved_at_rest() {
+    // Without rotation (no centrifugal tension of its own, the blade's
+    // tension given) the beam's equations do not know where it sits along
+    // the radius: clamped at r_h it is the same beam clamped at 0 with its
+    // stations moved in by r_h, to rounding.
+    let hub = 0.15;
+    let mut a = Flexbeam::new(vec![hub, 0.4, 0.8], Profile::Stations(vec![1.6e5, 1.2e5, 1.0e5]), 4e3, 1e3);
+    a.mass = Profile::Stations(vec![2.0, 1.5, 1.0]);
+    a.i_zz = 0.002.into();
+    a.i_yy = 0.0005.into();
+    a.twist_deg = Profile::Stations(vec![4.0, 2.0, 0.0]);
+    let mut b = a.clone();
+    b.span = a.span.iter().map(|s| s - hub).collect();
+    let load = rotormodes::retention::Load { t0: 2e4, omega: 0.0, collective: 0.1, ..Default::default() };
+    let (ka, kb) = (a.condensed_with(&load, 1).unwrap(), b.condensed_with(&load, 1).unwrap());
+    let e = err5(&ka, &kb);
+    assert!(e < 1e-10, "{e:e}");
+    // With a rotor speed the beam's own tension depends on the radius: not the same.
+    let spun = rotormodes::retention::Load { omega: 40.0, ..load };
+    let e = err5(&a.condensed_with(&spun, 1).unwrap(), &b.condensed_with(&spun, 1).unwrap());
+    assert!(e > 1e-6, "{e:e}");
+}
+
+#[test]
+fn a_uniform_beam_from_a_hub_radius_has_the_cantilevers_end_stiffness() {
+    // Untwisted, massless, no tension: EI·[[12/ℓ³, 6/ℓ²], [6/ℓ², 4/ℓ]] and
+    // GJ/ℓ with ℓ = e_a − r_h (Przemieniecki, *Theory of Matrix Structural
+    // Analysis*, 1968, §5.2).
+    let (hub, e, ei, gj) = (0.25, 0.8, 3.0e4, 900.0);
+    let l = e - hub;
+    let mut b = Flexbeam::new(vec![hub, 0.5, e], ei, 2.0 * ei, gj);
+    b.ea = 1e8;
+    let mut r = Retention::free();
+    r.add(None, PartKind::Flexbeam(b.clone())).unwrap();
+    let k = b.stiffness(0.0, 0.0);
+    let want = [12.0 * ei / l.powi(3), 6.0 * ei / (l * l), 4.0 * ei / l];
+    let got = [k[0][0], k[0][1].abs(), k[1][1]];
+    for i in 0..3 {
+        assert!(rel(got[i], want[i]) < 1e-9, "{got:?} vs {want:?}");
+    }
+    assert!(rel(k[4][4], gj / l) < 1e-12);
+    // Its axial rate EA/ℓ, by which parallel paths share the tension.
+    let ka = rotormodes::retention::Element::axial_stiffness(&b).unwrap();
+    assert!(rel(ka, 1e8 / l) < 1e-15);
 }
