@@ -575,3 +575,19 @@ def test_store_in_a_new_directory_is_made_with_its_lock_beside(zarr_store, tmp_p
     ds = rmd.sweep(rm.paper.case("I"), {"k_y": [1.7e5, 3e5]}, store=store, **_KW)
     assert store.is_dir() and (tmp_path / "new" / "dir" / "s.zarr.lock").is_file()
     assert ds.attrs["chunks_stored"] == 0 and ds.attrs["chunks"] == 1
+
+
+def test_table_scales_are_study_parameters():
+    """Tabulated properties as parameters (docs/theory.md §8, "Table
+    scales") in a distributed study: a blade scale and a flexbeam scale on
+    a grid, each point against the rotor solved directly with them."""
+    rotor = rm.io.load_example("bearingless")
+    grid = {"blade.mass_scale": [0.9, 1.1], "flexbeam.ei_lag_scale": [0.5, 2.0]}
+    ds = rmd.sweep(rotor, grid, rpm=[300.0, 400.0], n_modes=3, chunk_size=2)
+    for m in grid["blade.mass_scale"]:
+        for e in grid["flexbeam.ei_lag_scale"]:
+            point = {"blade.mass_scale": m, "flexbeam.ei_lag_scale": e}
+            f = rotor.with_params(**point).modes(rpm=400.0)
+            np.testing.assert_allclose(
+                ds.frequency.sel(**point, rpm=400.0), f.frequency[:3], rtol=1e-12
+            )
