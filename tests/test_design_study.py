@@ -423,5 +423,14 @@ def test_cli_sweeps_and_differentiates_tables(tmp_path):
         rpm=400.0, collective_deg=6.0
     )
     assert again.frequency[again.kind.index("lag 1")] == pytest.approx(28.6, rel=1e-9)
+    # A sweep over a blade scale: each point the blade rebuilt with it.
+    data = json.loads(
+        _cli("sweep", f, "--param", "blade.ei_lag_scale", "--values", "0.8,1.25", "--json").stdout
+    )
+    for i, v in enumerate(data["values"]):
+        m = rotor.with_params(**{"blade.ei_lag_scale": v}).modes(rpm=400.0, collective_deg=6.0)
+        k = m.kind.index("lag 1")
+        j = data["kind"].index("lag 1")
+        assert data["frequency_rad_s"][i][j] == pytest.approx(m.frequency[k], rel=1e-10)
     bad = _cli("sweep", f, "--param", "blade.ei_lag_scal", "--values", "1,2", check=False)
     assert bad.returncode == 2 and "blade.ei_lag_scale" in bad.stderr
