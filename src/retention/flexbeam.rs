@@ -164,17 +164,28 @@ impl Flexbeam {
     /// The largest `√(T₀/EI_min) e_a` a flexbeam is condensed at.
     pub const MAX_TENSION_NUMBER: f64 = 200.0;
 
-    /// An error naming `part.ei_lag`/`ei_flap` when `√(t0/EI_min) e_a`
-    /// exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
+    /// An error naming `part.ei_lag`/`ei_flap` (its `*_scale` when the
+    /// table is scaled) when `√(t0/EI_min) (e_a − r_h)` exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
     pub fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
         let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.beam_length();
         if a > Self::MAX_TENSION_NUMBER || a.is_nan() {
-            let which = if self.ei_lag.min() <= self.ei_flap.min() { "ei_lag" } else { "ei_flap" };
+            let (which, i) = if self.ei_lag.min() <= self.ei_flap.min() { ("ei_lag", 0) } else { ("ei_flap", 1) };
+            // A scaled table names its scale, the parameter that was moved.
+            if self.scale(i) != 1.0 {
+                return Err(Error::invalid(
+                    Field(part, Self::SCALES[i]),
+                    self.scale(i),
+                    format!(
+                        "a scale for which √(T₀/EI)·ℓ ≤ {} (ℓ = e_a − r_h, the beam's length) at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
+                        Self::MAX_TENSION_NUMBER
+                    ),
+                ));
+            }
             return Err(Error::invalid(
                 Field(part, which),
                 self.ei_min(),
                 format!(
-                    "a rigidity for which √(T₀/EI)·e_a ≤ {} at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
+                    "a rigidity for which √(T₀/EI)·ℓ ≤ {} (ℓ = e_a − r_h, the beam's length) at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
                     Self::MAX_TENSION_NUMBER
                 ),
             ));
