@@ -161,8 +161,8 @@ impl Rotor {
         Ok(Rotor { inner: self.inner.with_retention(r) })
     }
 
-    /// A copy with design parameters changed by name: the retention's as
-    /// in `Retention.with_params` (SI units, deg for `_deg`) and the
+    /// A copy with design parameters changed by name, `**params`: the
+    /// retention's as in `Retention.with_params` (SI units, deg for `_deg`) and the
     /// blade's (`blade.ei_lag_scale`, …, `blade.point_masses[k].mass`, its
     /// basis rebuilt from the scaled tables; docs/theory.md §8, "Table
     /// scales"), e.g. `rotor.with_params(**{"blade.mass_scale": 1.1})`.
