@@ -432,5 +432,9 @@ def test_cli_sweeps_and_differentiates_tables(tmp_path):
         k = m.kind.index("lag 1")
         j = data["kind"].index("lag 1")
         assert data["frequency_rad_s"][i][j] == pytest.approx(m.frequency[k], rel=1e-10)
+    # Every name a study takes, with its value and unit.
+    assert rotor.params["blade.ei_lag_scale"] == 1.0 and rotor.params["flexbeam.gj_scale"] == 1.0
+    assert rotor.param_units["blade.mass_scale"] == "1"
+    assert set(rotor.retention.params) < set(rotor.params)
     bad = _cli("sweep", f, "--param", "blade.ei_lag_scal", "--values", "1,2", check=False)
     assert bad.returncode == 2 and "blade.ei_lag_scale" in bad.stderr

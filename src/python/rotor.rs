@@ -161,6 +161,31 @@ impl Rotor {
         Ok(Rotor { inner: self.inner.with_retention(r) })
     }
 
+    /// Every design parameter by name with its value, as a dict: the
+    /// retention's (`Retention.params`) and the blade's
+    /// (`blade.ei_lag_scale`, …, `blade.point_masses[k].mass`;
+    /// docs/theory.md §8, "Table scales"), the names `sweep`, `batch`,
+    /// `sensitivities` and `solve_for` take.
+    #[getter]
+    fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for n in self.inner.param_names() {
+            d.set_item(&n, self.inner.param(&n)?)?;
+        }
+        Ok(d)
+    }
+
+    /// The SI unit of each design parameter, by name (as `params`): `"1"`
+    /// for a table's scale, `"kg"` for a point mass.
+    #[getter]
+    fn param_units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for n in self.inner.param_names() {
+            d.set_item(&n, self.inner.param_unit(&n)?)?;
+        }
+        Ok(d)
+    }
+
     /// A copy with design parameters changed by name, `**params`: the
     /// retention's as in `Retention.with_params` (SI units, deg for `_deg`) and the
     /// blade's (`blade.ei_lag_scale`, …, `blade.point_masses[k].mass`, its
