@@ -31,8 +31,8 @@ fn finite_value(field: &str, x: f64) -> Result<()> {
     finite(field, x)
 }
 
-/// A beam clamped at the hub (`s = 0`) and ending at the blade attachment
-/// (`s = e_a`), with section properties along `span`, the principal axes of
+/// A beam clamped at the hub (`s = r_h = span[0]`, the hub radius, 0 at
+/// the rotor axis) and ending at the blade attachment (`s = e_a`), with section properties along `span`, the principal axes of
 /// its sections pitched by `twist_deg(s) + θ₀ τ(s)` (the collective twists
 /// it elastically from the hub to the clevis, `τ(s) = ∫₀ˢdσ/GJ / ∫₀^{e_a}dσ/GJ`),
 /// carrying its share of the blade's centrifugal tension (by `ea`,
@@ -44,8 +44,10 @@ fn finite_value(field: &str, x: f64) -> Result<()> {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Flexbeam {
-    /// Stations from the hub clamp (`0`) to the attachment `e_a` (m,
-    /// strictly increasing; the last must be the blade's attachment).
+    /// Stations, radii from the rotor axis, from the hub clamp
+    /// (`span[0] ≥ 0`, the hub radius; 0 by default in the examples) to the
+    /// attachment `e_a` (m, strictly increasing; the last must be the
+    /// blade's attachment).
     pub span: Vec<f64>,
     /// Lag bending rigidity, about the section's vertical principal axis (N·m²).
     pub ei_lag: Profile,
@@ -73,6 +75,24 @@ pub struct Flexbeam {
     /// among parallel tension paths.
     #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
     pub ea: f64,
+    /// The scale on each table (`ei_lag_scale`, …, [`Flexbeam::SCALES`])
+    /// and the tables as given: the design parameters that scale a whole
+    /// table (docs/theory.md §8). The tables above are the scaled ones (what
+    /// every computation and the input file see).
+    #[serde(skip)]
+    pub(crate) scales: TableScales,
+}
+
+/// The scales a flexbeam's tables are multiplied by, and the tables they
+/// multiply (set by [`Element::set`] of a `*_scale` name; none: every
+/// scale 1).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct TableScales(Option<Box<([f64; 7], [Profile; 7])>>);
+
+impl TableScales {
+    fn factor(&self, i: usize) -> f64 {
+        self.0.as_ref().map_or(1.0, |b| b.0[i])
+    }
 }
 
 impl Flexbeam {
@@ -95,7 +115,41 @@ impl Flexbeam {
             twist_deg: Profile::default(),
             modes: default_modes(),
             ea: super::DEFAULT_EA,
+            scales: TableScales::default(),
         }
+    }
+
+    /// The design parameters that scale a whole table, in the order of
+    /// [`Flexbeam::profiles`]: `ei_lag_scale` multiplies `ei_lag` at every
+    /// station, and so on (dimensionless, 1 as given).
+    pub const SCALES: [&'static str; 7] = [
+        "ei_lag_scale",
+        "ei_flap_scale",
+        "gj_scale",
+        "mass_scale",
+        "i_yy_scale",
+        "i_zz_scale",
+        "twist_deg_scale",
+    ];
+
+    /// The scale on table `i` of [`Flexbeam::SCALES`].
+    pub fn scale(&self, i: usize) -> f64 {
+        self.scales.factor(i)
+    }
+
+    /// Sets the scale named `name` ([`Flexbeam::SCALES`]) to `s`: the table
+    /// becomes the table as given times `s`. False for another name.
+    fn set_scale(&mut self, name: &str, s: f64) -> bool {
+        let Some(i) = Self::SCALES.iter().position(|n| *n == name) else { return false };
+        if self.scales.0.is_none() {
+            let given = self.profiles().map(|(_, p)| p.clone());
+            self.scales.0 = Some(Box::new(([1.0; 7], given)));
+        }
+        let Some(b) = self.scales.0.as_mut() else { return false };
+        b.0[i] = s;
+        let table = b.1[i].scaled(s);
+        *self.profiles()[i].1 = table;
+        true
     }
 
     /// The fixed-interface modes `(lag, flap, torsion)` of a flexbeam with
@@ -110,17 +164,28 @@ impl Flexbeam {
     /// The largest `√(T₀/EI_min) e_a` a flexbeam is condensed at.
     pub const MAX_TENSION_NUMBER: f64 = 200.0;
 
-    /// An error naming `part.ei_lag`/`ei_flap` when `√(t0/EI_min) e_a`
-    /// exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
+    /// An error naming `part.ei_lag`/`ei_flap` (its `*_scale` when the
+    /// table is scaled) when `√(t0/EI_min) (e_a − r_h)` exceeds [`Flexbeam::MAX_TENSION_NUMBER`] at a tension `t0` (N).
     pub fn check_tension(&self, part: &str, t0: f64) -> Result<()> {
-        let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.length();
+        let a = (t0.max(0.0) / self.ei_min()).sqrt() * self.beam_length();
         if a > Self::MAX_TENSION_NUMBER || a.is_nan() {
-            let which = if self.ei_lag.min() <= self.ei_flap.min() { "ei_lag" } else { "ei_flap" };
+            let (which, i) = if self.ei_lag.min() <= self.ei_flap.min() { ("ei_lag", 0) } else { ("ei_flap", 1) };
+            // A scaled table names its scale, the parameter that was moved.
+            if self.scale(i) != 1.0 {
+                return Err(Error::invalid(
+                    Field(part, Self::SCALES[i]),
+                    self.scale(i),
+                    format!(
+                        "a scale for which √(T₀/EI)·ℓ ≤ {} (ℓ = e_a − r_h, the beam's length) at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
+                        Self::MAX_TENSION_NUMBER
+                    ),
+                ));
+            }
             return Err(Error::invalid(
                 Field(part, which),
                 self.ei_min(),
                 format!(
-                    "a rigidity for which √(T₀/EI)·e_a ≤ {} at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
+                    "a rigidity for which √(T₀/EI)·ℓ ≤ {} (ℓ = e_a − r_h, the beam's length) at the root tension T₀ = {t0:e} N (it is {a:e}: the beam acts as a string)",
                     Self::MAX_TENSION_NUMBER
                 ),
             ));
@@ -128,9 +193,19 @@ impl Flexbeam {
         Ok(())
     }
 
-    /// Its length `e_a` (m, the last station).
+    /// Its outer end `e_a` (m from the rotor axis, the last station).
     pub fn length(&self) -> f64 {
         self.span.last().copied().unwrap_or(0.0)
+    }
+
+    /// The radius of its hub clamp (m, the first station; 0 at the rotor axis).
+    pub fn hub_radius(&self) -> f64 {
+        self.span.first().copied().unwrap_or(0.0)
+    }
+
+    /// The beam's own length `e_a − r_h` (m), hub clamp to attachment.
+    pub fn beam_length(&self) -> f64 {
+        self.length() - self.hub_radius()
     }
 
     fn profiles(&mut self) -> [(&'static str, &mut Profile); 7] {
@@ -191,7 +266,7 @@ impl Flexbeam {
     /// `F' = AF + FAᵀ + B(s) − F Q F`, `F(0) = 0`.
     fn compliance(&self, t0: f64, theta0: f64, g: &[f64], refine: f64) -> [[f64; 4]; 4] {
         let t = t0.max(0.0);
-        let len = self.length();
+        let len = self.beam_length();
         let gl = *g.last().unwrap_or(&1.0);
         let mut f = [[0.0; 4]; 4];
         for i in 0..self.span.len() - 1 {
@@ -323,20 +398,25 @@ impl super::Declared for Flexbeam {
     const PARAMS: &'static [super::Param] = {
         use super::{Fallback, Param, Shape};
         &[
-            Param::new("span", Shape::Stations, "m", "stations from the hub clamp (0) to the attachment e_a"),
-            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag"]),
-            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap"]),
-            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj"]),
-            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass"]),
+            Param::new(
+                "span",
+                Shape::Stations,
+                "m",
+                "stations (radii) from the hub clamp (the hub radius ≥ 0) to the attachment e_a",
+            ),
+            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag", "ei_lag_scale"]),
+            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap", "ei_flap_scale"]),
+            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj", "gj_scale"]),
+            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass", "mass_scale"]),
             Param::new("i_yy", Shape::Profile, "kg·m", "flapwise rotary inertia per length")
                 .or_number(0.0)
-                .design(&["i_yy"]),
+                .design(&["i_yy", "i_yy_scale"]),
             Param::new("i_zz", Shape::Profile, "kg·m", "lagwise rotary inertia per length")
                 .or_number(0.0)
-                .design(&["i_zz"]),
+                .design(&["i_zz", "i_zz_scale"]),
             Param::new("twist_deg", Shape::Profile, "deg", "built-in pitch of the principal axes")
                 .or_number(0.0)
-                .design(&["twist_deg"]),
+                .design(&["twist_deg", "twist_deg_scale"]),
             Param::new(
                 "modes",
                 Shape::Counts,
@@ -382,7 +462,9 @@ impl Element for Flexbeam {
         }
         Ok(())
     }
-    /// `ea` and every property given as one number (a table has no single value).
+    /// `ea`, every property given as one number (a table has no single
+    /// value) and the scale on each table (`ei_lag_scale`, …,
+    /// [`Flexbeam::SCALES`]).
     fn params(&self) -> Vec<(&'static str, f64)> {
         let named = [
             ("ei_lag", &self.ei_lag),
@@ -393,21 +475,35 @@ impl Element for Flexbeam {
             ("i_zz", &self.i_zz),
             ("twist_deg", &self.twist_deg),
         ];
-        let mut out: Vec<(&'static str, f64)> = named
-            .into_iter()
-            .filter_map(|(n, p)| if let Profile::Uniform(x) = p { Some((n, *x)) } else { None })
-            .collect();
+        let mut out: Vec<(&'static str, f64)> = vec![];
+        for (i, (n, p)) in named.into_iter().enumerate() {
+            if let Profile::Uniform(x) = p {
+                out.push((n, *x));
+            }
+            out.push((Self::SCALES[i], self.scale(i)));
+        }
         out.push(("ea", self.ea));
         out
     }
+    /// A property given as one number becomes that number with its scale
+    /// 1; a `*_scale` multiplies the table as given.
     fn set(&mut self, name: &str, value: f64) {
         if name == "ea" {
             self.ea = value;
         }
-        for (n, p) in self.profiles() {
+        if self.set_scale(name, value) {
+            return;
+        }
+        let mut hit = None;
+        for (i, (n, p)) in self.profiles().into_iter().enumerate() {
             if n == name {
                 *p = Profile::Uniform(value);
+                hit = Some(i);
             }
+        }
+        if let (Some(i), Some(b)) = (hit, self.scales.0.as_mut()) {
+            b.0[i] = 1.0;
+            b.1[i] = Profile::Uniform(value);
         }
     }
     /// Part-qualified names only (`flexbeam.ei_lag`): the blade has the same names.
@@ -415,6 +511,15 @@ impl Element for Flexbeam {
         false
     }
     fn validate(&self, part: &str) -> Result<()> {
+        for (i, name) in Self::SCALES.iter().enumerate() {
+            let s = self.scale(i);
+            finite(Field(part, name), s)?;
+            if i < 3 {
+                positive(&Field(part, name).to_string(), s)?;
+            } else if i < 6 {
+                non_negative(&Field(part, name).to_string(), s)?;
+            }
+        }
         let n = self.span.len();
         if n < 2 {
             return Err(Error::invalid(
@@ -426,8 +531,12 @@ impl Element for Flexbeam {
         for (i, &s) in self.span.iter().enumerate() {
             finite(format!("{part}.span[{i}]"), s)?;
         }
-        if self.span[0] != 0.0 {
-            return Err(Error::invalid(format!("{part}.span[0]"), self.span[0], "0 (the hub clamp)"));
+        if !(self.span[0] >= 0.0) {
+            return Err(Error::invalid(
+                format!("{part}.span[0]"),
+                self.span[0],
+                "the hub clamp's radius, ≥ 0 (0: at the rotor axis)",
+            ));
         }
         for i in 1..n {
             if self.span[i] <= self.span[i - 1] {
@@ -486,11 +595,13 @@ impl Element for Flexbeam {
         }
         let d = match wrt {
             Wrt::Tension => {
-                let scale = self.ei_min() / (self.length() * self.length());
+                let scale = self.ei_min() / (self.beam_length() * self.beam_length());
                 let h = 3e-3 * load.t0.abs().max(scale);
                 difference(|t| self.stiffness(t, load.collective), load.t0, h, load.t0 < 2.0 * h)
             }
             Wrt::Param("ea") => return Ok(()),
+            // Massless, its mass scales leave it massless.
+            Wrt::Param("mass_scale" | "i_yy_scale" | "i_zz_scale") => return Ok(()),
             Wrt::Param(n @ ("mass" | "i_yy" | "i_zz")) => {
                 return Err(Error::NoDerivative {
                     field: Field(part, n).to_string(),
@@ -499,7 +610,8 @@ impl Element for Flexbeam {
             }
             Wrt::Param(n) => {
                 let Some(v) = self.params().iter().find(|(m, _)| *m == n).map(|x| x.1) else { return Ok(()) };
-                let h = 3e-3 * v.abs().max(if n == "twist_deg" { 1.0 } else { 1e-300 });
+                let floor = if n == "twist_deg" || n == "twist_deg_scale" { 1.0 } else { 1e-300 };
+                let h = 3e-3 * v.abs().max(floor);
                 difference(
                     |x| {
                         let mut b = self.clone();
@@ -520,7 +632,7 @@ impl Element for Flexbeam {
         Ok(())
     }
     fn axial_stiffness(&self) -> Option<f64> {
-        Some(self.ea / self.length())
+        Some(self.ea / self.beam_length())
     }
 }
 
