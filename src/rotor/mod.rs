@@ -12,10 +12,12 @@ use crate::error::{Error, Result};
 use crate::modes::Modes;
 use crate::retention::{Retention, RootInertia, RootRows};
 
+mod damped;
 mod hinges;
 mod operating;
 mod reduced;
 
+pub(crate) use damped::DampedLight;
 pub use hinges::EquivalentHinges;
 pub use operating::{Operating, MAX_RPM};
 pub(crate) use reduced::{product, Light, Reduced};
@@ -27,6 +29,7 @@ struct Cache {
     reduced: Vec<(Vec<u64>, Arc<Reduced>)>,
     reductions: usize,
     symmetric: usize,
+    damped_light: usize,
 }
 
 /// The blade's matrices, the retention's rows and their cached reduction.

@@ -32,6 +32,9 @@ pub(crate) struct Reduced {
     /// mass-orthonormal coordinates `y = LᵀZᵀq` of [`Light`].
     pub(super) kt_e: Mat<f64>,
     pub(super) kt_omega: Mat<f64>,
+    /// `L⁻¹ZᵀGZL⁻ᵀ`: the gyroscopic matrix in the coordinates `y` (per
+    /// unit rotor speed).
+    pub(super) gt: Mat<f64>,
     /// `L⁻ᵀ` (upper triangular).
     pub(super) l_inv_t: Mat<f64>,
     /// The coordinates of `y` split into sets that `K̃` never couples at
@@ -90,7 +93,9 @@ impl Reduced {
         let m = a.nrows();
         let energy = Mat::<f64>::from_fn(3 * m, m, |i, j| parts[i / m][(i % m, j)]);
         let (kt_e, kt_omega) = (tilde(&k_e), tilde(&k_omega));
+        let gt = &l_inv * &g * l_inv.transpose();
         Ok(Reduced {
+            gt,
             null5: sys.root_null_space().clone(),
             gyroscopic: (0..g.ncols()).any(|j| g.col_as_slice(j).iter().any(|&x| x != 0.0)),
             g,

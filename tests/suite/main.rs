@@ -7,6 +7,7 @@ mod common;
 mod analysis;
 mod bearingless;
 mod blade;
+mod damped_light;
 mod docs_tables;
 mod energy_by_part;
 mod enriched_basis;

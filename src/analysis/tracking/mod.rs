@@ -220,6 +220,11 @@ fn solve_point(rotor: &Rotor, op: &Operating, method: Method, x: Vec<f64>, n_mod
     if let Some(light) = rotor.solve_light(op, method)? {
         return Ok(Step::from_light(x, light, kept(n_modes)));
     }
+    // Damped or gyroscopic on a cached reduction: eigenvalues by the
+    // Hessenberg QR, vectors only for the kept roots.
+    if let Some(light) = rotor.solve_damped_light(op, method, kept(n_modes))? {
+        return Ok(Step::from_damped(x, light));
+    }
     let m = rotor.modes(op, method)?;
     let bm = rotor.blade_matrices(op.collective(), op.coning())?;
     Ok(Step::new(x, &m, &bm.a, kept(n_modes)))

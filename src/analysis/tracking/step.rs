@@ -9,7 +9,7 @@ use faer::{c64, Mat};
 use crate::blade::BladeMatrices;
 use crate::eigen::{classify, RootKind};
 use crate::modes::{dominant, ModeKind, Modes};
-use crate::rotor::{Light, Reduced};
+use crate::rotor::{DampedLight, Light, Reduced};
 
 pub(super) struct Candidate {
     pub(super) lambda: c64,
@@ -44,11 +44,20 @@ pub(super) struct Full {
 pub(super) enum Vectors {
     /// In `q` ([`Full`]).
     Full(Full),
-    /// Real, in the mass-orthonormal coordinates `y` of one cached
-    /// reduction ([`Light`]): on the same reduction `qᴴAq' = yᵀy'`, so the
-    /// MAC of two such steps is a plain dot product. `bm` and `reduced`
-    /// map them to `q` against a step on another reduction.
-    Light { y: Mat<f64>, yt: Mat<f64>, bm: Arc<BladeMatrices>, reduced: Arc<Reduced>, root: [usize; 5] },
+    /// In the mass-orthonormal coordinates `y` of one cached reduction
+    /// ([`Light`], [`DampedLight`]): on the same reduction `qᴴAq' = yᴴy'`,
+    /// so the MAC of two such steps is a dot product. `y` (and `yt`, its
+    /// transpose) is the real part, `im` the imaginary part and its
+    /// transpose (`None` on a symmetric solve: real vectors). `bm` and
+    /// `reduced` map them to `q` against a step on another reduction.
+    Light {
+        y: Mat<f64>,
+        yt: Mat<f64>,
+        im: Option<(Mat<f64>, Mat<f64>)>,
+        bm: Arc<BladeMatrices>,
+        reduced: Arc<Reduced>,
+        root: [usize; 5],
+    },
 }
 
 /// One solved point of the path.
@@ -149,7 +158,44 @@ impl Step {
             x,
             omega: light.omega,
             cands,
-            vectors: Vectors::Light { y, yt, bm: light.bm, reduced: light.reduced, root },
+            vectors: Vectors::Light { y, yt, im: None, bm: light.bm, reduced: light.reduced, root },
+        }
+    }
+
+    /// The candidates of a damped or gyroscopic solve on a cached reduction
+    /// ([`DampedLight`]: already the kept roots, sorted as [`Modes`] sorts
+    /// them), named as [`Modes`] names them (by the dominant kinetic-energy
+    /// family, counted per family in the order of `|λ|`).
+    pub(super) fn from_damped(x: Vec<f64>, light: DampedLight) -> Step {
+        let mut count = [0usize; 3];
+        let cands = (0..light.lambda.len())
+            .map(|c| {
+                let lam = light.lambda[c];
+                let sq = |m: &Mat<f64>| m.col_as_slice(c).iter().map(|a| a * a).sum::<f64>();
+                let norm = sq(&light.y_re) + sq(&light.y_im);
+                let kind = (c < light.n_osc).then(|| {
+                    let family = dominant(light.energy[c]);
+                    let n = &mut count[family as usize];
+                    *n += 1;
+                    ModeKind { family, index: *n }
+                });
+                Candidate { lambda: lam, abs: lam.norm(), norm, kind, energy: light.energy[c], real: c >= light.n_osc }
+            })
+            .collect();
+        let root = light.bm.layout.root();
+        let (yt, it) = (light.y_re.transpose().to_owned(), light.y_im.transpose().to_owned());
+        Step {
+            x,
+            omega: light.omega,
+            cands,
+            vectors: Vectors::Light {
+                y: light.y_re,
+                yt,
+                im: Some((light.y_im, it)),
+                bm: light.bm,
+                reduced: light.reduced,
+                root,
+            },
         }
     }
 
@@ -157,14 +203,24 @@ impl Step {
     pub(super) fn full(&self) -> Cow<'_, Full> {
         match &self.vectors {
             Vectors::Full(f) => Cow::Borrowed(f),
-            Vectors::Light { y, bm, reduced, root, .. } => {
-                let mut re = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
-                for c in 0..y.ncols() {
-                    reduced.full(*root, y.col_as_slice(c), re.col_as_slice_mut(c));
-                }
-                let im = Mat::<f64>::zeros(re.nrows(), re.ncols());
+            Vectors::Light { y, im, bm, reduced, root, .. } => {
+                let to_q = |y: &Mat<f64>| {
+                    let mut q = Mat::<f64>::zeros(bm.a.nrows(), y.ncols());
+                    for c in 0..y.ncols() {
+                        reduced.full(*root, y.col_as_slice(c), q.col_as_slice_mut(c));
+                    }
+                    q
+                };
+                let re = to_q(y);
                 let are = &bm.a * &re;
-                let aim = im.clone();
+                let (im, aim) = match im {
+                    Some((yi, _)) => {
+                        let im = to_q(yi);
+                        let aim = &bm.a * &im;
+                        (im, aim)
+                    }
+                    None => (Mat::<f64>::zeros(re.nrows(), re.ncols()), Mat::<f64>::zeros(re.nrows(), re.ncols())),
+                };
                 Cow::Owned(Full { re, im, are, aim })
             }
         }
@@ -176,15 +232,38 @@ impl Step {
     pub(super) fn macs(&self, other: &Step) -> Mat<f64> {
         let (na, nb) = (self.cands.len(), other.cands.len());
         let mac = |x: f64, a: f64, b: f64| if a <= 0.0 || b <= 0.0 { 0.0 } else { x / (a * b) };
-        if let (Vectors::Light { yt: ya, reduced: ra, .. }, Vectors::Light { y: yb, reduced: rb, .. }) =
+        if let (Vectors::Light { yt: ya, im: ia, reduced: ra, .. }, Vectors::Light { y: yb, im: ib, reduced: rb, .. }) =
             (&self.vectors, &other.vectors)
         {
             if Arc::ptr_eq(ra, rb) {
-                // Gᵢⱼ = yᵢ·yⱼ as Yₐᵀ Y_b.
-                let mut g = crate::rotor::product(ya, yb);
+                use crate::rotor::product;
+                // Gᵢⱼ = yᵢᴴyⱼ as Yₐᴴ Y_b: real part in `g`, imaginary in `h`.
+                let mut g = product(ya, yb);
+                let mut h: Option<Mat<f64>> = None;
+                if let Some((_, iat)) = ia {
+                    let mut x = product(iat, yb);
+                    for j in 0..x.ncols() {
+                        x.col_as_slice_mut(j).iter_mut().for_each(|v| *v = -*v);
+                    }
+                    h = Some(x);
+                }
+                if let Some((ibm, _)) = ib {
+                    let x = product(ya, ibm);
+                    h = Some(match h {
+                        Some(mut hh) => {
+                            hh += &x;
+                            hh
+                        }
+                        None => x,
+                    });
+                    if let Some((_, iat)) = ia {
+                        g += &product(iat, ibm);
+                    }
+                }
                 for j in 0..nb {
-                    for (i, x) in g.col_as_slice_mut(j).iter_mut().enumerate() {
-                        *x = mac(*x * *x, self.cands[i].norm, other.cands[j].norm);
+                    for i in 0..na {
+                        let (x, y) = (g[(i, j)], h.as_ref().map_or(0.0, |h| h[(i, j)]));
+                        g[(i, j)] = mac(x * x + y * y, self.cands[i].norm, other.cands[j].norm);
                     }
                 }
                 return g;

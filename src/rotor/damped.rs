@@ -1,0 +1,273 @@
+//! The light damped and gyroscopic solve on a cached reduction: what
+//! tracking needs of a solve with a lag damper or coning (docs/theory.md,
+//! "The light paths"). The eigenvalues of the scaled state matrix by the
+//! Hessenberg QR of `src/hqr.rs` (no eigenvector matrix), a vector only for
+//! each root tracking keeps, by inverse iteration on the quadratic pencil
+//! in the mass-orthonormal coordinates `y = LᵀZᵀq` of [`super::Light`].
+
+use std::sync::Arc;
+
+use faer::{c64, Mat};
+
+use super::{Operating, Reduced, Rotor};
+use crate::assembly::Method;
+use crate::blade::BladeMatrices;
+use crate::eigen::{self, classify, RootKind};
+use crate::error::{Error, Result};
+use crate::modes::Modes;
+
+/// One damped or gyroscopic solve on a cached reduction, in the
+/// mass-orthonormal coordinates `y` (`qᴴAq' = yᴴy'` on the same
+/// reduction): the lowest `keep` oscillatory roots (ascending `|λ|`) and
+/// every real and static root (ascending), each with its vector.
+#[derive(Debug)]
+pub(crate) struct DampedLight {
+    /// Rotor speed (rad/s).
+    pub(crate) omega: f64,
+    /// The kept roots: `n_osc` oscillatory ones (`Im λ > 0`, ascending
+    /// `|λ|`), then the real and static ones (ascending; a static root as 0).
+    pub(crate) lambda: Vec<c64>,
+    /// How many of [`DampedLight::lambda`] are oscillatory.
+    pub(crate) n_osc: usize,
+    /// Real and imaginary parts of each kept root's `y` (columns).
+    pub(crate) y_re: Mat<f64>,
+    pub(crate) y_im: Mat<f64>,
+    /// Kinetic-energy fractions `(lag, flap, torsion)` of each kept root.
+    pub(crate) energy: Vec<[f64; 3]>,
+    /// The reduction the coordinates belong to.
+    pub(crate) reduced: Arc<Reduced>,
+    /// The blade's matrices of the solve.
+    pub(crate) bm: Arc<BladeMatrices>,
+}
+
+impl Reduced {
+    /// `L⁻¹ (N₅ᵀ M₅ N₅) L⁻ᵀ` of a 5 × 5 root block added to `out` (only
+    /// the first `k` columns of `L⁻¹` meet it).
+    fn add_root_tilde(&self, m5: &[[f64; 5]; 5], out: &mut Mat<f64>) {
+        let (m, k) = (self.a.nrows(), self.null5.ncols());
+        if k == 0 || m5.iter().flatten().all(|&x| x == 0.0) {
+            return;
+        }
+        let li = &self.l_inv;
+        let mut r = Mat::<f64>::zeros(k, k);
+        self.add_root_block(m5, &mut r);
+        let lr = Mat::<f64>::from_fn(m, k, |i, b| (0..k).map(|a| li[(i, a)] * r[(a, b)]).sum());
+        for j in 0..m {
+            for i in 0..m {
+                out[(i, j)] += (0..k).map(|b| lr[(i, b)] * li[(j, b)]).sum::<f64>();
+            }
+        }
+    }
+
+    /// `K̃ = L⁻¹CL⁻ᵀ` and `B̃ = L⁻¹BL⁻ᵀ` at rotor speed `omega` with the
+    /// retention's root stiffness `k5` and damping `d5`, from the cached
+    /// `K̃_e`, `K̃_Ω` and `G̃`.
+    pub(super) fn tilde_at(&self, omega: f64, k5: &[[f64; 5]; 5], d5: &[[f64; 5]; 5]) -> (Mat<f64>, Mat<f64>) {
+        let m = self.a.nrows();
+        let w2 = omega * omega;
+        let mut kt = Mat::<f64>::from_fn(m, m, |i, j| self.kt_e[(i, j)] + w2 * self.kt_omega[(i, j)]);
+        self.add_root_tilde(k5, &mut kt);
+        let mut bt = Mat::<f64>::from_fn(m, m, |i, j| omega * self.gt[(i, j)]);
+        self.add_root_tilde(d5, &mut bt);
+        (kt, bt)
+    }
+
+    /// The roots of `y'' + B̃y' + K̃y = 0` tracking keeps and their vectors
+    /// (see [`DampedLight`]): the eigenvalues of the state matrix
+    /// `[[−B̃, −K̃W⁻¹], [W, 0]]` (`W = diag(√|K̃ᵢᵢ|)`, as
+    /// [`eigen::state_form`] scales it) by [`eigen::eigenvalues`], then for
+    /// each kept root `λ` a null vector of `P(λ) = λ²I + λB̃ + K̃` by
+    /// [`eigen::inverse_iteration`] (equal roots get orthogonalized
+    /// vectors), and its kinetic-energy fractions `yᴴE_b y / yᴴy`.
+    /// Returns `(λ, n_osc, y_re, y_im, fractions)`.
+    pub(super) fn damped_light(
+        &self,
+        kt: &Mat<f64>,
+        bt: &Mat<f64>,
+        omega_ref: f64,
+        keep: usize,
+    ) -> Result<(Vec<c64>, usize, Mat<f64>, Mat<f64>, Vec<[f64; 3]>)> {
+        let m = kt.nrows();
+        let kmax = (0..m).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
+        let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
+        let w: Vec<f64> = (0..m).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
+        let mut s = Mat::<f64>::zeros(2 * m, 2 * m);
+        for j in 0..m {
+            for i in 0..m {
+                s[(i, j)] = -bt[(i, j)];
+                s[(i, m + j)] = -kt[(i, j)] / w[j];
+            }
+            s[(m + j, j)] = w[j];
+        }
+        let all = eigen::eigenvalues(&s)?;
+        let kinds = classify(&all, omega_ref);
+        let abs: Vec<f64> = all.iter().map(|l| l.norm()).collect();
+        let mut osc: Vec<usize> = (0..all.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+        osc.truncate(keep);
+        let mut real: Vec<(f64, usize)> = Vec::new();
+        for (i, k) in kinds.iter().enumerate() {
+            match k {
+                RootKind::Real => real.push((all[i].re, i)),
+                RootKind::Zero => real.push((0.0, i)),
+                _ => {}
+            }
+        }
+        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let n_osc = osc.len();
+        // (as reported, as solved): a real root as its real part, a static one as 0.
+        let picked: Vec<(c64, c64)> = osc
+            .iter()
+            .map(|&i| (all[i], all[i]))
+            .chain(real.iter().map(|&(v, i)| (c64::new(v, 0.0), all[i])))
+            .collect();
+        let nk = picked.len();
+        let fro = |x: &Mat<f64>| (0..m).flat_map(|j| x.col_as_slice(j).to_vec()).map(|v| v * v).sum::<f64>().sqrt();
+        let (nk_t, nb_t) = (fro(kt), fro(bt));
+        let pencil = |l: c64| {
+            Mat::<c64>::from_fn(m, m, |i, j| {
+                let d = if i == j { l * l } else { c64::new(0.0, 0.0) };
+                d + l * bt[(i, j)] + c64::new(kt[(i, j)], 0.0)
+            })
+        };
+        // A scale below which a root is taken as zero for the shift.
+        let tiny = 1e-12 * omega_ref.max(f64::MIN_POSITIVE);
+        let (mut y_re, mut y_im) = (Mat::<f64>::zeros(m, nk), Mat::<f64>::zeros(m, nk));
+        let mut found: Vec<(c64, Vec<c64>)> = Vec::with_capacity(nk);
+        for (c, &(_, l0)) in picked.iter().enumerate() {
+            let l = if l0.norm() < tiny { c64::new(tiny, 0.0) } else { l0 };
+            let lnorm = l.norm();
+            let scale = lnorm * lnorm + lnorm * nb_t + nk_t;
+            let error = |v: &[c64]| {
+                let p = pencil(l);
+                let r: f64 =
+                    (0..m).map(|i| (0..m).map(|j| p[(i, j)] * v[j]).sum::<c64>().norm_sqr()).sum::<f64>().sqrt();
+                let nv: f64 = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+                r / (scale * nv)
+            };
+            // Equal roots (a static pair at rest): other starts, and each
+            // vector orthogonalized against the earlier ones of the cluster.
+            let same: Vec<usize> =
+                (0..found.len()).filter(|&p| (found[p].0 - l0).norm() <= 1e-8 * lnorm.max(tiny)).collect();
+            let start: Vec<c64> = (0..m)
+                .map(|i| c64::new(1.0 + 0.37 * ((i * (same.len() + 1) * 7919) % 101) as f64 / 101.0, 0.0))
+                .collect();
+            let (mut v, _) = eigen::inverse_iteration(&pencil, l, &start, &error, 1e-13)
+                .ok_or_else(|| Error::Numerical(format!("inverse iteration failed at λ = {l0}")))?;
+            for &p in &same {
+                let u = &found[p].1;
+                let d: c64 = u.iter().zip(&v).map(|(a, b)| a.conj() * b).sum();
+                for (x, a) in v.iter_mut().zip(u) {
+                    *x -= d * a;
+                }
+                let nv = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+                if nv > 0.0 {
+                    v.iter_mut().for_each(|x| *x /= nv);
+                }
+            }
+            for i in 0..m {
+                y_re[(i, c)] = v[i].re;
+                y_im[(i, c)] = v[i].im;
+            }
+            found.push((l0, v));
+        }
+        let (er, ei) = (super::product(&self.energy, &y_re), super::product(&self.energy, &y_im));
+        let dot = |p: &[f64], q: &[f64]| p.iter().zip(q).map(|(a, b)| a * b).sum::<f64>();
+        let energy = (0..nk)
+            .map(|c| {
+                let (r, i) = (y_re.col_as_slice(c), y_im.col_as_slice(c));
+                let (a, b) = (er.col_as_slice(c), ei.col_as_slice(c));
+                let e = [0, 1, 2].map(|f| dot(r, &a[f * m..(f + 1) * m]) + dot(i, &b[f * m..(f + 1) * m]));
+                let tot: f64 = e.iter().sum();
+                if tot > 0.0 {
+                    e.map(|v| v / tot)
+                } else {
+                    e
+                }
+            })
+            .collect();
+        Ok((picked.into_iter().map(|p| p.0).collect(), n_osc, y_re, y_im, energy))
+    }
+}
+
+impl Rotor {
+    /// How many solves took the light damped path ([`DampedLight`]:
+    /// tracking's solves of damped or gyroscopic systems on a cached
+    /// reduction).
+    pub fn damped_light_solves(&self) -> usize {
+        self.cache.lock().map(|c| c.damped_light).unwrap_or(0)
+    }
+
+    /// The damped or gyroscopic solve on the cached reduction in its
+    /// mass-orthonormal coordinates ([`DampedLight`]): the lowest `keep`
+    /// oscillatory roots and every real root with their vectors, without
+    /// forming, naming or normalizing the modes in `q`. `None` where
+    /// [`Rotor::solve`] would not take the state form on the cached
+    /// reduction (or takes the symmetric path: no damping, no gyroscopic
+    /// coupling). Same eigenvalues and energy fractions as [`Rotor::solve`]
+    /// (checked in debug builds).
+    pub(crate) fn solve_damped_light(
+        &self,
+        op: &Operating,
+        method: Method,
+        keep: usize,
+    ) -> Result<Option<DampedLight>> {
+        let Some((bm, rows, red)) = self.on_reduction(op, method)? else { return Ok(None) };
+        let omega = op.omega();
+        let (kt, bt) = red.tilde_at(omega, &rows.stiffness, &rows.damping);
+        if (0..bt.ncols()).all(|j| bt.col_as_slice(j).iter().all(|&x| x == 0.0)) {
+            return Ok(None);
+        }
+        if let Ok(mut c) = self.cache.lock() {
+            c.damped_light += 1;
+        }
+        let omega_ref = self.blade.highest_retained_frequency().max(omega);
+        let (lambda, n_osc, y_re, y_im, energy) = red.damped_light(&kt, &bt, omega_ref, keep)?;
+        let light = DampedLight { omega, lambda, n_osc, y_re, y_im, energy, reduced: red, bm };
+        if cfg!(debug_assertions) {
+            light.check_against(&self.solve(op, method, true)?, omega_ref)?;
+        }
+        Ok(Some(light))
+    }
+}
+
+impl DampedLight {
+    /// Debug builds: the same kept roots as the solve through [`Modes`]
+    /// (each to 1e-9 of `|λ|`, the static ones to `10⁻⁶ω_ref`) and the
+    /// same energy fractions to 1e-7 plus the round-off a neighbour at
+    /// distance `g` mixes in, `10⁴ ε max|λ| / g`.
+    fn check_against(&self, modes: &Modes, omega_ref: f64) -> Result<()> {
+        let n = self.n_osc;
+        let floor = 1e-6 * omega_ref;
+        let theirs: Vec<(c64, [f64; 3])> = modes
+            .eigenvalues
+            .iter()
+            .take(n)
+            .copied()
+            .zip(modes.energy_fractions.iter().copied())
+            .chain(modes.real_roots.iter().zip(&modes.real_energy_fractions).map(|(&r, &e)| (c64::new(r, 0.0), e)))
+            .collect();
+        let top = self.lambda.iter().fold(0.0f64, |a, l| a.max(l.norm()));
+        let tol = |k: usize| {
+            let gap = (0..self.lambda.len())
+                .filter(|&j| j != k)
+                .map(|j| (self.lambda[j] - self.lambda[k]).norm())
+                .fold(f64::INFINITY, f64::min);
+            1e-7 + 1e4 * f64::EPSILON * top / gap
+        };
+        let ok = theirs.len() == self.lambda.len()
+            && self.lambda.iter().zip(&theirs).enumerate().all(|(k, (l, (g, e)))| {
+                let close = (l - g).norm() <= 1e-9 * g.norm() || (k >= n && (l - g).norm() <= floor);
+                // A static or real root's fractions are round-off where roots coincide.
+                close && (k >= n || (0..3).all(|b| (self.energy[k][b] - e[b]).abs() <= tol(k)))
+            });
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::Numerical(format!(
+                "light damped solve differs from the full one at {} rad/s: {:?} {:?} vs {theirs:?}",
+                self.omega, self.lambda, self.energy
+            )))
+        }
+    }
+}
