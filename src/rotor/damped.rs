@@ -40,6 +40,10 @@ pub(crate) struct DampedLight {
     pub(crate) bm: Arc<BladeMatrices>,
 }
 
+/// The backward error at which inverse iteration stops (a few units of
+/// round-off of the pencil's norm; otherwise it tries the next shift).
+const RESIDUAL: f64 = 1e-13;
+
 impl Reduced {
     /// `L⁻¹ (N₅ᵀ M₅ N₅) L⁻ᵀ` of a 5 × 5 root block added to `out` (only
     /// the first `k` columns of `L⁻¹` meet it).
@@ -138,12 +142,20 @@ impl Reduced {
             let l = if l0.norm() < tiny { c64::new(tiny, 0.0) } else { l0 };
             let lnorm = l.norm();
             let scale = lnorm * lnorm + lnorm * nb_t + nk_t;
+            // Normwise backward error ‖P(λ)v‖ / ((|λ|² + |λ|‖B̃‖ + ‖K̃‖)‖v‖).
             let error = |v: &[c64]| {
-                let p = pencil(l);
-                let r: f64 =
-                    (0..m).map(|i| (0..m).map(|j| p[(i, j)] * v[j]).sum::<c64>().norm_sqr()).sum::<f64>().sqrt();
+                let (vr, vi): (Vec<f64>, Vec<f64>) = v.iter().map(|x| (x.re, x.im)).unzip();
+                let mut r = 0.0;
+                for i in 0..m {
+                    let (mut b, mut k) = (c64::new(0.0, 0.0), c64::new(0.0, 0.0));
+                    for j in 0..m {
+                        b += c64::new(bt[(i, j)] * vr[j], bt[(i, j)] * vi[j]);
+                        k += c64::new(kt[(i, j)] * vr[j], kt[(i, j)] * vi[j]);
+                    }
+                    r += (l * l * v[i] + l * b + k).norm_sqr();
+                }
                 let nv: f64 = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-                r / (scale * nv)
+                r.sqrt() / (scale * nv)
             };
             // Equal roots (a static pair at rest): other starts, and each
             // vector orthogonalized against the earlier ones of the cluster.
@@ -152,8 +164,14 @@ impl Reduced {
             let start: Vec<c64> = (0..m)
                 .map(|i| c64::new(1.0 + 0.37 * ((i * (same.len() + 1) * 7919) % 101) as f64 / 101.0, 0.0))
                 .collect();
-            let (mut v, _) = eigen::inverse_iteration(&pencil, l, &start, &error, 1e-13)
-                .ok_or_else(|| Error::Numerical(format!("inverse iteration failed at λ = {l0}")))?;
+            // Two steps on P(λ) by a small LU of its own (faer's costs more
+            // than the factorization at this size); the shifted steps of
+            // eigen::inverse_iteration where that leaves a residual.
+            let mut v = two_steps(pencil(l), &start);
+            if !v.as_ref().is_some_and(|v| error(v) <= RESIDUAL) {
+                v = eigen::inverse_iteration(&pencil, l, &start, &error, RESIDUAL).map(|x| x.0);
+            }
+            let mut v = v.ok_or_else(|| Error::Numerical(format!("inverse iteration failed at λ = {l0}")))?;
             for &p in &same {
                 let u = &found[p].1;
                 let d: c64 = u.iter().zip(&v).map(|(a, b)| a.conj() * b).sum();
@@ -188,6 +206,61 @@ impl Reduced {
             .collect();
         Ok((picked.into_iter().map(|p| p.0).collect(), n_osc, y_re, y_im, energy))
     }
+}
+
+/// Two steps of inverse iteration `v ← P⁻¹v / ‖P⁻¹v‖` from `start`, by
+/// Gaussian elimination with partial pivoting of `p` (`m × m`). `None` on a
+/// non-finite vector.
+fn two_steps(mut p: Mat<c64>, start: &[c64]) -> Option<Vec<c64>> {
+    let m = start.len();
+    let mut perm: Vec<usize> = (0..m).collect();
+    for c in 0..m {
+        let piv = (c..m).max_by(|&i, &j| p[(i, c)].norm_sqr().total_cmp(&p[(j, c)].norm_sqr()))?;
+        if piv != c {
+            perm.swap(c, piv);
+            for j in 0..m {
+                let t = p[(c, j)];
+                p[(c, j)] = p[(piv, j)];
+                p[(piv, j)] = t;
+            }
+        }
+        let d = p[(c, c)];
+        if d.norm_sqr() == 0.0 {
+            // An exactly singular pivot: the shifted steps take over.
+            return None;
+        }
+        for i in c + 1..m {
+            let f = p[(i, c)] / d;
+            p[(i, c)] = f;
+            for j in c + 1..m {
+                let u = p[(c, j)];
+                p[(i, j)] -= f * u;
+            }
+        }
+    }
+    let mut v: Vec<c64> = start.to_vec();
+    for _ in 0..2 {
+        let mut w: Vec<c64> = perm.iter().map(|&i| v[i]).collect();
+        for i in 0..m {
+            for j in 0..i {
+                let x = p[(i, j)] * w[j];
+                w[i] -= x;
+            }
+        }
+        for i in (0..m).rev() {
+            for j in i + 1..m {
+                let x = p[(i, j)] * w[j];
+                w[i] -= x;
+            }
+            w[i] /= p[(i, i)];
+        }
+        let s = w.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
+        if !(s.is_finite() && s > 0.0) {
+            return None;
+        }
+        v = w.into_iter().map(|x| x / s).collect();
+    }
+    Some(v)
 }
 
 impl Rotor {
