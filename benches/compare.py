@@ -13,6 +13,13 @@ in this one process on this machine, reported as ratios.
    puts its first six frequencies within 1e-4 of a converged reference at
    every speed (ours: the enriched basis).
 5. Thread scaling of the batch sweep.
+6. 100-speed Campbell diagrams of the damped paper cases (Case I and Case
+   III with their lag damper, unconed and coned 4 deg; enriched basis,
+   N = 18): ours (tracked, with shapes) against the paper's method in
+   numpy/scipy (benches/own_script.py, eigenvalues only, same modal matrices
+   and root rows: results cross-checked) and against 100 bare
+   ``scipy.linalg.eig`` calls of the state size; CPU time, both on one
+   thread.
 
 Every peer runs in its fastest configuration on this machine: each numpy /
 scipy / pybmodes timing is taken with OpenBLAS on one thread and on its
@@ -21,7 +28,7 @@ is reported on one and two threads (``threads=``: rayon over the speeds or
 variants; faer itself runs sequentially, ``Par::Seq``).
 
 Run: ``python benches/compare.py`` (about two minutes; ``--campbell`` runs
-part 4 only). Needs scipy, pybmodes and threadpoolctl.
+part 4 only, ``--damped`` part 6 only). Needs scipy, pybmodes and threadpoolctl.
 """
 
 from __future__ import annotations
@@ -151,6 +158,9 @@ def main():
     if "--campbell" in sys.argv[1:]:
         campbell_vs_pybmodes()
         return
+    if "--damped" in sys.argv[1:]:
+        damped_campbell()
+        return
     rotor = rm.paper.case("I")
     rotor.modes(rpm=RPM)
 
@@ -205,6 +215,7 @@ def main():
 
     memory()
     campbell_vs_pybmodes()
+    damped_campbell()
 
 
 MEM_SCRIPT = """
@@ -389,6 +400,53 @@ def campbell_vs_pybmodes():
             f"  CPU time, both on one thread: ours {c1 * 1e3:.2f} ms, {label} {c * 1e3:.1f} ms, "
             f"ratio {c / c1:.1f}x"
         )
+
+
+def damped_campbell():
+    print(
+        "\n6. 100-speed Campbell diagram (0-400 rpm) of the damped paper cases, enriched basis "
+        "(5, 6, 2) (N = 18); CPU time, each on one thread"
+    )
+    import own_script
+    from threadpoolctl import threadpool_limits
+
+    rpm = np.linspace(0.0, 400.0, 100)
+    for name in ("I", "III"):
+        case = rm.paper.case(name, modes=(5, 6, 2))
+        r = rm.Rotor(case.blade.with_basis("enriched"), case.retention)
+        p = rm.paper.TABLE1[name]
+        c5 = np.zeros((5, 5))
+        c5[1, 1] = p["c_xi"] * p["eps_xi"] ** 2
+        for coning in (0.0, 4.0):
+            # The root rows at each speed (a flexstrap's follow the tension,
+            # which coning changes), taken from rotormodes outside the timing.
+            at = r.with_operating(rpm=0.0, coning_deg=coning)
+            k5s = [np.asarray(at.root_stiffness(x)) for x in rpm]
+            m = dict(r.blade.matrices(0.0, coning))
+            m["nv"], m["nw"] = r.blade.modes[0] + 2, r.blade.modes[1] + 2
+            n = m["A"].shape[0]
+            ours = r.campbell(rpm, n_modes=6, threads=1, coning_deg=coning)
+            # Each tracked root against the nearest of the script's lowest ten
+            # (a tracked curve need not stay among the six lowest).
+            f_own, z_own = own_script.damped_campbell(m, k5s, c5, rpm, n_modes=10)
+            near = np.argmin(np.abs(ours.frequency[:, :, None] - f_own[:, None, :]), axis=2)
+            df = np.max(np.abs(ours.frequency / np.take_along_axis(f_own, near, axis=1) - 1))
+            dz = np.max(np.abs(ours.damping_ratio - np.take_along_axis(z_own, near, axis=1)))
+            rng = np.random.default_rng(0)
+            s = rng.standard_normal((2 * n, 2 * n))
+            with threadpool_limits(limits=1):
+                t_ours = cpu(lambda: r.campbell(rpm, n_modes=6, threads=1, coning_deg=coning))  # noqa: B023
+                t_own = cpu(lambda: own_script.damped_campbell(m, k5s, c5, rpm), repeat=3)  # noqa: B023
+                t_eig = cpu(lambda: [scipy.linalg.eig(s) for _ in range(100)], repeat=3)  # noqa: B023
+            label = f"Case {name}, lag damper" + (f", coned {coning:g} deg" if coning else "")
+            print(
+                f"  {label}: ours {t_ours * 1e3:.2f} ms ({ours.refinements} refinements), "
+                f"own numpy/scipy script {t_own * 1e3:.2f} ms, 100 bare scipy.linalg.eig "
+                f"({2 * n}x{2 * n}) {t_eig * 1e3:.2f} ms; ours / 100 eig = {t_ours / t_eig:.2f}, "
+                f"own script / ours = {t_own / t_ours:.2f}x; agree to {df:.1e} (frequency), "
+                f"{dz:.1e} (damping ratio)"
+            )
+    print(f"  ({load()})")
 
 
 def _version(name):

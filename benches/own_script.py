@@ -84,3 +84,36 @@ def campbell(p: dict, rpm: np.ndarray, counts: tuple[int, int, int], n_modes: in
         lam = scipy.linalg.eig(s, right=False)
         out[i] = np.sort(np.abs(lam[lam.imag > 0]))[:n_modes]
     return out
+
+
+def damped_campbell(m: dict, k5s, c5: np.ndarray, rpm: np.ndarray, n_modes: int = 6):
+    """The same loop for a rotor with its root DOFs free (the paper's Eq. 3
+    without constraints): modal matrices ``m`` (``A``, ``G``, ``K_e``,
+    ``K_omega``; the blade's root DOFs v0, ξ, w0, β, φ0 are coordinates
+    0, 1, nv, nv + 1, nv + nw), the retention's 5×5 root stiffness at each
+    speed ``k5s`` and root damping ``c5``: ``scipy.linalg.eig`` of
+    ``[[−A⁻¹B, −A⁻¹C], [I, 0]]`` with ``B = ΩG + C₅``, ``C = K_e + Ω²K_Ω +
+    K₅``; the lowest ``n_modes`` oscillatory ``|λ|`` and their damping
+    ratios, sorted by frequency (no tracking, no shapes)."""
+    a, g, ke, ko = m["A"], m["G"], m["K_e"], m["K_omega"]
+    n = a.shape[0]
+    nv, nw = m["nv"], m["nw"]
+    idx = np.ix_([0, 1, nv, nv + 1, nv + nw], [0, 1, nv, nv + 1, nv + nw])
+    ainv = np.linalg.inv(a)
+    s = np.zeros((2 * n, 2 * n))
+    s[n:, :n] = np.eye(n)
+    freq = np.empty((len(rpm), n_modes))
+    zeta = np.empty((len(rpm), n_modes))
+    for i, r in enumerate(rpm):
+        om = r * math.pi / 30
+        c = ke + om * om * ko
+        c[idx] += k5s[i]
+        b = om * g
+        b[idx] += c5
+        s[:n, :n] = -ainv @ b
+        s[:n, n:] = -ainv @ c
+        lam = scipy.linalg.eig(s, right=False)
+        lam = lam[lam.imag > 1e-9 * np.abs(lam)]
+        lam = lam[np.argsort(np.abs(lam))][:n_modes]
+        freq[i], zeta[i] = np.abs(lam), -lam.real / np.abs(lam)
+    return freq, zeta
