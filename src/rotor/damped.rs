@@ -40,6 +40,9 @@ pub(crate) struct DampedLight {
     pub(crate) bm: Arc<BladeMatrices>,
 }
 
+/// `(λ, n_osc, y_re, y_im, fractions)` of [`Reduced::damped_light`].
+type DampedParts = (Vec<c64>, usize, Mat<f64>, Mat<f64>, Vec<[f64; 3]>);
+
 /// The backward error at which inverse iteration stops (a few units of
 /// round-off of the pencil's norm; otherwise it tries the next shift).
 const RESIDUAL: f64 = 1e-13;
@@ -90,7 +93,7 @@ impl Reduced {
         bt: &Mat<f64>,
         omega_ref: f64,
         keep: usize,
-    ) -> Result<(Vec<c64>, usize, Mat<f64>, Mat<f64>, Vec<[f64; 3]>)> {
+    ) -> Result<DampedParts> {
         let m = kt.nrows();
         let kmax = (0..m).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
         let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
