@@ -147,18 +147,17 @@ impl Reduced {
             let scale = lnorm * lnorm + lnorm * nb_t + nk_t;
             // Normwise backward error ‖P(λ)v‖ / ((|λ|² + |λ|‖B̃‖ + ‖K̃‖)‖v‖).
             let error = |v: &[c64]| {
-                let (vr, vi): (Vec<f64>, Vec<f64>) = v.iter().map(|x| (x.re, x.im)).unzip();
-                let mut r = 0.0;
-                for i in 0..m {
-                    let (mut b, mut k) = (c64::new(0.0, 0.0), c64::new(0.0, 0.0));
-                    for j in 0..m {
-                        b += c64::new(bt[(i, j)] * vr[j], bt[(i, j)] * vi[j]);
-                        k += c64::new(kt[(i, j)] * vr[j], kt[(i, j)] * vi[j]);
+                // P(λ)v = λ²v + λ(B̃v) + K̃v, column by column (axpy form).
+                let mut r: Vec<c64> = v.iter().map(|x| l * l * x).collect();
+                for (j, &vj) in v.iter().enumerate() {
+                    let (lv, bc, kc) = (l * vj, bt.col_as_slice(j), kt.col_as_slice(j));
+                    for (o, (b, k)) in r.iter_mut().zip(bc.iter().zip(kc)) {
+                        *o += lv * b + vj * k;
                     }
-                    r += (l * l * v[i] + l * b + k).norm_sqr();
                 }
+                let res = r.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
                 let nv: f64 = v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
-                r.sqrt() / (scale * nv)
+                res / (scale * nv)
             };
             // Equal roots (a static pair at rest): other starts, and each
             // vector orthogonalized against the earlier ones of the cluster.
@@ -170,7 +169,7 @@ impl Reduced {
             // Two steps on P(λ) by a small LU of its own (faer's costs more
             // than the factorization at this size); the shifted steps of
             // eigen::inverse_iteration where that leaves a residual.
-            let mut v = two_steps(pencil(l), &start);
+            let mut v = two_steps(l, bt, kt, &start);
             if !v.as_ref().is_some_and(|v| error(v) <= RESIDUAL) {
                 v = eigen::inverse_iteration(&pencil, l, &start, &error, RESIDUAL).map(|x| x.0);
             }
@@ -211,33 +210,41 @@ impl Reduced {
     }
 }
 
-/// Two steps of inverse iteration `v ← P⁻¹v / ‖P⁻¹v‖` from `start`, by
-/// Gaussian elimination with partial pivoting of `p` (`m × m`). `None` on a
-/// non-finite vector.
-fn two_steps(mut p: Mat<c64>, start: &[c64]) -> Option<Vec<c64>> {
+/// Two steps of inverse iteration `v ← P⁻¹v / ‖P⁻¹v‖` from `start` with
+/// `P = λ²I + λB̃ + K̃` (`m × m`), by Gaussian elimination with partial
+/// pivoting, row-major so the row operations run over contiguous slices.
+/// `None` on an exactly singular pivot or a non-finite vector.
+fn two_steps(l: c64, bt: &Mat<f64>, kt: &Mat<f64>, start: &[c64]) -> Option<Vec<c64>> {
     let m = start.len();
+    let l2 = l * l;
+    let mut p = vec![c64::new(0.0, 0.0); m * m];
+    for i in 0..m {
+        let row = &mut p[i * m..(i + 1) * m];
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = l * bt[(i, j)] + kt[(i, j)];
+        }
+        row[i] += l2;
+    }
     let mut perm: Vec<usize> = (0..m).collect();
     for c in 0..m {
-        let piv = (c..m).max_by(|&i, &j| p[(i, c)].norm_sqr().total_cmp(&p[(j, c)].norm_sqr()))?;
+        let piv = (c..m).max_by(|&i, &j| p[i * m + c].norm_sqr().total_cmp(&p[j * m + c].norm_sqr()))?;
         if piv != c {
             perm.swap(c, piv);
             for j in 0..m {
-                let t = p[(c, j)];
-                p[(c, j)] = p[(piv, j)];
-                p[(piv, j)] = t;
+                p.swap(c * m + j, piv * m + j);
             }
         }
-        let d = p[(c, c)];
+        let d = p[c * m + c];
         if d.norm_sqr() == 0.0 {
-            // An exactly singular pivot: the shifted steps take over.
             return None;
         }
-        for i in c + 1..m {
-            let f = p[(i, c)] / d;
-            p[(i, c)] = f;
-            for j in c + 1..m {
-                let u = p[(c, j)];
-                p[(i, j)] -= f * u;
+        let (top, rest) = p.split_at_mut((c + 1) * m);
+        let pivot_row = &top[c * m + c + 1..(c + 1) * m];
+        for row in rest.chunks_exact_mut(m) {
+            let f = row[c] / d;
+            row[c] = f;
+            for (x, u) in row[c + 1..].iter_mut().zip(pivot_row) {
+                *x -= f * u;
             }
         }
     }
@@ -245,17 +252,14 @@ fn two_steps(mut p: Mat<c64>, start: &[c64]) -> Option<Vec<c64>> {
     for _ in 0..2 {
         let mut w: Vec<c64> = perm.iter().map(|&i| v[i]).collect();
         for i in 0..m {
-            for j in 0..i {
-                let x = p[(i, j)] * w[j];
-                w[i] -= x;
-            }
+            let row = &p[i * m..i * m + i];
+            let acc: c64 = row.iter().zip(&w[..i]).map(|(a, b)| a * b).sum();
+            w[i] -= acc;
         }
         for i in (0..m).rev() {
-            for j in i + 1..m {
-                let x = p[(i, j)] * w[j];
-                w[i] -= x;
-            }
-            w[i] /= p[(i, i)];
+            let row = &p[i * m + i + 1..(i + 1) * m];
+            let acc: c64 = row.iter().zip(&w[i + 1..]).map(|(a, b)| a * b).sum();
+            w[i] = (w[i] - acc) / p[i * m + i];
         }
         let s = w.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt();
         if !(s.is_finite() && s > 0.0) {
