@@ -113,3 +113,30 @@ fn damped_light_tracking_follows_the_same_curves_as_the_full_vectors() {
         }
     }
 }
+
+#[test]
+fn coned_damped_diagram_tracks_as_at_four_times_the_speeds() {
+    // Damped, gyroscopic modes are not mass-orthogonal (coned Case III's
+    // first lag mode has a MAC near 0.37 with a neighbour): a MAC they
+    // share at every step is no ambiguity. The diagram at 26 speeds must
+    // follow the same curves as at 101 speeds (every fourth shared), with
+    // far fewer refinements than steps.
+    let case = paper::case("III", ModeCounts::new(5, 6, 2), &[]).unwrap();
+    let blade = case.blade().with_basis(Basis::enriched()).unwrap();
+    let rotor = Rotor::new(blade, case.retention().clone());
+    let op = Operating { coning_deg: 4.0, ..Operating::default() };
+    let fine: Vec<f64> = (0..=100).map(|i| 4.0 * i as f64).collect();
+    let coarse: Vec<f64> = fine.iter().step_by(4).copied().collect();
+    let (tf, tc) = (
+        campbell(&rotor, &fine, 6, &op, Method::Lagrange).unwrap(),
+        campbell(&rotor, &coarse, 6, &op, Method::Lagrange).unwrap(),
+    );
+    assert_eq!(tf.names, tc.names);
+    for (k, _) in coarse.iter().enumerate() {
+        for c in 0..6 {
+            let (f, g) = (tc.frequency[k][c], tf.frequency[4 * k][c]);
+            assert!((f - g).abs() <= 1e-9 * g.max(1.0), "step {k} curve {c}: {f} vs {g}");
+        }
+    }
+    assert!(tc.refinements < coarse.len(), "{} refinements", tc.refinements);
+}

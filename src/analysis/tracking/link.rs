@@ -123,7 +123,8 @@ fn dist(x: c64, y: c64) -> f64 {
 /// the relative eigenvalue distance, which breaks ties between nearly
 /// parallel shapes: repeated or zero roots); ambiguous where a chain near
 /// the tracked range (below 1.25× the `n`-th lowest frequency, the
-/// context) matches below 0.8 or a second mode above 0.25, or where two
+/// context) matches below 0.8 or a second mode above 0.25 and nearer than
+/// the assigned one allows (docs/theory.md, "Tracking"), or where two
 /// coupled oscillatory curves change order (a crossing or a veering).
 impl Station for Step {
     type Context = usize;
@@ -172,15 +173,28 @@ impl Station for Step {
             let (x, y) = (&b.cands[k], &b.cands[j]);
             dist(x.lambda, y.lambda) <= 1e-6 * x.abs.max(y.abs)
         };
+        let mut own_b: Option<faer::Mat<f64>> = None;
         for (r, &i) in rows.iter().enumerate() {
             if !relevant(i) {
                 continue;
             }
             let Some(&j) = p.get(r).filter(|&&j| j < m) else { return true };
             let best = mac(r, j);
-            let second = (0..m).filter(|&k| k != j && !same(k, j)).map(|k| mac(r, k)).fold(0.0f64, f64::max);
-            if best < 0.8 || second > 0.25 {
+            if best < 0.8 {
                 return true;
+            }
+            // A second candidate k is ambiguous when the chain's shape is
+            // nearer to it than b's own mode j is (0.25 of the way from
+            // MAC(j, k) to 1): modes of a damped gyroscopic rotor are not
+            // mass-orthogonal, and a MAC they share is no ambiguity.
+            for k in (0..m).filter(|&k| k != j && !same(k, j)) {
+                let x = mac(r, k);
+                if x > 0.25 {
+                    let own = own_b.get_or_insert_with(|| b.macs(b))[(j, k)];
+                    if x - own > 0.25 * (1.0 - own) {
+                        return true;
+                    }
+                }
             }
         }
         for r1 in 0..rows.len() {
