@@ -72,7 +72,7 @@ impl Rotor {
     /// The same retention and operating point on another blade (a new
     /// matrix cache).
     pub fn with_blade(&self, blade: Blade) -> Rotor {
-        Rotor::new(blade, self.retention.clone()).with_operating_opt(self.operating)
+        self.on_blade(blade).with_operating_opt(self.operating)
     }
 
     /// Every design parameter's name: the retention's
@@ -128,15 +128,14 @@ impl Rotor {
         let retention = if retention_changes.is_empty() {
             self.retention.clone()
         } else {
-            self.retention.with_params(&retention_changes).map_err(|e| match e {
+            Arc::new(self.retention.with_params(&retention_changes).map_err(|e| match e {
                 Error::UnknownName { name, .. } => self.unknown_param(&name),
                 e => e,
-            })?
+            })?)
         };
-        Ok(match blade {
-            Some(b) => Rotor::new(b, retention).with_operating_opt(self.operating),
-            None => self.with_retention(retention),
-        })
+        let cache = if blade.is_some() { Arc::default() } else { self.cache.clone() };
+        let blade = blade.map(Arc::new).unwrap_or_else(|| self.blade.clone());
+        Ok(Rotor { blade, retention, cache, operating: self.operating })
     }
 
     /// The same blade and retention with another basis size (a new blade,
