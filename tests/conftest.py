@@ -12,17 +12,18 @@ def paper_report(tmp_path_factory):
     """``(directory, stdout)`` of ``rotormodes paper --out DIR``, run once per
     test run (the command-line test and the browser check read the same
     report)."""
-    with built_once(tmp_path_factory, "report") as (out, done):
+    with built_once(tmp_path_factory, "report") as (shared, done):
+        out = shared / "report"  # not there before: `--out` creates it
         if not done:
             p = subprocess.run(
                 [sys.executable, "-m", "rotormodes.cli", "paper", "--out", str(out)],
                 capture_output=True,
                 text=True,
-                timeout=600,
+                timeout=300,
             )
             assert p.returncode == 0, p.stderr
-            (out / ".stdout").write_text(p.stdout)
-    return out, (out / ".stdout").read_text()
+            (shared / "stdout.txt").write_text(p.stdout)
+    return out, (shared / "stdout.txt").read_text()
 
 
 @pytest.fixture

@@ -1,6 +1,7 @@
 """Bad input at every public entry point, and property tests."""
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -8,6 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rotormodes as rm
+
+# Hypothesis examples per property: CI's count, more on demand
+# (ROTORMODES_HYPOTHESIS_EXAMPLES; docs/developing.md).
+EXAMPLES = int(os.environ.get("ROTORMODES_HYPOTHESIS_EXAMPLES", "30"))
 
 NAN, INF = math.nan, math.inf
 BLADE = dict(
@@ -127,7 +132,7 @@ def test_every_entry_point_rejects_bad_input(call, exc, needle):
     assert isinstance(info.value, ValueError if exc is rm.InputError else TypeError)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=EXAMPLES * 4 // 3, deadline=None)
 @given(
     radius=st.floats(1.0, 20.0),
     frac=st.floats(0.0, 0.5),
@@ -156,7 +161,7 @@ def test_valid_blades_always_solve(radius, frac, mass, ei, ratio, gj, rpm, cone)
     assert np.all(np.abs(m.damping_ratio) < 1e-8)  # conservative: gyroscopic only
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=EXAMPLES, deadline=None)
 @given(k=st.floats(1e-3, 1e12), rpm=st.floats(0.0, 400.0))
 def test_stiffness_range_is_correct_or_a_clear_error(k, rpm):
     # Stiffnesses from 1e-3 to 1e12 on every root spring of Case I.

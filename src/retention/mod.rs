@@ -20,6 +20,7 @@ use crate::error::{finite, non_negative, stiffness, Error, Result};
 
 mod element;
 mod flexbeam_modes;
+mod flexbeam_riccati;
 mod limits;
 mod names;
 mod profile;
