@@ -122,7 +122,7 @@ impl Flexbeam {
     }
 
     /// The design parameters that scale a whole table, in the order of
-    /// [`Flexbeam::profiles`]: `ei_lag_scale` multiplies `ei_lag` at every
+    /// its tables (`ei_lag`, `ei_flap`, `gj`, `mass`, `i_yy`, `i_zz`, `twist_deg`): `ei_lag_scale` multiplies `ei_lag` at every
     /// station, and so on (dimensionless, 1 as given).
     pub const SCALES: [&'static str; 7] = [
         "ei_lag_scale",

@@ -271,7 +271,7 @@ fn two_steps(l: c64, bt: &Mat<f64>, kt: &Mat<f64>, start: &[c64]) -> Option<Vec<
 }
 
 impl Rotor {
-    /// How many solves took the light damped path ([`DampedLight`]:
+    /// How many solves took the light damped path (`DampedLight`:
     /// tracking's solves of damped or gyroscopic systems on a cached
     /// reduction).
     pub fn damped_light_solves(&self) -> usize {

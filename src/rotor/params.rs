@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 
 impl Rotor {
     /// Every design parameter's name: the retention's
-    /// ([`Retention::param_names`]) and the blade's ([`Blade::param_names`]:
+    /// ([`Retention::param_names`](crate::retention::Retention::param_names)) and the blade's ([`Blade::param_names`]:
     /// `blade.ei_lag_scale`, …, `blade.point_masses[k].mass`).
     pub fn param_names(&self) -> Vec<String> {
         let mut out = self.retention.param_names();
@@ -42,7 +42,7 @@ impl Rotor {
     /// A copy with the named design parameters changed, in order: a
     /// blade's (`blade.…`, its basis rebuilt from the new tables,
     /// [`Blade::with_param`]) or the retention's (every part that has it,
-    /// [`Retention::with_params`]). An unknown name is an error listing
+    /// [`Retention::with_params`](crate::retention::Retention::with_params)). An unknown name is an error listing
     /// every name, nearest first.
     pub fn with_params(&self, changes: &[(&str, f64)]) -> Result<Rotor> {
         let mut blade: Option<Blade> = None;
