@@ -176,3 +176,20 @@ pub(crate) fn dict_params(params: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(S
     }
     Ok(out)
 }
+
+/// A dict of `value(name)` for every name in `names` (design parameters by
+/// name: their values or units).
+pub(crate) fn by_name<'py, T>(
+    py: Python<'py>,
+    names: Vec<String>,
+    value: impl Fn(&str) -> crate::error::Result<T>,
+) -> PyResult<Bound<'py, PyDict>>
+where
+    T: pyo3::IntoPyObject<'py>,
+{
+    let d = PyDict::new(py);
+    for n in names {
+        d.set_item(&n, value(&n)?)?;
+    }
+    Ok(d)
+}

@@ -528,11 +528,7 @@ impl Retention {
     /// Every design parameter by name, as a dict.
     #[getter]
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for n in self.inner.param_names() {
-            d.set_item(&n, self.inner.param(&n)?)?;
-        }
-        Ok(d)
+        super::convert::by_name(py, self.inner.param_names(), |n| self.inner.param(n))
     }
 
     /// The SI unit of each design parameter, by name (as `params`), from
@@ -540,11 +536,7 @@ impl Retention {
     /// name says so.
     #[getter]
     fn param_units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for n in self.inner.param_names() {
-            d.set_item(&n, self.inner.param_unit(&n)?)?;
-        }
-        Ok(d)
+        super::convert::by_name(py, self.inner.param_names(), |n| self.inner.param_unit(n))
     }
 
     /// The retention as `[[retention]]` TOML tables.

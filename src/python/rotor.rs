@@ -168,22 +168,14 @@ impl Rotor {
     /// `sensitivities` and `solve_for` take.
     #[getter]
     fn params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for n in self.inner.param_names() {
-            d.set_item(&n, self.inner.param(&n)?)?;
-        }
-        Ok(d)
+        super::convert::by_name(py, self.inner.param_names(), |n| self.inner.param(n))
     }
 
     /// The SI unit of each design parameter, by name (as `params`): `"1"`
     /// for a table's scale, `"kg"` for a point mass.
     #[getter]
     fn param_units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for n in self.inner.param_names() {
-            d.set_item(&n, self.inner.param_unit(&n)?)?;
-        }
-        Ok(d)
+        super::convert::by_name(py, self.inner.param_names(), |n| self.inner.param_unit(n))
     }
 
     /// A copy with design parameters changed by name, `**params`: the
