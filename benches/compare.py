@@ -405,7 +405,8 @@ def campbell_vs_pybmodes():
 def damped_campbell():
     print(
         "\n6. 100-speed Campbell diagram (0-400 rpm) of the damped paper cases, enriched basis "
-        "(5, 6, 2) (N = 18); CPU time, each on one thread"
+        "(5, 6, 2) (N = 18); CPU time on one thread (the script also on its default threads, "
+        "wall time, the faster used)"
     )
     import own_script
     from threadpoolctl import threadpool_limits
@@ -436,13 +437,20 @@ def damped_campbell():
             s = rng.standard_normal((2 * n, 2 * n))
             with threadpool_limits(limits=1):
                 t_ours = cpu(lambda: r.campbell(rpm, n_modes=6, threads=1, coning_deg=coning))  # noqa: B023
-                t_own = cpu(lambda: own_script.damped_campbell(m, k5s, c5, rpm), repeat=3)  # noqa: B023
+                t_own1 = cpu(lambda: own_script.damped_campbell(m, k5s, c5, rpm), repeat=3)  # noqa: B023
                 t_eig = cpu(lambda: [scipy.linalg.eig(s) for _ in range(100)], repeat=3)  # noqa: B023
+            # The script at its fastest: OpenBLAS on one thread (CPU time)
+            # or on its default (wall time, its threads' work overlapping).
+            t_own_default = best(lambda: own_script.damped_campbell(m, k5s, c5, rpm), repeat=3)  # noqa: B023
+            t_own = min(t_own1, t_own_default)
+            own_setting = "1 BLAS thread" if t_own1 <= t_own_default else "default BLAS threads"
             label = f"Case {name}, lag damper" + (f", coned {coning:g} deg" if coning else "")
             print(
                 f"  {label}: ours {t_ours * 1e3:.2f} ms ({ours.refinements} refinements), "
-                f"own numpy/scipy script {t_own * 1e3:.2f} ms, 100 bare scipy.linalg.eig "
-                f"({2 * n}x{2 * n}) {t_eig * 1e3:.2f} ms; ours / 100 eig = {t_ours / t_eig:.2f}, "
+                f"own numpy/scipy script {t_own * 1e3:.2f} ms ({own_setting}; 1 thread "
+                f"{t_own1 * 1e3:.2f}, default {t_own_default * 1e3:.2f}), "
+                f"100 bare scipy.linalg.eig ({2 * n}x{2 * n}) {t_eig * 1e3:.2f} ms; "
+                f"ours / 100 eig = {t_ours / t_eig:.2f}, "
                 f"own script / ours = {t_own / t_ours:.2f}x; agree to {df:.1e} (frequency), "
                 f"{dz:.1e} (damping ratio)"
             )
