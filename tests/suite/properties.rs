@@ -2,8 +2,9 @@
 //! physics that must hold whatever the inputs.
 //!
 //! Each invariant runs over `ROTORMODES_PROPTEST_CASES` random rotors
-//! (default 500, the CI size: the six take 2.5 min in debug on 2 busy
-//! cores; a long run sets e.g. 10000) and prints the count it checked. The
+//! (default 500, the CI size; a long run sets e.g. 10000) drawn from
+//! `ROTORMODES_PROPTEST_SEED` (fixed unless set; `random` for a fresh
+//! search) and prints the count it checked and the seed. The
 //! retentions are springs, hinged (articulated) and flexstrap roots, each
 //! with a pitch link; operating points are coned and pitched where the
 //! invariant allows it.
@@ -11,30 +12,55 @@
 use std::io::Write;
 
 use proptest::prelude::*;
-use proptest::test_runner::{TestCaseError, TestRunner};
+use proptest::test_runner::{RngSeed, TestCaseError, TestRunner};
 use rotormodes::eigen::quadratic;
 use rotormodes::retention::{Flexstrap, Hinge, HingeKind, LagDamper, PitchLink, RootSprings};
 use rotormodes::{Blade, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
 
 /// Cases per invariant: `ROTORMODES_PROPTEST_CASES`, else 500.
-fn cases() -> u32 {
+pub(crate) fn cases() -> u32 {
     std::env::var("ROTORMODES_PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(500)
+}
+
+/// The random draws' seed: `ROTORMODES_PROPTEST_SEED` (a number, or
+/// `random` for a fresh one), else a fixed seed, so that CI's run is
+/// reproducible and a failure can be rerun from the seed printed with it.
+fn seed() -> u64 {
+    const CI_SEED: u64 = 0x726f_746f_726d;
+    match std::env::var("ROTORMODES_PROPTEST_SEED").as_deref() {
+        Err(_) => CI_SEED,
+        Ok("random") => std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap().as_nanos() as u64,
+        Ok(v) => v.parse().unwrap_or_else(|_| panic!("ROTORMODES_PROPTEST_SEED={v:?}: a u64 or `random`")),
+    }
+}
+
+/// A runner of `cases()` random cases from `seed()`; the seed goes to the
+/// test's captured output, which the harness shows when the test fails.
+pub(crate) fn runner() -> (TestRunner, u32, u64) {
+    let (n, seed) = (cases(), seed());
+    let config = ProptestConfig {
+        cases: n,
+        max_global_rejects: 20 * n,
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    };
+    eprintln!("random cases from ROTORMODES_PROPTEST_SEED={seed}");
+    (TestRunner::new(config), n, seed)
 }
 
 /// Runs `test` over `cases()` values of `strategy`, then prints how many
 /// passed (to stderr directly, so it shows through the test harness's
-/// output capture).
+/// output capture) and the seed.
 fn check<S: Strategy>(name: &str, strategy: S, test: impl Fn(S::Value) -> Result<(), TestCaseError>) {
-    let n = cases();
-    let config = ProptestConfig { cases: n, max_global_rejects: 20 * n, ..ProptestConfig::default() };
-    let mut runner = TestRunner::new(config);
+    let (mut runner, n, seed) = runner();
     let start = std::time::Instant::now();
     if let Err(e) = runner.run(&strategy, test) {
-        panic!("{name}: {e}");
+        panic!("{name} (ROTORMODES_PROPTEST_SEED={seed}): {e}");
     }
     let _ = writeln!(
         std::io::stderr(),
-        "property {name}: {n} random cases passed in {:.1} s",
+        "property {name}: {n} random cases passed in {:.1} s (seed {seed})",
         start.elapsed().as_secs_f64()
     );
 }
@@ -143,22 +169,64 @@ fn undamped_non_gyroscopic_systems_have_zero_damping() {
     });
 }
 
+/// Rayleigh's monotonicity: K' ≥ K gives ω'₁ ≥ ω₁ (conservative,
+/// non-gyroscopic; below divergence so all roots are oscillatory). The
+/// stiffening multiplies the pitch link's `k_c` by `extra`.
+fn stiffening_holds(blade: Blade, ret: Retention, rpm: f64, pitch: f64, extra: f64) -> Result<(), TestCaseError> {
+    let rotor = Rotor::new(blade, ret);
+    let op = Operating { rpm, collective_deg: pitch, coning_deg: 0.0 };
+    let base = rotor.modes(&op, Method::Lagrange).unwrap();
+    prop_assume!(base.real_roots.is_empty() && base.n_zero_roots == 0);
+    let k = rotor.retention().param("k_c").unwrap();
+    let stiffer = rotor.with_retention(rotor.retention().with_params(&[("k_c", k * extra)]).unwrap());
+    let m = stiffer.modes(&op, Method::Lagrange).unwrap();
+    // In λ = ω², a backward-stable symmetric eigen-solve moves each
+    // eigenvalue by at most about n·ε·λ_max (Weyl's inequality; Golub &
+    // Van Loan, Matrix Computations, 4th ed., §8.1.2), so equal lowest
+    // roots (a root the added stiffness does not touch) may differ by that
+    // much and no more.
+    let (f0, f1) = (base.frequency()[0], m.frequency()[0]);
+    let f_max = m.frequency().iter().chain(base.frequency().iter()).fold(0.0, |a: f64, &b| a.max(b));
+    let tol = 100.0 * m.frequency().len() as f64 * f64::EPSILON * f_max * f_max;
+    prop_assert!(f1 * f1 >= f0 * f0 - tol, "lowest root fell from {f0} to {f1} (allowed {tol:e} in ω²)");
+    Ok(())
+}
+
 #[test]
 fn stiffening_never_lowers_the_lowest_frequency() {
     let s = (blade_strategy(), retention_strategy(), 0.0..300.0f64, -10.0..10.0f64, 1.0..100.0f64);
     check("stiffening monotonicity", s, |(blade, ret, rpm, pitch, extra)| {
-        // Rayleigh's monotonicity: K' ≥ K gives ω'₁ ≥ ω₁ (conservative,
-        // non-gyroscopic; below divergence so all roots are oscillatory).
-        let rotor = Rotor::new(blade, ret);
-        let op = Operating { rpm, collective_deg: pitch, coning_deg: 0.0 };
-        let base = rotor.modes(&op, Method::Lagrange).unwrap();
-        prop_assume!(base.real_roots.is_empty() && base.n_zero_roots == 0);
-        let k = rotor.retention().param("k_c").unwrap();
-        let stiffer = rotor.with_retention(rotor.retention().with_params(&[("k_c", k * extra)]).unwrap());
-        let m = stiffer.modes(&op, Method::Lagrange).unwrap();
-        prop_assert!(m.frequency()[0] >= base.frequency()[0] * (1.0 - 1e-12));
-        Ok(())
+        stiffening_holds(blade, ret, rpm, pitch, extra)
     });
+}
+
+/// A case random search found: an articulated root on 100 N·m/rad springs
+/// at rest, a pitch link of 7.8e6 N/m stiffened 75 times. The lowest root
+/// (rigid flap, which the link with δ3 = 0 does not touch) moves by
+/// 6e-12 relative in the eigen-solve's rounding, more than a fixed 1e-12
+/// and far inside the Weyl bound.
+#[test]
+fn stiffening_holds_on_a_stiff_link_over_a_soft_hinge() {
+    let blade = Blade::uniform(
+        2.0,
+        0.2277576980993097,
+        16.01803144357107,
+        0.01,
+        0.2,
+        1e4,
+        1e4,
+        1e3,
+        vec![],
+        ModeCounts::new(2, 2, 1),
+    )
+    .unwrap();
+    let xh = 0.32115218426388636;
+    let mut ret = Retention::free();
+    ret.add(None, PartKind::Hinge(Hinge { at: -xh, kind: HingeKind::Both })).unwrap();
+    ret.add(None, PartKind::RootSprings(RootSprings { k_y: 0.0, k_z: 0.0, k_xi: 100.0, k_beta: 100.0, k_theta: 0.0 }))
+        .unwrap();
+    ret.add(None, pitch_link(7796560.036710296, 0.13825329319032068, 0.0, -xh)).unwrap();
+    stiffening_holds(blade, ret, 0.0, 0.0, 74.76045808290415).unwrap();
 }
 
 #[test]
@@ -227,13 +295,71 @@ fn pseudo_forcing_converges_to_lagrange_as_the_link_stiffens() {
             (Err(e), _) | (_, Err(e)) => panic!("{e}"),
         };
         prop_assume!(soft.real_roots.is_empty() && stiff.real_roots.is_empty());
-        for i in 0..3.min(rigid.frequency().len()) {
-            let f = rigid.frequency()[i];
-            let (e1, e2) = ((soft.frequency()[i] - f).abs(), (stiff.frequency()[i] - f).abs());
-            prop_assert!(e2 <= 0.2 * e1 + 1e-9 * f, "mode {i}: |Δ| {e1:e} at k = 1e9, {e2:e} at 1e10 (f = {f})");
-        }
+        prop_assert!(link_converges(&rigid.frequency(), &soft.frequency(), &stiff.frequency()));
         Ok(())
     });
+}
+
+/// Whether the lowest roots at k = 1e9 (`soft`) and 1e10 (`stiff`) close
+/// on the rigid link's (`rigid`) like 1/k. Stiffening raises every sorted
+/// root towards its constrained value (Rayleigh's interlacing), but a root
+/// that moves with k may cross one that does not, so the sorted roots are
+/// compared as a group: the lowest three and any within 5 % above them
+/// (a cluster is not cut), the summed distance falling tenfold.
+fn link_converges(rigid: &[f64], soft: &[f64], stiff: &[f64]) -> bool {
+    let mut m = 3.min(rigid.len());
+    while m < rigid.len() && rigid[m] < 1.05 * rigid[m - 1] {
+        m += 1;
+    }
+    let gap = |f: &[f64]| -> f64 { (0..m).map(|i| (f[i] - rigid[i]).abs()).sum() };
+    let (e1, e2) = (gap(soft), gap(stiff));
+    let scale: f64 = rigid[..m].iter().sum();
+    let ok = e2 <= 0.2 * e1 + 1e-9 * scale;
+    if !ok {
+        eprintln!("lowest {m} roots: summed |Δ| {e1:e} at k = 1e9, {e2:e} at 1e10 (rigid {:?})", &rigid[..m]);
+    }
+    ok
+}
+
+/// The case that showed why the roots are compared as a group: a root
+/// that moves with the link (16.035 rad/s at k = 1e9, 16.1186 at 1e10,
+/// 16.1281 rigid) crosses one that does not (16.1196), so root by root
+/// the second shows no convergence at all, while the pair closes tenfold.
+#[test]
+fn pseudo_forcing_converges_across_a_crossing() {
+    let blade = Blade::uniform(
+        8.72958200958595,
+        2.0978707476280793,
+        25.861268478946503,
+        0.01,
+        0.2,
+        3758330.6765128,
+        56565799.62746134,
+        1e3,
+        vec![],
+        ModeCounts::new(2, 2, 1),
+    )
+    .unwrap();
+    let mut ret = Retention::free();
+    let springs = RootSprings {
+        k_y: 33544042.850502934,
+        k_z: 97301440.41290644,
+        k_xi: 604665.7524299133,
+        k_beta: 127279.58638787719,
+        k_theta: 942336.3239859735,
+    };
+    ret.add(None, PartKind::RootSprings(springs)).unwrap();
+    ret.add(None, pitch_link(f64::INFINITY, 0.16039929468936284, -39.65246313924373, 0.0)).unwrap();
+    let rotor = Rotor::new(blade, ret);
+    let op = Operating { rpm: 67.5224937609546, collective_deg: 0.0, coning_deg: 0.0 };
+    let at = |k: f64, method| {
+        let r = rotor.with_retention(rotor.retention().with_params(&[("k_c", k)]).unwrap());
+        r.modes(&op, method).unwrap().frequency()
+    };
+    let (rigid, soft, stiff) = (at(f64::INFINITY, Method::Lagrange), at(1e9, Method::Pseudo), at(1e10, Method::Pseudo));
+    // root by root, the second lowest root does not converge here
+    assert!((stiff[1] - rigid[1]).abs() > 0.5 * (soft[1] - rigid[1]).abs());
+    assert!(link_converges(&rigid, &soft, &stiff));
 }
 
 #[test]

@@ -17,7 +17,7 @@
 use std::io::Write;
 
 use proptest::prelude::*;
-use proptest::test_runner::{TestCaseError, TestRunner};
+use proptest::test_runner::TestCaseError;
 use rotormodes::retention::{Angular, Flexstrap, RootStiffness};
 use rotormodes::{paper, AngularDof, Method, ModeCounts, Operating, PartKind, Retention, Rotor};
 
@@ -140,11 +140,6 @@ fn divergence_of_a_huge_lateral_spring_is_that_of_the_rigid_one() {
     }
 }
 
-/// Cases per property: `ROTORMODES_PROPTEST_CASES`, else 500.
-fn cases() -> u32 {
-    std::env::var("ROTORMODES_PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(500)
-}
-
 /// Every `ω²` of the undamped, non-gyroscopic system on the null space of
 /// its constraints, `Z ᵀCZ x = ω² ZᵀAZ x` (negative for a divergence),
 /// ascending: solved here with faer's symmetric eigen-solver, apart from
@@ -200,8 +195,7 @@ fn property_each_rate_lies_between_its_limits() {
     // the rate 0 and at most that with the rate infinite (Rayleigh;
     // interlacing), within the round-off of the solve (1e-6 relative plus
     // 1e-9 of the top frequency squared).
-    let n = cases();
-    let mut runner = TestRunner::new(ProptestConfig { cases: n, ..ProptestConfig::default() });
+    let (mut runner, n, _) = crate::properties::runner();
     let start = std::time::Instant::now();
     let strategy = (0..RATES.len(), -12.0..30.0f64, 0.0..400.0f64, -5.0..15.0f64);
     runner
@@ -244,8 +238,7 @@ fn property_a_damper_never_destabilizes_and_locks_at_its_limit() {
     // A lag damper of 10^u times Case II's on the undamped, unconed rotor:
     // passive, so every mode keeps ζ ≥ 0; at the top of the range its
     // frequencies are the locked rotor's.
-    let n = cases();
-    let mut runner = TestRunner::new(ProptestConfig { cases: n, ..ProptestConfig::default() });
+    let (mut runner, _, _) = crate::properties::runner();
     let base = case("II", &[]);
     let c_ref = base.retention().param("c_xi").unwrap();
     runner
@@ -320,8 +313,7 @@ fn property_every_parameter_gives_a_finite_passive_answer_or_names_its_range() {
     // that field, or a spectrum with every frequency finite and positive
     // and no mode destabilized (the retention is passive on a conservative
     // blade: ζ ≥ −1e-6).
-    let n = cases();
-    let mut runner = TestRunner::new(ProptestConfig { cases: n, ..ProptestConfig::default() });
+    let (mut runner, _, _) = crate::properties::runner();
     // The shipped bearingless example adds a flexbeam, root hardware and
     // point elastomers with loss factors.
     let bearingless = Rotor::from_toml(include_str!("../../python/rotormodes/examples/bearingless.toml")).unwrap();
