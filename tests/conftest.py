@@ -5,16 +5,20 @@ import subprocess
 import sys
 
 import pytest
-from hypothesis import settings
 from shared_build import built_once
 
-# Hypothesis draws its examples from a seed fixed per test (CI's run is
-# reproducible and cannot fail on a lucky draw); ROTORMODES_HYPOTHESIS_SEED=random
-# searches afresh (docs/developing.md).
-settings.register_profile(
-    "rotormodes", derandomize=os.environ.get("ROTORMODES_HYPOTHESIS_SEED") != "random"
-)
-settings.load_profile("rotormodes")
+try:
+    from hypothesis import settings
+except ImportError:  # the wheel's smoke tests run with pytest alone
+    settings = None
+if settings is not None:
+    # Hypothesis draws its examples from a seed fixed per test (CI's run is
+    # reproducible and cannot fail on a lucky draw);
+    # ROTORMODES_HYPOTHESIS_SEED=random searches afresh (docs/developing.md).
+    settings.register_profile(
+        "rotormodes", derandomize=os.environ.get("ROTORMODES_HYPOTHESIS_SEED") != "random"
+    )
+    settings.load_profile("rotormodes")
 
 
 @pytest.fixture(scope="session")

@@ -346,7 +346,8 @@ def test_coleman_warns_where_a_blade_modes_real_shape_leaves_much_out(rotor):
         warnings.simplefilter("always")
         c = gr.coleman(rpm)
     for i, r in enumerate(rpm):
-        np.testing.assert_array_equal(c.left_out[i], gr.blade_model(r)["imag_fraction"])
+        model = gr.blade_model(r, count=len(c.blade_kind))
+        np.testing.assert_array_equal(c.left_out[i], model["imag_fraction"])
     worst = c.left_out.max()
     assert (worst > 0.01) == bool(c.warnings)
     assert [str(w.message) for w in caught if "real shape" in str(w.message)] == c.warnings
@@ -438,3 +439,36 @@ def test_cli_sweeps_and_differentiates_tables(tmp_path):
     assert set(rotor.retention.params) < set(rotor.params)
     bad = _cli("sweep", f, "--param", "blade.ei_lag_scal", "--values", "1,2", check=False)
     assert bad.returncode == 2 and "blade.ei_lag_scale" in bad.stderr
+
+
+def test_coleman_keeps_both_modes_of_a_flap_lag_veer(rotor):
+    """Through the flap-lag veer near 245 rpm (docs/theory.md §7, "Blade
+    modes"): the lowest two blade modes exchange character (flap 1 is the
+    lower below the veer, lag 1 above), so the Coleman diagram keeps both
+    at every speed and they carry the blade's in-plane first moment below
+    3/rev; the lag-dominated mode alone carries 0.71 of it at 250 rpm,
+    which a range starting there reports, and ``blade_modes=2`` mends."""
+    import warnings
+
+    gr = rm.GroundResonance(rotor, 4, HUB)
+    below, above = gr.blade_model(240.0), gr.blade_model(250.0)
+    assert below["kind"] == ["flap 1", "lag 1"] and above["kind"] == ["lag 1"]
+    assert above["represented"] < 0.9 < below["represented"]
+    # the first moment the pair shares at 240 rpm is the lag mode's alone far
+    # from the veer (4.83 at 450 rpm), within 1 %
+    assert np.hypot(*below["s_t"]) == pytest.approx(gr.blade_model(450.0)["s_t"][0], rel=1e-2)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        c = gr.coleman(np.arange(200.0, 451.0, 10.0))
+    assert "regressing lag" in c.labels and "regressing flap 1" in c.labels
+    assert c.represented.min() > 0.9
+    assert not [w for w in caught if "raise blade_modes" in str(w.message)]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        late = gr.coleman(np.arange(250.0, 451.0, 10.0))
+    assert late.represented[0] == pytest.approx(above["represented"], rel=1e-12)
+    hits = [str(w.message) for w in caught if "raise blade_modes" in str(w.message)]
+    assert len(hits) == 1 and "250.0 rpm" in hits[0], hits
+    two = rm.GroundResonance(rotor, 4, HUB, blade_modes=2)
+    assert two.blade_model(250.0)["kind"][:2] == ["lag 1", "flap 1"]
+    assert two.coleman(np.arange(250.0, 451.0, 10.0)).represented.min() > 0.9

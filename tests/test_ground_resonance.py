@@ -277,7 +277,11 @@ def test_floquet_analysis_of_the_rotating_frame_agrees(rpm, blade_modes, coning_
     ours = np.sort(np.concatenate([[x.real] * (2 if x.imag > 0 else 1) for x in modes.eigenvalues]))
     omega = rpm * math.pi / 30
     theirs = floquet_exponents(model, gr.hub, 4, omega)
-    assert len(ours) == len(theirs) == 2 * (2 + 4 * blade_modes)
+    # Coned 10 deg, flap 1 (below lag 2) carries 3 % of the in-plane first
+    # moment (sin² β_c) and joins the model (docs/theory.md §7, "Blade modes").
+    kept = len(model["kind"])
+    assert kept == blade_modes + (coning_deg > 0 and blade_modes > 1)
+    assert len(ours) == len(theirs) == 2 * (2 + 4 * kept)
     np.testing.assert_allclose(ours, theirs, atol=1e-6, rtol=0)
     if coning_deg:
         # Coned, the lag modes carry flap motion and a radial first moment

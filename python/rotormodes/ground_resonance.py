@@ -18,6 +18,7 @@ the Rust core; this module wraps the results, plots and writes.
 
 from __future__ import annotations
 
+import math
 import os
 import pathlib
 import re
@@ -78,6 +79,7 @@ class GroundResonanceModes:
     harmonic: np.ndarray
     tolerance: float
     blade: dict = field(repr=False)
+    least: tuple[str, float] = field(repr=False, default=("", math.inf))
     _table: str = field(repr=False, default="")
 
     def __len__(self) -> int:
@@ -93,9 +95,13 @@ class GroundResonanceModes:
         return self._table
 
     def least_damped(self) -> tuple[str, float]:
-        """The label and damping ratio of the least damped mode."""
-        j = int(np.argmin(self.damping_ratio))
-        return self.labels[j], float(self.damping_ratio[j])
+        """The label and damping ratio of the least damped mode of those
+        ground resonance is about (the hub's and the blades' lag modes) or
+        of any unstable one: a flap or torsion blade mode kept for its
+        coupling keeps its own structural damping, which no lag damper sets
+        (docs/theory.md §7, "Blade modes")."""
+        label, zeta = self.least
+        return label, float(zeta)
 
 
 def _parts(retention) -> list[dict]:
@@ -226,7 +232,13 @@ class Coleman:
     what each blade mode's real shape leaves out of its complex mode, and
     ``warnings`` names each blade mode where that passes 0.01 (near a
     flap-lag veer the coupled modes there are approximate; also issued as
-    warnings by :meth:`GroundResonance.coleman`).
+    warnings by :meth:`GroundResonance.coleman`). ``represented`` (per rpm)
+    is the fraction of the in-plane first moment of the blade's modes below
+    3/rev that the kept blade modes carry; a warning names the speed where
+    it falls below 0.9. The same blade modes are kept at every speed: the
+    lowest ones up to the ``blade_modes``-th lag mode at the speed that
+    needs the most (a flap mode below the lag mode, as at a flap-lag veer,
+    is kept with it).
     """
 
     rpm: np.ndarray
@@ -245,6 +257,7 @@ class Coleman:
     reference: int = 0
     blades: int = 0
     left_out: np.ndarray = field(default=None, repr=False)
+    represented: np.ndarray = field(default=None, repr=False)
     warnings: list[str] = field(default_factory=list, repr=False)
 
     @property
@@ -387,14 +400,20 @@ class GroundResonance:
         table = d.pop("table")
         return GroundResonanceModes(**d, _table=table)
 
-    def blade_model(self, rpm, full=False) -> dict:
+    def blade_model(self, rpm, full=False, count=None) -> dict:
         """The rotating-frame blade model at ``rpm``: ``mass``, ``damping``,
         ``stiffness`` (m x m), first moments ``s_r`` (radial), ``s_t`` (lead;
         kg·m per unit coordinate), the blade modes' ``eigenvalues`` and their
         ``partners``, ``kind``, ``imag_fraction`` (what the real shape leaves
-        out of a complex mode), ``blade_mass`` (kg). ``full=True``: every
-        coordinate of the constrained blade (no modal truncation)."""
-        return self._core.blade_model(rpm, full)
+        out of a complex mode), ``represented`` (the fraction of the in-plane
+        first moment of the blade's modes below 3/rev the kept modes carry),
+        ``blade_mass`` (kg). The modes are the blade's lowest up to its
+        ``blade_modes``-th lag mode (a flap or torsion mode below it
+        included). ``full=True``: every coordinate of the constrained blade
+        (no modal truncation); ``count``: at least that many blade modes, the
+        lowest others added, as a Coleman diagram over a range keeps them
+        (``len(coleman.blade_kind)``)."""
+        return self._core.blade_model(rpm, full, count)
 
     def coleman(self, rpm) -> Coleman:
         """A Coleman diagram over ``rpm`` (strictly increasing): every

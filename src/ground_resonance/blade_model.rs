@@ -37,6 +37,10 @@ pub struct BladeModel {
     /// The part of each complex mode the real shape leaves out,
     /// `‖Im(e^{iα}u)‖²_A / ‖u‖²_A` at the best phase `α` (0 for a real mode).
     pub imag_fraction: Vec<f64>,
+    /// Of the in-plane first moment the blade's modes below 3/rev carry
+    /// (`Σ s_t² + s_r²`, mass-normalized shapes), the fraction the kept
+    /// modes carry (1 for the full model).
+    pub represented: f64,
     /// One blade's mass (kg), added to the hub's.
     pub blade_mass: f64,
 }
@@ -51,129 +55,48 @@ impl BladeModel {
         self.s_t.is_empty()
     }
 
-    /// The blade's `n_modes` lowest rotating lag modes at `op` (docs/theory.md
-    /// §7, "Blade modes"), each a modal oscillator with the mode's exact
-    /// roots and its best real shape, mass-normalized.
+    /// The blade's rotating modes at `op` up to and including its
+    /// `n_modes`-th lag mode (docs/theory.md §7, "Blade modes"): every lag
+    /// mode, and every flap or torsion mode below it that carries in-plane
+    /// first moment (it shares the lag motion at a veer, or moves radially
+    /// when coned). Each is a modal oscillator with the mode's exact roots
+    /// and its best real shape, mass-normalized.
     pub fn modal(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<BladeModel> {
-        if n_modes == 0 {
-            return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
-        }
-        let m = rotor.modes(op, method)?;
-        // The retention's rows once per speed (a flexbeam's reduction is
-        // the costly part): for the system and for the first moments.
-        let bm = rotor.blade_matrices(op.collective(), op.coning())?;
-        let rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
-        let sys = crate::assembly::assemble(&bm, &rows, op.omega(), method)?;
-        let (st_q, sr_q, moving_mass) = first_moment_rows_from(rotor, op, &bm, rows)?;
-        // Over every coordinate: the blade's and the retention's own (a
-        // flexbeam with mass), the root hardware's mass included.
-        let a = &sys.a;
-        let n = a.nrows();
-        let col = |v: &Mat<c64>, extra: &Mat<c64>, k: usize| -> Vec<c64> {
-            let mut x = v.col_as_slice(k).to_vec();
-            if extra.ncols() > k {
-                x.extend_from_slice(extra.col_as_slice(k));
-            }
-            x
-        };
-        // Candidates: (natural frequency, roots, vector, name).
-        let mut cand: Vec<Candidate> = vec![];
-        for (k, kind) in m.kinds.iter().enumerate() {
-            if kind.family == Family::Lag {
-                let l = m.eigenvalues[k];
-                cand.push((l.norm(), (l, l.conj()), col(&m.vectors, &m.attached_vectors, k), kind.to_string()));
-            }
-        }
-        // Lag-dominated real roots with a vector (the second root of a zero
-        // pair of an undamped solve has none).
-        let lagish = |e: &[f64; 3]| e[0] > 0.0 && e[0] >= e[1] && e[0] >= e[2];
-        let mut real: Vec<(f64, Vec<c64>)> = (0..m.real_roots.len())
-            .filter(|&k| m.real_energy_fractions.get(k).is_some_and(lagish))
-            .map(|k| (m.real_roots[k], col(&m.real_vectors, &m.attached_real_vectors, k)))
-            .collect();
-        real.sort_by(|x, y| x.0.abs().total_cmp(&y.0.abs()));
-        let mut n_real = 0;
-        while !real.is_empty() {
-            let (l0, v0) = real.remove(0);
-            let best = (0..real.len()).max_by(|&i, &j| {
-                let mi = crate::analysis::mac(&v0, &real[i].1, a);
-                let mj = crate::analysis::mac(&v0, &real[j].1, a);
-                mi.total_cmp(&mj)
-            });
-            let Some(b) = best else {
-                // No partner in the basis's reach (a free lag mode's second zero
-                // root, or the fast root of a very strong damper): the partner
-                // of the 1-DOF projection on this root's vector, whose roots
-                // are the exact one and `−uᵀBu/uᵀAu − λ₀` (Vieta).
-                let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
-                let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
-                let partner = if mu > 0.0 { -c / mu - l0 } else { 0.0 };
-                n_real += 1;
-                let (slow, fast) = if l0 >= partner { (l0, partner) } else { (partner, l0) };
-                cand.push((
-                    (slow * fast).abs().sqrt(),
-                    (c64::new(slow, 0.0), c64::new(fast, 0.0)),
-                    v0,
-                    format!("lag (real pair {n_real})"),
-                ));
-                continue;
-            };
-            let (l1, _) = real.remove(b);
-            n_real += 1;
-            // The slower root (larger real part) first: its vector is the shape.
-            let (slow, fast) = if l0 >= l1 { (l0, l1) } else { (l1, l0) };
-            cand.push((
-                (slow * fast).abs().sqrt(),
-                (c64::new(slow, 0.0), c64::new(fast, 0.0)),
-                v0,
-                format!("lag (real pair {n_real})"),
-            ));
-        }
-        cand.sort_by(|x, y| x.0.total_cmp(&y.0));
-        if cand.len() < n_modes {
+        Candidates::at(rotor, op, method)?.model(n_modes, 0, op.rpm)
+    }
+
+    /// [`BladeModel::modal`] with at least `count` modes: the lowest others
+    /// added (the same number at every speed of a Coleman diagram).
+    pub fn modal_with(
+        rotor: &Rotor,
+        op: &Operating,
+        method: Method,
+        n_modes: usize,
+        count: usize,
+    ) -> Result<BladeModel> {
+        Candidates::at(rotor, op, method)?.model(n_modes, count, op.rpm)
+    }
+
+    /// The blade's `count` lowest rotating modes at `op`, of any family
+    /// (the converged reference keeps every mode below a frequency).
+    pub fn lowest(rotor: &Rotor, op: &Operating, method: Method, count: usize) -> Result<BladeModel> {
+        let c = Candidates::at(rotor, op, method)?;
+        if count == 0 || count > c.items.len() {
             return Err(Error::invalid(
                 "blade_modes",
-                n_modes,
-                format!("at most {} (the blade's lag modes at {} rpm in this basis)", cand.len(), op.rpm),
+                count,
+                format!("between 1 and {} (the blade's modes in this basis)", c.items.len()),
             ));
         }
-        cand.truncate(n_modes);
-        let mut out = BladeModel {
-            omega: op.omega(),
-            mass: Mat::identity(n_modes, n_modes),
-            damping: Mat::zeros(n_modes, n_modes),
-            stiffness: Mat::zeros(n_modes, n_modes),
-            s_r: vec![0.0; n_modes],
-            s_t: vec![0.0; n_modes],
-            roots: vec![],
-            names: vec![],
-            imag_fraction: vec![],
-            blade_mass: moving_mass,
-        };
-        for (j, (_, (l1, l2), u, name)) in cand.into_iter().enumerate() {
-            let (phi, lost) = real_shape(&u, a);
-            let mu: f64 = quad_form(&phi, a);
-            if !(mu > 0.0) {
-                return Err(Error::Numerical(format!("blade mode {name} has no kinetic energy")));
-            }
-            let scale = 1.0 / mu.sqrt();
-            let mut st: f64 = scale * (0..n).map(|i| st_q[i] * phi[i]).sum::<f64>();
-            let mut sr: f64 = scale * (0..n).map(|i| sr_q[i] * phi[i]).sum::<f64>();
-            // A fixed sign of the shape: positive lead first moment (else
-            // positive radial).
-            if st < 0.0 || (st == 0.0 && sr < 0.0) {
-                st = -st;
-                sr = -sr;
-            }
-            out.damping[(j, j)] = -(l1 + l2).re + 0.0;
-            out.stiffness[(j, j)] = (l1 * l2).re + 0.0;
-            out.s_t[j] = st;
-            out.s_r[j] = sr;
-            out.roots.push((l1, l2));
-            out.names.push(name);
-            out.imag_fraction.push(lost);
-        }
-        Ok(out)
+        Ok(c.build(&(0..count).collect::<Vec<_>>()))
+    }
+
+    /// How many modes [`BladeModel::modal`] keeps at `op`, and the natural
+    /// frequencies (rad/s) of all the blade's modes in the basis, lowest
+    /// first.
+    pub fn count_for(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<(usize, Vec<f64>)> {
+        let c = Candidates::at(rotor, op, method)?;
+        Ok((c.select(n_modes, 0, op.rpm)?.len(), c.items.iter().map(|x| x.freq).collect()))
     }
 
     /// The whole blade, every coordinate of the constrained blade model (no
@@ -196,10 +119,195 @@ impl BladeModel {
             roots: vec![],
             names: vec![],
             imag_fraction: vec![],
+            represented: 1.0,
             blade_mass: moving_mass,
         })
     }
 }
+
+/// A blade mode the model may keep: its natural frequency (rad/s), its two
+/// roots, what its best real shape leaves out, that shape's first moments
+/// (mass-normalized, sign fixed), its name and whether it is lag-dominated.
+#[derive(Debug, Clone)]
+struct Item {
+    freq: f64,
+    roots: (c64, c64),
+    lost: f64,
+    s_t: f64,
+    s_r: f64,
+    name: String,
+    lag: bool,
+}
+
+/// Every blade mode of the solve at one speed, lowest natural frequency
+/// first, with what the model needs of each.
+struct Candidates {
+    omega: f64,
+    items: Vec<Item>,
+    moving_mass: f64,
+}
+
+impl Candidates {
+    fn at(rotor: &Rotor, op: &Operating, method: Method) -> Result<Candidates> {
+        let m = rotor.modes(op, method)?;
+        // The retention's rows once per speed (a flexbeam's reduction is
+        // the costly part): for the system and for the first moments.
+        let bm = rotor.blade_matrices(op.collective(), op.coning())?;
+        let rows = rotor.retention().rows_on(bm.tension_root, op.omega(), op.collective(), &rotor.root_frame(op));
+        let sys = crate::assembly::assemble(&bm, &rows, op.omega(), method)?;
+        let (st_q, sr_q, moving_mass) = first_moment_rows_from(rotor, op, &bm, rows)?;
+        // Over every coordinate: the blade's and the retention's own (a
+        // flexbeam with mass), the root hardware's mass included.
+        let a = &sys.a;
+        let n = a.nrows();
+        let col = |v: &Mat<c64>, extra: &Mat<c64>, k: usize| -> Vec<c64> {
+            let mut x = v.col_as_slice(k).to_vec();
+            if extra.ncols() > k {
+                x.extend_from_slice(extra.col_as_slice(k));
+            }
+            x
+        };
+        // Candidates: (natural frequency, roots, vector, name, lag).
+        let mut cand: Vec<Candidate> = vec![];
+        for (k, kind) in m.kinds.iter().enumerate() {
+            let l = m.eigenvalues[k];
+            let lag = kind.family == Family::Lag;
+            cand.push((l.norm(), (l, l.conj()), col(&m.vectors, &m.attached_vectors, k), kind.to_string(), lag));
+        }
+        // Lag-dominated real roots with a vector (the second root of a zero
+        // pair of an undamped solve has none).
+        let lagish = |e: &[f64; 3]| e[0] > 0.0 && e[0] >= e[1] && e[0] >= e[2];
+        let mut real: Vec<(f64, Vec<c64>)> = (0..m.real_roots.len())
+            .filter(|&k| m.real_energy_fractions.get(k).is_some_and(lagish))
+            .map(|k| (m.real_roots[k], col(&m.real_vectors, &m.attached_real_vectors, k)))
+            .collect();
+        real.sort_by(|x, y| x.0.abs().total_cmp(&y.0.abs()));
+        let mut n_real = 0;
+        while !real.is_empty() {
+            let (l0, v0) = real.remove(0);
+            let best = (0..real.len()).max_by(|&i, &j| {
+                let mi = crate::analysis::mac(&v0, &real[i].1, a);
+                let mj = crate::analysis::mac(&v0, &real[j].1, a);
+                mi.total_cmp(&mj)
+            });
+            let l1 = match best {
+                Some(b) => real.remove(b).0,
+                None => {
+                    // No partner in the basis's reach (a free lag mode's
+                    // second zero root, or the fast root of a very strong
+                    // damper): the partner of the 1-DOF projection on this
+                    // root's vector, whose roots are the exact one and
+                    // `−uᵀBu/uᵀAu − λ₀` (Vieta).
+                    let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
+                    let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
+                    if mu > 0.0 {
+                        -c / mu - l0
+                    } else {
+                        0.0
+                    }
+                }
+            };
+            n_real += 1;
+            // The slower root (larger real part) first: its vector is the shape.
+            let (slow, fast) = if l0 >= l1 { (l0, l1) } else { (l1, l0) };
+            cand.push((
+                (slow * fast).abs().sqrt(),
+                (c64::new(slow, 0.0), c64::new(fast, 0.0)),
+                v0,
+                format!("lag (real pair {n_real})"),
+                true,
+            ));
+        }
+        cand.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mut items = Vec::with_capacity(cand.len());
+        for (freq, roots, u, name, lag) in cand {
+            let (phi, lost) = real_shape(&u, a);
+            let mu: f64 = quad_form(&phi, a);
+            if !(mu > 0.0) {
+                return Err(Error::Numerical(format!("blade mode {name} has no kinetic energy")));
+            }
+            let scale = 1.0 / mu.sqrt();
+            let mut s_t: f64 = scale * (0..n).map(|i| st_q[i] * phi[i]).sum::<f64>();
+            let mut s_r: f64 = scale * (0..n).map(|i| sr_q[i] * phi[i]).sum::<f64>();
+            // A fixed sign of the shape: positive lead first moment (else
+            // positive radial).
+            if s_t < 0.0 || (s_t == 0.0 && s_r < 0.0) {
+                (s_t, s_r) = (-s_t, -s_r);
+            }
+            items.push(Item { freq, roots, lost, s_t, s_r, name, lag });
+        }
+        Ok(Candidates { omega: op.omega(), items, moving_mass })
+    }
+
+    /// The modes kept: every lag mode up to the `n_modes`-th, every other
+    /// mode below it carrying more than [`COUPLED`] of the largest in-plane
+    /// first moment (`s_t² + s_r²`), then the lowest of the rest up to
+    /// `count` in all; lowest first.
+    fn select(&self, n_modes: usize, count: usize, rpm: f64) -> Result<Vec<usize>> {
+        if n_modes == 0 {
+            return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
+        }
+        let lags: Vec<usize> = (0..self.items.len()).filter(|&i| self.items[i].lag).collect();
+        let Some(&last) = lags.get(n_modes - 1) else {
+            return Err(Error::invalid(
+                "blade_modes",
+                n_modes,
+                format!("at most {} (the blade's lag modes at {rpm} rpm in this basis)", lags.len()),
+            ));
+        };
+        let p = |x: &Item| x.s_t * x.s_t + x.s_r * x.s_r;
+        let top = self.items.iter().map(p).fold(0.0, f64::max);
+        let mut keep: Vec<usize> =
+            (0..=last).filter(|&i| self.items[i].lag || p(&self.items[i]) > COUPLED * top).collect();
+        for i in 0..self.items.len() {
+            if keep.len() >= count {
+                break;
+            }
+            if !keep.contains(&i) {
+                keep.push(i);
+            }
+        }
+        keep.sort_unstable();
+        Ok(keep)
+    }
+
+    /// The model of the modes [`Candidates::select`] keeps.
+    fn model(&self, n_modes: usize, count: usize, rpm: f64) -> Result<BladeModel> {
+        Ok(self.build(&self.select(n_modes, count, rpm)?))
+    }
+
+    /// The model of the modes `keep`.
+    fn build(&self, keep: &[usize]) -> BladeModel {
+        let kept: Vec<&Item> = keep.iter().map(|&i| &self.items[i]).collect();
+        let count = kept.len();
+        let participation = |x: &Item| x.s_t * x.s_t + x.s_r * x.s_r;
+        let below = 3.0 * self.omega;
+        let total: f64 = self.items.iter().filter(|x| x.freq <= below).map(participation).sum();
+        let held: f64 = kept.iter().filter(|x| x.freq <= below).map(|x| participation(x)).sum();
+        let diag = |f: &dyn Fn(&Item) -> f64| Mat::from_fn(count, count, |i, j| if i == j { f(kept[i]) } else { 0.0 });
+        BladeModel {
+            omega: self.omega,
+            mass: Mat::identity(count, count),
+            damping: diag(&|x| -(x.roots.0 + x.roots.1).re + 0.0),
+            stiffness: diag(&|x| (x.roots.0 * x.roots.1).re + 0.0),
+            s_r: kept.iter().map(|x| x.s_r).collect(),
+            s_t: kept.iter().map(|x| x.s_t).collect(),
+            roots: kept.iter().map(|x| x.roots).collect(),
+            names: kept.iter().map(|x| x.name.clone()).collect(),
+            imag_fraction: kept.iter().map(|x| x.lost).collect(),
+            represented: if total > 0.0 { (held / total).min(1.0) } else { 1.0 },
+            blade_mass: self.moving_mass,
+        }
+    }
+}
+
+/// The share of the largest in-plane first moment (`s_t² + s_r²`) above
+/// which a flap or torsion mode below the kept lag modes joins them: a
+/// veer's partner carries 5-40 % of it (the bearingless example at 200-300
+/// rpm), while a coned blade's flap modes (about `sin²β_c`) and a pitch-lag
+/// coupled torsion mode (1e-4 on the paper's Case II) change the hub
+/// coupling by less than the 1 % they carry.
+pub const COUPLED: f64 = 1e-2;
 
 /// The mass one blade moves with the hub (kg): the blade's, its root
 /// hardware's point masses and its flexbeams'.
@@ -207,8 +315,8 @@ pub(crate) fn moving_mass(rotor: &Rotor, op: &Operating) -> Result<f64> {
     Ok(first_moment_rows(rotor, op)?.2)
 }
 
-/// A blade mode candidate: natural frequency, roots, vector, name.
-type Candidate = (f64, (c64, c64), Vec<c64>, String);
+/// A blade mode candidate: natural frequency, roots, vector, name, lag-dominated.
+type Candidate = (f64, (c64, c64), Vec<c64>, String, bool);
 
 /// First-moment rows over every coordinate of the assembled system (the
 /// blade's, then the retention's own): lead `∫ m v ds` and radial

@@ -66,10 +66,21 @@ pub struct Coleman {
     /// ([`crate::ground_resonance::BladeModel::imag_fraction`]),
     /// `[rpm][blade mode]`.
     pub left_out: Vec<Vec<f64>>,
+    /// Of the in-plane first moment the blade's modes below 3/rev carry, the
+    /// fraction the kept blade modes carry
+    /// ([`crate::ground_resonance::BladeModel::represented`]), per speed.
+    pub represented: Vec<f64>,
     /// Notes: blade modes whose real shape leaves out more than
-    /// [`LEFT_OUT_LEVEL`] somewhere on the range (near a flap-lag veer).
+    /// [`LEFT_OUT_LEVEL`] somewhere on the range (near a flap-lag veer), and
+    /// speeds where the kept modes represent less than
+    /// [`REPRESENTED_LEVEL`] of the blade's coupling.
     pub warnings: Vec<String>,
 }
+
+/// The fraction of the in-plane first moment of the blade's modes below
+/// 3/rev the kept blade modes must carry before the Coleman diagram warns
+/// (`blade_modes` should then be raised; docs/theory.md §7, "Blade modes").
+pub const REPRESENTED_LEVEL: f64 = 0.9;
 
 /// The fraction of a blade mode's complex shape its real shape may leave
 /// out before the Coleman diagram warns: the multiblade model represents the
@@ -83,6 +94,11 @@ impl GroundResonance {
     /// with their edges refined.
     pub fn coleman(&self, rpms: &[f64]) -> Result<Coleman> {
         check_rpms(rpms)?;
+        // One set of blade modes over the range: the curves stay the same
+        // curves (docs/theory.md §7, "Blade modes").
+        if self.fixed_count().is_none() {
+            return self.over(rpms)?.coleman(rpms);
+        }
         use rayon::prelude::*;
         // The speeds are independent solves: in parallel.
         let steps: Vec<GrModes> = rpms.par_iter().map(|&r| self.modes(r)).collect::<Result<_>>()?;
@@ -119,6 +135,7 @@ impl GroundResonance {
             reference,
             blades: self.blades,
             left_out: vec![],
+            represented: steps.iter().map(|s| s.blade.represented).collect(),
             warnings: vec![],
         };
         for (s, p) in steps.iter().zip(&pick) {
@@ -144,6 +161,14 @@ impl GroundResonance {
                     c.blade_names.get(j).map_or("", String::as_str),
                 ));
             }
+        }
+        let least = (0..steps.len()).min_by(|&a, &b| c.represented[a].total_cmp(&c.represented[b]));
+        if let Some(i) = least.filter(|&i| c.represented[i] < REPRESENTED_LEVEL) {
+            c.warnings.push(format!(
+                "the {} blade mode(s) kept carry {:.3} of the in-plane first moment of the blade's modes below \
+                 3/rev at {:.1} rpm (less than {REPRESENTED_LEVEL}): raise blade_modes",
+                nb, c.represented[i], rpms[i],
+            ));
         }
         c.bands = self.bands(rpms, &steps)?;
         Ok(c)

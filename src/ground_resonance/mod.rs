@@ -20,8 +20,8 @@ mod coleman;
 mod hub;
 mod multiblade;
 
-pub use blade_model::BladeModel;
-pub use coleman::{Band, Coleman, LEFT_OUT_LEVEL};
+pub use blade_model::{BladeModel, COUPLED};
+pub use coleman::{Band, Coleman, LEFT_OUT_LEVEL, REPRESENTED_LEVEL};
 pub use hub::{Hub, HUB_DAMPING_RATIO, HUB_KEYS, HUB_MASS_RATIO};
 pub use multiblade::{fixed_frame, GrKind, GrMode, GrModes};
 
@@ -63,6 +63,9 @@ pub struct GroundResonance {
     blades: usize,
     hub: Hub,
     blade_modes: usize,
+    /// The number of blade modes kept at every speed of a range (set by
+    /// [`GroundResonance::over`]); `None`: as many as each speed needs.
+    count: Option<usize>,
     collective_deg: f64,
     coning_deg: f64,
     method: Method,
@@ -98,6 +101,7 @@ impl GroundResonance {
             blades,
             hub,
             blade_modes,
+            count: None,
             collective_deg: op.collective_deg,
             coning_deg: op.coning_deg,
             method: Method::Lagrange,
@@ -165,11 +169,45 @@ impl GroundResonance {
         ((self.hub.k_x / mx).sqrt(), (self.hub.k_y / my).sqrt())
     }
 
-    /// The blade model at `rpm`: the blade's modal oscillators.
+    /// The blade model at `rpm`: the blade's modal oscillators, its modes
+    /// up to its `blade_modes`-th lag mode (a flap or torsion mode below
+    /// that with in-plane first moment included, [`BladeModel::modal`]),
+    /// and the lowest others up to the number [`GroundResonance::over`]
+    /// fixed.
     pub fn blade_model(&self, rpm: f64) -> Result<BladeModel> {
         let op = self.op(rpm);
         op.check()?;
-        BladeModel::modal(&self.rotor, &op, self.method, self.blade_modes)
+        BladeModel::modal_with(&self.rotor, &op, self.method, self.blade_modes, self.count.unwrap_or(0))
+    }
+
+    /// The blade model at `rpm` with at least `count` blade modes (the
+    /// lowest others added), as a Coleman diagram over a range keeps them.
+    pub fn blade_model_with(&self, rpm: f64, count: usize) -> Result<BladeModel> {
+        GroundResonance { count: Some(count.max(self.count.unwrap_or(0))), ..self.clone() }.blade_model(rpm)
+    }
+
+    /// The same model keeping one number of blade modes at every speed of
+    /// `rpms` (more at a speed that needs more): the most any of them keeps.
+    /// A flap-lag veer exchanges the character of the two lowest modes;
+    /// both are kept on both sides, so the Coleman diagram follows the
+    /// branches without a kink (docs/theory.md §7, "Blade modes").
+    pub fn over(&self, rpms: &[f64]) -> Result<GroundResonance> {
+        use rayon::prelude::*;
+        let counts: Vec<usize> = rpms
+            .par_iter()
+            .map(|&r| {
+                let op = self.op(r);
+                op.check()?;
+                Ok(BladeModel::count_for(&self.rotor, &op, self.method, self.blade_modes)?.0)
+            })
+            .collect::<Result<_>>()?;
+        let most = counts.into_iter().max().unwrap_or(0).max(self.count.unwrap_or(0));
+        Ok(GroundResonance { count: Some(most), ..self.clone() })
+    }
+
+    /// The number of blade modes [`GroundResonance::over`] fixed, if any.
+    pub fn fixed_count(&self) -> Option<usize> {
+        self.count
     }
 
     /// Fixed-frame modes at `rpm`.
@@ -182,7 +220,8 @@ impl GroundResonance {
     /// local minimum refined by golden-section search. Returns `(ζ, rpm,
     /// label, evaluations)`.
     pub fn least_damping(&self, lo: f64, hi: f64, n_rpm: usize) -> Result<(f64, f64, String, usize)> {
-        least_damping_of(&|r| self.modes(r), lo, hi, n_rpm)
+        let gr = if self.count.is_some() { self.clone() } else { self.over(&grid(lo, hi, n_rpm))? };
+        least_damping_of(&|r| gr.modes(r), lo, hi, n_rpm)
     }
 
     /// The smallest value of the retention parameter `parameter` (a lag
@@ -217,9 +256,11 @@ impl GroundResonance {
         }
         let ret = self.rotor.retention();
         let current = ret.param(parameter)?;
+        // One set of blade modes for every damper rate: the rotor's own.
+        let fixed = if self.count.is_some() { self.clone() } else { self.over(&grid(lo, hi, n_rpm))? };
         let at = |c: f64| -> Result<GroundResonance> {
             let (r, _) = with_param(&self.rotor, &self.op(0.0), parameter, c)?;
-            Ok(GroundResonance { rotor: r, ..self.clone() })
+            Ok(GroundResonance { rotor: r, ..fixed.clone() })
         };
         let mut evaluations = 0usize;
         let tol = 1e-9;
@@ -340,6 +381,12 @@ fn check_rpms(rpms: &[f64]) -> Result<()> {
     Ok(())
 }
 
+/// The `n_rpm` speeds of a search over `[lo, hi]` (one where `hi = lo`).
+fn grid(lo: f64, hi: f64, n_rpm: usize) -> Vec<f64> {
+    let n = if hi > lo { n_rpm.max(2) } else { 1 };
+    (0..n).map(|i| if n == 1 { lo } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect()
+}
+
 fn least_damping_of(
     solve: &(dyn Fn(f64) -> Result<GrModes> + Sync),
     lo: f64,
@@ -348,8 +395,8 @@ fn least_damping_of(
 ) -> Result<(f64, f64, String, usize)> {
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
-    let n = if hi > lo { n_rpm.max(2) } else { 1 };
-    let grid: Vec<f64> = (0..n).map(|i| if n == 1 { lo } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect();
+    let grid = grid(lo, hi, n_rpm);
+    let n = grid.len();
     let evals = AtomicUsize::new(0);
     let at = |r: f64| -> Result<(f64, String)> {
         evals.fetch_add(1, Ordering::Relaxed);

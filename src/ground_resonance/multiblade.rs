@@ -148,9 +148,20 @@ impl GrModes {
     pub fn max_real_part(&self) -> f64 {
         self.modes.iter().map(|m| m.real_part()).fold(f64::NEG_INFINITY, f64::max)
     }
-    /// The least damping ratio and the mode that has it.
+    /// The least damping ratio and the mode that has it, of the modes
+    /// ground resonance is about (the hub's and those of the blades' lag
+    /// modes) and of any unstable one: a flap or torsion blade mode kept
+    /// for its coupling (docs/theory.md §7, "Blade modes") keeps its own
+    /// small structural damping, which no lag damper sets.
     pub fn least_damped(&self) -> Option<(f64, &GrMode)> {
-        self.modes.iter().map(|m| (m.damping_ratio(), m)).min_by(|a, b| a.0.total_cmp(&b.0))
+        let lag = |m: &GrMode| {
+            m.blade_mode == 0 || self.blade.names.get(m.blade_mode - 1).is_none_or(|n| n.starts_with("lag"))
+        };
+        self.modes
+            .iter()
+            .map(|m| (m.damping_ratio(), m))
+            .filter(|(z, m)| lag(m) || *z < 0.0)
+            .min_by(|a, b| a.0.total_cmp(&b.0))
     }
     /// A printable table.
     pub fn table(&self) -> String {
@@ -291,7 +302,20 @@ fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group>
     let h = 0.5 * n_blades as f64;
     let nb = n_blades as f64 * model.blade_mass;
     let (mb, db, kb) = (&model.mass, &model.damping, &model.stiffness);
-    let suffix = |j: usize| if m > 1 { format!(" {}", j + 1) } else { String::new() };
+    // What blade mode `j` is in the names: "lag" (numbered when there are
+    // several), or the blade solve's name of a flap or torsion mode kept
+    // below a lag mode ("flap 1").
+    let is_lag = |j: usize| model.names.get(j).is_none_or(|n| n.starts_with("lag"));
+    let n_lag = (0..m).filter(|&j| is_lag(j)).count();
+    let what = |j: usize| -> String {
+        if !is_lag(j) {
+            model.names[j].clone()
+        } else if n_lag > 1 {
+            format!("lag {}", (0..=j).filter(|&i| is_lag(i)).count())
+        } else {
+            "lag".into()
+        }
+    };
     let mut groups = vec![];
     // Cyclic block of harmonic n (scaled by h), offset `off` in a size×size matrix.
     let cyclic = |mm: &mut Mat<f64>, dd: &mut Mat<f64>, kk: &mut Mat<f64>, off: usize, n: f64| {
@@ -337,8 +361,8 @@ fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group>
         mm[(s, 1)] = sr;
     }
     let mut names: Vec<Name> = vec![(GrKind::HubX, 0, 1, "hub x".into()), (GrKind::HubY, 0, 1, "hub y".into())];
-    names.extend((0..m).map(|j| (GrKind::RegressingLag, j + 1, 1, format!("regressing lag{}", suffix(j)))));
-    names.extend((0..m).map(|j| (GrKind::ProgressingLag, j + 1, 1, format!("progressing lag{}", suffix(j)))));
+    names.extend((0..m).map(|j| (GrKind::RegressingLag, j + 1, 1, format!("regressing {}", what(j)))));
+    names.extend((0..m).map(|j| (GrKind::ProgressingLag, j + 1, 1, format!("progressing {}", what(j)))));
     // A hub direction whose spring, damper or mass is far above the rotor's
     // scale is held (docs/theory.md §7, "Rigid limits"): its row removed.
     let locked = hub_locked(model, hub, nb);
@@ -356,7 +380,7 @@ fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group>
         m: mb.clone(),
         d: db.clone(),
         k: kb.clone(),
-        names: (0..m).map(|j| (GrKind::CollectiveLag, j + 1, 0, format!("collective lag{}", suffix(j)))).collect(),
+        names: (0..m).map(|j| (GrKind::CollectiveLag, j + 1, 0, format!("collective {}", what(j)))).collect(),
     });
     // Higher cyclic groups: reactionless.
     for n in 2..=((n_blades - 1) / 2) {
@@ -364,20 +388,21 @@ fn assemble_groups(model: &BladeModel, hub: &Hub, n_blades: usize) -> Vec<Group>
         let (mut mm, mut dd, mut kk) = (Mat::zeros(size, size), Mat::zeros(size, size), Mat::zeros(size, size));
         cyclic(&mut mm, &mut dd, &mut kk, 0, n as f64);
         let mut names: Vec<Name> = (0..m)
-            .map(|j| (GrKind::ReactionlessLag, j + 1, n, format!("reactionless lag{} (n={n} regressing)", suffix(j))))
+            .map(|j| (GrKind::ReactionlessLag, j + 1, n, format!("reactionless {} (n={n} regressing)", what(j))))
             .collect();
-        names.extend((0..m).map(|j| {
-            (GrKind::ReactionlessLag, j + 1, n, format!("reactionless lag{} (n={n} progressing)", suffix(j)))
-        }));
+        names.extend(
+            (0..m)
+                .map(|j| (GrKind::ReactionlessLag, j + 1, n, format!("reactionless {} (n={n} progressing)", what(j)))),
+        );
         groups.push(Group { harmonic: n, differential: false, m: mm, d: dd, k: kk, names });
     }
     if n_blades % 2 == 0 {
         let n = n_blades / 2;
         let label = |j: usize| {
             if n_blades > 4 {
-                format!("reactionless lag{} (differential)", suffix(j))
+                format!("reactionless {} (differential)", what(j))
             } else {
-                format!("reactionless lag{}", suffix(j))
+                format!("reactionless {}", what(j))
             }
         };
         groups.push(Group {

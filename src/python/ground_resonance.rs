@@ -68,6 +68,7 @@ fn blade_dict<'py>(py: Python<'py>, b: &BladeModel) -> PyResult<Bound<'py, PyDic
     d.set_item("partners", partners.into_pyarray(py))?;
     d.set_item("kind", b.names.clone())?;
     d.set_item("imag_fraction", vec1(py, b.imag_fraction.clone()))?;
+    d.set_item("represented", b.represented)?;
     d.set_item("blade_mass", b.blade_mass)?;
     Ok(d)
 }
@@ -88,6 +89,8 @@ fn modes_dict<'py>(py: Python<'py>, m: &GrModes) -> PyResult<Bound<'py, PyDict>>
     d.set_item("harmonic", m.modes.iter().map(|x| x.harmonic as i64).collect::<Vec<_>>().into_pyarray(py))?;
     d.set_item("tolerance", m.tolerance)?;
     d.set_item("table", m.table())?;
+    let least = m.least_damped().map(|(z, x)| (x.label.clone(), z));
+    d.set_item("least", least)?;
     d.set_item("blade", blade_dict(py, &m.blade)?)?;
     Ok(d)
 }
@@ -109,6 +112,7 @@ fn coleman_dict<'py>(py: Python<'py>, c: &Coleman) -> PyResult<Bound<'py, PyDict
     d.set_item("reference", c.reference)?;
     d.set_item("blades", c.blades)?;
     d.set_item("left_out", grid(py, &c.left_out))?;
+    d.set_item("represented", vec1(py, c.represented.clone()))?;
     d.set_item("warnings", c.warnings.clone())?;
     let bands = pyo3::types::PyList::empty(py);
     for b in &c.bands {
@@ -187,11 +191,22 @@ impl GroundResonance {
     /// The blade model at `rpm` (rotating frame): `mass`, `damping`,
     /// `stiffness` (m×m), first moments `s_r`, `s_t` (kg·m per unit
     /// coordinate), the blade modes' `eigenvalues` and `partners`, `kind`,
-    /// `imag_fraction`, `blade_mass` (kg). `full=True`: every coordinate of
-    /// the constrained blade model (no modal truncation).
-    #[pyo3(signature = (rpm, full=false))]
-    fn blade_model<'py>(&self, py: Python<'py>, rpm: &Bound<'py, PyAny>, full: bool) -> PyResult<Bound<'py, PyDict>> {
+    /// `imag_fraction`, `represented`, `blade_mass` (kg). `full=True`: every
+    /// coordinate of the constrained blade model (no modal truncation);
+    /// `count`: at least that many blade modes, as a Coleman diagram keeps.
+    #[pyo3(signature = (rpm, full=false, count=None))]
+    fn blade_model<'py>(
+        &self,
+        py: Python<'py>,
+        rpm: &Bound<'py, PyAny>,
+        full: bool,
+        count: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let rpm = num("rpm", rpm)?;
+        let count = match count {
+            Some(c) if !c.is_none() => Some(self::count("count", c)?),
+            _ => None,
+        };
         let g = &self.inner;
         let b = py.detach(|| {
             if full {
@@ -199,6 +214,8 @@ impl GroundResonance {
                 let op = Operating { rpm, collective_deg: c, coning_deg: k };
                 op.check()?;
                 BladeModel::full(g.rotor(), &op, Method::Lagrange)
+            } else if let Some(k) = count {
+                g.blade_model_with(rpm, k)
             } else {
                 g.blade_model(rpm)
             }

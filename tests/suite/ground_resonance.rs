@@ -237,3 +237,74 @@ fn bad_input_names_the_field_and_value() {
     let e = msg(gr.required_lag_damping(0.0, 400.0, 0.0, "c_zeta", 11).unwrap_err());
     assert!(e.contains("`c_zeta`") && e.contains("c_xi"), "{e}");
 }
+
+/// The shipped bearingless example on a soft hub: its flap and lag modes
+/// veer near 245 rpm, where the lowest two blade modes exchange character.
+fn bearingless_on_a_soft_hub() -> GroundResonance {
+    let rotor = Rotor::from_toml(include_str!("../../python/rotormodes/examples/bearingless.toml")).unwrap();
+    let hub = Hub::new(300.0, 300.0, 5.0e4, 5.0e4, 500.0, 500.0).unwrap();
+    GroundResonance::new(rotor, 4, hub, 1).unwrap()
+}
+
+/// The modal model of the blade modes `keep` of `m` only.
+fn only(m: &BladeModel, keep: &[usize]) -> BladeModel {
+    let n = keep.len();
+    let pick = |x: &faer::Mat<f64>| faer::Mat::<f64>::from_fn(n, n, |i, j| x[(keep[i], keep[j])]);
+    BladeModel {
+        mass: pick(&m.mass),
+        damping: pick(&m.damping),
+        stiffness: pick(&m.stiffness),
+        s_r: keep.iter().map(|&i| m.s_r[i]).collect(),
+        s_t: keep.iter().map(|&i| m.s_t[i]).collect(),
+        roots: keep.iter().map(|&i| m.roots[i]).collect(),
+        names: keep.iter().map(|&i| m.names[i].clone()).collect(),
+        imag_fraction: keep.iter().map(|&i| m.imag_fraction[i]).collect(),
+        ..m.clone()
+    }
+}
+
+#[test]
+fn the_blade_modes_follow_a_flap_lag_veer() {
+    // The converged multiblade model keeps every blade mode below 3/rev
+    // (docs/theory.md §7, "Blade modes"). Through the veer (200-450 rpm,
+    // the unstable band at 355-395 rpm included), the model with one set of
+    // blade modes over the range (the lowest up to the first lag mode: flap
+    // 1 with lag 1) gives the least damping ratio of the hub and lag modes
+    // of the converged model (2 to 4 blade modes here) to 5e-5 (measured
+    // 1.1e-5), where the lag-dominated mode alone is off by more than 5e-3
+    // (measured 6.8e-3, at 330 rpm).
+    let gr = bearingless_on_a_soft_hub();
+    let (collective_deg, coning_deg) = gr.operating();
+    let rpms: Vec<f64> = (0..=25).map(|i| 200.0 + 10.0 * i as f64).collect();
+    let fixed = gr.over(&rpms).unwrap();
+    assert_eq!(fixed.fixed_count(), Some(2));
+    // The least damping ratio of the modes that are not the blades' own
+    // flap modes (the hub's and the lag modes, where ground resonance is).
+    let least = |m: &BladeModel, rpm: f64| -> f64 {
+        let s = fixed_frame(m, &gr.hub(), 4, rpm).unwrap();
+        s.modes
+            .iter()
+            .filter(|x| x.label.contains("hub") || x.label.contains("lag"))
+            .map(|x| x.damping_ratio())
+            .fold(INF, f64::min)
+    };
+    let (mut worst, mut worst_one) = (0.0f64, 0.0f64);
+    for &rpm in &rpms {
+        let op = Operating { rpm, collective_deg, coning_deg };
+        let model = fixed.blade_model(rpm).unwrap();
+        assert_eq!(model.len(), 2);
+        let (_, freqs) = BladeModel::count_for(gr.rotor(), &op, Method::Lagrange, 1).unwrap();
+        let below = freqs.iter().filter(|&&f| f < 3.0 * op.omega()).count();
+        let conv = BladeModel::lowest(gr.rotor(), &op, Method::Lagrange, below).unwrap();
+        let z_conv = least(&conv, rpm);
+        let z = least(&model, rpm);
+        // The lag-dominated mode alone (the choice by family).
+        let lag = (0..2).find(|&j| model.names[j].starts_with("lag")).unwrap();
+        let z_one = least(&only(&model, &[lag]), rpm);
+        worst = worst.max((z - z_conv).abs());
+        worst_one = worst_one.max((z_one - z_conv).abs());
+    }
+    eprintln!("least damping ratio, 200-450 rpm: |Δ| {worst:.2e} to the converged model, {worst_one:.2e} with the lag mode alone");
+    assert!(worst < 5e-5, "{worst:e}");
+    assert!(worst_one > 5e-3, "{worst_one:e}");
+}
