@@ -1,28 +1,19 @@
 //! The cantilever root.
 
-use serde::{Deserialize, Serialize};
-
 use super::{unit_row, Element, Load, RootRows, Wrt};
 use crate::error::Result;
 
-/// All five root DOFs held: the cantilevered blade.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Clamp {}
-
-impl super::Declared for Clamp {
-    const DOC: &'static str = "All five root degrees of freedom held (the cantilevered blade).";
-    const PARAMS: &'static [super::Param] = &[];
-    fn example(_: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// All five root DOFs held: the cantilevered blade.
+    #[derive(Default)]
+    pub struct Clamp: "All five root degrees of freedom held (the cantilevered blade)." {}
+    example(_d) {
         Clamp {}
     }
 }
 
 impl Element for Clamp {
-    fn params(&self) -> Vec<(&'static str, f64)> {
-        vec![]
-    }
-    fn set(&mut self, _name: &str, _v: f64) {}
+    super::fields!();
     fn validate(&self, _part: &str) -> Result<()> {
         Ok(())
     }

@@ -1,60 +1,31 @@
 //! The elastomeric bearing: radial, cocking and torsional rates of one
 //! laminated elastomer, with its loss factor.
 
-use serde::{Deserialize, Serialize};
-
 use super::{d_point_row, point_row, root, unit_row, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, stiffness, Result};
 
-/// An elastomeric bearing on the blade axis at `x = at` from the attachment
-/// (m; negative inboard): a radial rate `k_radial` (N/m) on the in-plane
-/// and the out-of-plane translation of that point, a cocking rate
-/// `k_cocking` (N·m/rad) on the lag and the flap angle, a torsional rate
-/// `k_torsion` (N·m/rad) on the root pitch, and one loss factor `η` of the
-/// elastomer on all three: complex stiffness `k(1 + iη)` (docs/theory.md
-/// §3). Each rate is a point or an angular spring of the same rows; an
-/// infinite rate holds its motions. The bearing carries the blade's
-/// centrifugal tension `T₀` from the attachment to its point, as a hinge
-/// pin does: the cuff terms `T₀ℓ`, `ℓ = −at`, on the lag and flap angles
-/// (so with an infinite radial rate it is the [`super::Hinge`] there).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ElastomericBearing {
-    /// Position along the blade axis from the attachment (m).
-    #[serde(default)]
-    pub at: f64,
-    /// Radial rate (N/m), in-plane and out-of-plane alike.
-    #[serde(default)]
-    pub k_radial: f64,
-    /// Cocking rate (N·m/rad), on lag and flap alike.
-    #[serde(default)]
-    pub k_cocking: f64,
-    /// Torsional rate (N·m/rad), on the root pitch.
-    #[serde(default)]
-    pub k_torsion: f64,
-    /// Loss factor `η` of the elastomer (dimensionless, `≥ 0`), on every
-    /// finite rate.
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub loss_factor: f64,
-}
-
-impl super::Declared for ElastomericBearing {
-    const DOC: &'static str = "A laminated elastomeric bearing: radial, cocking and torsional rates and a loss factor.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("at", "m", "position along the blade axis from the attachment (negative inboard)")
-                .or_number(0.0)
-                .design(&["at"]),
-            Param::number("k_radial", "N/m", "radial rate, in-plane and out-of-plane").or_number(0.0).design(&["k_radial"]),
-            Param::number("k_cocking", "N·m/rad", "cocking rate, on lag and flap").or_number(0.0).design(&["k_cocking"]),
-            Param::number("k_torsion", "N·m/rad", "torsional rate, on the root pitch").or_number(0.0).design(&["k_torsion"]),
-            Param::number("loss_factor", "1", "loss factor of the elastomer, on every finite rate")
-                .or_number(0.0)
-                .design(&["loss_factor"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// An elastomeric bearing on the blade axis at `x = at` from the attachment
+    /// (m; negative inboard): a radial rate `k_radial` (N/m) on the in-plane
+    /// and the out-of-plane translation of that point, a cocking rate
+    /// `k_cocking` (N·m/rad) on the lag and the flap angle, a torsional rate
+    /// `k_torsion` (N·m/rad) on the root pitch, and one loss factor `η` of the
+    /// elastomer on all three: complex stiffness `k(1 + iη)` (docs/theory.md
+    /// §3). Each rate is a point or an angular spring of the same rows; an
+    /// infinite rate holds its motions. The bearing carries the blade's
+    /// centrifugal tension `T₀` from the attachment to its point, as a hinge
+    /// pin does: the cuff terms `T₀ℓ`, `ℓ = −at`, on the lag and flap angles
+    /// (so with an infinite radial rate it is the [`super::Hinge`] there).
+    pub struct ElastomericBearing:
+        "A laminated elastomeric bearing: radial, cocking and torsional rates and a loss factor."
+    {
+        at: f64 => "m", "position along the blade axis from the attachment (negative inboard)", default Number(0.0), design;
+        k_radial: f64 => "N/m", "radial rate, in-plane and out-of-plane", default Number(0.0), design;
+        k_cocking: f64 => "N·m/rad", "cocking rate, on lag and flap", default Number(0.0), design;
+        k_torsion: f64 => "N·m/rad", "torsional rate, on the root pitch", default Number(0.0), design;
+        loss_factor: f64 => "1", "loss factor of the elastomer, on every finite rate", default Number(0.0) skip, design;
+    }
+    example(d) {
         ElastomericBearing {
             at: d.u(-0.15, 0.0),
             k_radial: d.u(1e6, 1e7),
@@ -85,7 +56,7 @@ impl ElastomericBearing {
 const RATE_OF: [&str; 5] = ["k_radial", "k_radial", "k_cocking", "k_cocking", "k_torsion"];
 
 impl Element for ElastomericBearing {
-    super::fields!(at, k_radial, k_cocking, k_torsion, loss_factor);
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         finite(Field(part, "at"), self.at)?;
         for (name, k) in [("k_radial", self.k_radial), ("k_cocking", self.k_cocking), ("k_torsion", self.k_torsion)] {

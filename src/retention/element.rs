@@ -121,22 +121,6 @@ pub(crate) fn difference(f: impl Fn(f64) -> [[f64; 5]; 5], v: f64, h: f64, forwa
     })
 }
 
-/// `params` and `set` of an element whose parameters are its `f64` fields.
-macro_rules! fields {
-    ($($name:ident),*) => {
-        fn params(&self) -> Vec<(&'static str, f64)> {
-            vec![$((stringify!($name), self.$name)),*]
-        }
-        fn set(&mut self, name: &str, value: f64) {
-            match name {
-                $(stringify!($name) => self.$name = value,)*
-                _ => {}
-            }
-        }
-    };
-}
-pub(crate) use fields;
-
 /// What a declared parameter holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shape {

@@ -1,42 +1,19 @@
 //! The flap snubber.
 
-use serde::{Deserialize, Serialize};
-
 use super::{check_snubber, d_point_row, point_row, Element, Load, RootRows, Wrt, Z};
 use crate::error::Result;
 
-/// A spring `k_sβ` (N/m) at `(x_h − lever, 0, −h)` along `z`
-/// (docs/theory.md §6).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FlapSnubber {
-    /// Rate (N/m), may be infinite.
-    pub k_sbeta: f64,
-    /// Arm inboard of the hinge (m).
-    pub lever: f64,
-    /// Offset below the plane of rotation (m).
-    pub h: f64,
-    /// Hinge station `x_h` (m from the attachment).
-    #[serde(default)]
-    pub hinge: f64,
-    /// Viscous rate along the snubber (N·s/m).
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub c: f64,
-}
-
-impl super::Declared for FlapSnubber {
-    const DOC: &'static str = "A flap snubber: a spring along z at an arm and an offset below the hinge.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("k_sbeta", "N/m", "rate, may be infinite").design(&["k_sbeta"]),
-            Param::number("lever", "m", "arm inboard of the hinge").design(&["lever"]),
-            Param::number("h", "m", "offset below the plane of rotation").design(&["h"]),
-            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
-            Param::number("c", "N·s/m", "viscous rate along the snubber").or_number(0.0).design(&["c"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// A spring `k_sβ` (N/m) at `(x_h − lever, 0, −h)` along `z`
+    /// (docs/theory.md §6).
+    pub struct FlapSnubber: "A flap snubber: a spring along z at an arm and an offset below the hinge." {
+        k_sbeta: f64 => "N/m", "rate, may be infinite", design;
+        lever: f64 => "m", "arm inboard of the hinge", design;
+        h: f64 => "m", "offset below the plane of rotation", design;
+        hinge: f64 => "m", "hinge station from the attachment", default Number(0.0), design;
+        c: f64 => "N·s/m", "viscous rate along the snubber", default Number(0.0) skip, design;
+    }
+    example(d) {
         FlapSnubber {
             k_sbeta: d.u(1e5, 1e6),
             lever: d.u(0.1, 0.4),
@@ -48,7 +25,7 @@ impl super::Declared for FlapSnubber {
 }
 
 impl Element for FlapSnubber {
-    super::fields!(k_sbeta, lever, h, hinge, c);
+    super::fields!();
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.
     fn shares(&self, param: &str) -> bool {
         !matches!(param, "c")

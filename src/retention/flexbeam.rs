@@ -1,25 +1,11 @@
 //! The flexbeam: a tension beam of varying section from the hub clamp to
 //! the attachment (docs/theory.md §3, "Flexbeam").
 
-use serde::{Deserialize, Serialize};
-
 use super::flexbeam_riccati::{axpy, inverse4, riccati};
 
 pub use super::profile::Profile;
 use super::{difference, root, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, Error, Result};
-
-fn is_zero(p: &Profile) -> bool {
-    p.is_zero()
-}
-
-fn default_modes() -> [usize; 3] {
-    Flexbeam::DEFAULT_MODES
-}
-
-fn is_default_modes(m: &[usize; 3]) -> bool {
-    *m == default_modes()
-}
 
 fn positive(field: &str, x: f64) -> Result<()> {
     crate::error::positive(field, x)
@@ -33,56 +19,58 @@ fn finite_value(field: &str, x: f64) -> Result<()> {
     finite(field, x)
 }
 
-/// A beam clamped at the hub (`s = r_h = span[0]`, the hub radius, 0 at
-/// the rotor axis) and ending at the blade attachment (`s = e_a`), with section properties along `span`, the principal axes of
-/// its sections pitched by `twist_deg(s) + θ₀ τ(s)` (the collective twists
-/// it elastically from the hub to the clevis, `τ(s) = ∫₀ˢdσ/GJ / ∫₀^{e_a}dσ/GJ`),
-/// carrying its share of the blade's centrifugal tension (by `ea`,
-/// [`super::Retention::tension_shares`]). Massless, it reduces to the exact
-/// condensed end stiffness on `(v₀, ξ, w₀, β)` (paper Eq. 14 with its
-/// lag-flap blocks) at the tension of each speed, and `1/∫ds/GJ` on `φ₀`
-/// (docs/theory.md §3, "Flexbeam"). The uniform, untwisted, massless
-/// flexbeam at zero collective is the [`super::Flexstrap`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Flexbeam {
-    /// Stations, radii from the rotor axis, from the hub clamp
-    /// (`span[0] ≥ 0`, the hub radius; 0 by default in the examples) to the
-    /// attachment `e_a` (m, strictly increasing; the last must be the
-    /// blade's attachment).
-    pub span: Vec<f64>,
-    /// Lag bending rigidity, about the section's vertical principal axis (N·m²).
-    pub ei_lag: Profile,
-    /// Flap bending rigidity (N·m²).
-    pub ei_flap: Profile,
-    /// Torsional rigidity (N·m²).
-    pub gj: Profile,
-    /// Mass per length (kg/m); with mass or rotary inertia the beam adds
-    /// its fixed-interface modes as coordinates (docs/theory.md §3).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub mass: Profile,
-    /// Rotary inertia per length about the chordwise axis (kg·m).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub i_yy: Profile,
-    /// Rotary inertia per length about the vertical axis (kg·m).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub i_zz: Profile,
-    /// Built-in pitch of the principal axes (degrees, nose up).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub twist_deg: Profile,
-    /// Fixed-interface modes `(lag, flap, torsion)` of a flexbeam with mass.
-    #[serde(default = "default_modes", skip_serializing_if = "is_default_modes")]
-    pub modes: [usize; 3],
-    /// Axial rigidity `EA` (N; `inf` by default), which shares the tension
-    /// among parallel tension paths.
-    #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
-    pub ea: f64,
-    /// The scale on each table (`ei_lag_scale`, …, [`Flexbeam::SCALES`])
-    /// and the tables as given: the design parameters that scale a whole
-    /// table (docs/theory.md §8). The tables above are the scaled ones (what
-    /// every computation and the input file see).
-    #[serde(skip)]
-    pub(crate) scales: TableScales,
+super::element! {
+    /// A beam clamped at the hub (`s = r_h = span[0]`, the hub radius, 0 at
+    /// the rotor axis) and ending at the blade attachment (`s = e_a`), with section properties along `span`, the principal axes of
+    /// its sections pitched by `twist_deg(s) + θ₀ τ(s)` (the collective twists
+    /// it elastically from the hub to the clevis, `τ(s) = ∫₀ˢdσ/GJ / ∫₀^{e_a}dσ/GJ`),
+    /// carrying its share of the blade's centrifugal tension (by `ea`,
+    /// [`super::Retention::tension_shares`]). Massless, it reduces to the exact
+    /// condensed end stiffness on `(v₀, ξ, w₀, β)` (paper Eq. 14 with its
+    /// lag-flap blocks) at the tension of each speed, and `1/∫ds/GJ` on `φ₀`
+    /// (docs/theory.md §3, "Flexbeam"). The uniform, untwisted, massless
+    /// flexbeam at zero collective is the [`super::Flexstrap`].
+    pub struct Flexbeam:
+        "A beam from the hub clamp to the attachment, properties along its span, with mass optional."
+    {
+        /// Radii from the rotor axis, strictly increasing; `span[0]` is 0 in
+        /// the examples, the last must be the blade's attachment.
+        span: Vec<f64> => "m", "stations (radii) from the hub clamp (the hub radius ≥ 0) to the attachment e_a";
+        /// About the section's vertical principal axis.
+        ei_lag: Profile => "N·m²", "lag bending rigidity", design ["ei_lag", "ei_lag_scale"];
+        ei_flap: Profile => "N·m²", "flap bending rigidity", design ["ei_flap", "ei_flap_scale"];
+        gj: Profile => "N·m²", "torsional rigidity", design ["gj", "gj_scale"];
+        /// With mass or rotary inertia the beam adds its fixed-interface
+        /// modes as coordinates (docs/theory.md §3).
+        mass: Profile => "kg/m", "mass per length", default Number(0.0) skip, design ["mass", "mass_scale"];
+        /// About the chordwise axis.
+        i_yy: Profile => "kg·m", "flapwise rotary inertia per length",
+            default Number(0.0) skip, design ["i_yy", "i_yy_scale"];
+        /// About the vertical axis.
+        i_zz: Profile => "kg·m", "lagwise rotary inertia per length",
+            default Number(0.0) skip, design ["i_zz", "i_zz_scale"];
+        /// Nose up.
+        twist_deg: Profile => "deg", "built-in pitch of the principal axes",
+            default Number(0.0) skip, design ["twist_deg", "twist_deg_scale"];
+        modes: [usize; 3] => "", "fixed-interface modes (lag, flap, torsion) of a flexbeam with mass",
+            default Counts(Flexbeam::DEFAULT_MODES) skip;
+        ea: f64 => "N", "axial rigidity, by which parallel tension paths share the tension",
+            default Number(super::DEFAULT_EA) skip, design;
+    }
+    extra {
+        /// The scale on each table (`ei_lag_scale`, …, [`Flexbeam::SCALES`])
+        /// and the tables as given: the design parameters that scale a whole
+        /// table (docs/theory.md §8). The tables above are the scaled ones (what
+        /// every computation and the input file see).
+        pub(crate) scales: TableScales,
+    }
+    example(d) {
+        let e = d.attachment;
+        let mut beam = Flexbeam::new(vec![0.0, 0.4 * e, e], d.u(1e5, 1.5e5), d.u(3e3, 6e3), d.u(1e3, 1.5e3));
+        beam.twist_deg = d.u(0.0, 5.0).into();
+        beam.ea = d.u(1e8, 5e8);
+        beam
+    }
 }
 
 /// The scales a flexbeam's tables are multiplied by, and the tables they
@@ -115,7 +103,7 @@ impl Flexbeam {
             i_yy: Profile::default(),
             i_zz: Profile::default(),
             twist_deg: Profile::default(),
-            modes: default_modes(),
+            modes: Self::DEFAULT_MODES,
             ea: super::DEFAULT_EA,
             scales: TableScales::default(),
         }
@@ -321,54 +309,6 @@ pub(super) fn inv_linear(ga: f64, gb: f64, h: f64, x: f64) -> f64 {
         x / ga * (1.0 - 0.5 * r + r * r / 3.0)
     } else {
         r.ln_1p() / slope
-    }
-}
-
-impl super::Declared for Flexbeam {
-    const DOC: &'static str =
-        "A beam from the hub clamp to the attachment, properties along its span, with mass optional.";
-    const PARAMS: &'static [super::Param] = {
-        use super::{Fallback, Param, Shape};
-        &[
-            Param::new(
-                "span",
-                Shape::Stations,
-                "m",
-                "stations (radii) from the hub clamp (the hub radius ≥ 0) to the attachment e_a",
-            ),
-            Param::new("ei_lag", Shape::Profile, "N·m²", "lag bending rigidity").design(&["ei_lag", "ei_lag_scale"]),
-            Param::new("ei_flap", Shape::Profile, "N·m²", "flap bending rigidity").design(&["ei_flap", "ei_flap_scale"]),
-            Param::new("gj", Shape::Profile, "N·m²", "torsional rigidity").design(&["gj", "gj_scale"]),
-            Param::new("mass", Shape::Profile, "kg/m", "mass per length").or_number(0.0).design(&["mass", "mass_scale"]),
-            Param::new("i_yy", Shape::Profile, "kg·m", "flapwise rotary inertia per length")
-                .or_number(0.0)
-                .design(&["i_yy", "i_yy_scale"]),
-            Param::new("i_zz", Shape::Profile, "kg·m", "lagwise rotary inertia per length")
-                .or_number(0.0)
-                .design(&["i_zz", "i_zz_scale"]),
-            Param::new("twist_deg", Shape::Profile, "deg", "built-in pitch of the principal axes")
-                .or_number(0.0)
-                .design(&["twist_deg", "twist_deg_scale"]),
-            Param::new(
-                "modes",
-                Shape::Counts,
-                "",
-                "fixed-interface modes (lag, flap, torsion) of a flexbeam with mass",
-            )
-            .or(Fallback::Counts(Flexbeam::DEFAULT_MODES)),
-            Param::number("ea", "N", "axial rigidity, by which parallel tension paths share the tension")
-                .or_number(super::DEFAULT_EA)
-                .design(&["ea"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
-        {
-            let e = d.attachment;
-            let mut beam = Flexbeam::new(vec![0.0, 0.4 * e, e], d.u(1e5, 1.5e5), d.u(3e3, 6e3), d.u(1e3, 1.5e3));
-            beam.twist_deg = d.u(0.0, 5.0).into();
-            beam.ea = d.u(1e8, 5e8);
-            beam
-        }
     }
 }
 

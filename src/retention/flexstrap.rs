@@ -1,53 +1,27 @@
 //! The flexstrap: a massless tension beam from the hub to the attachment.
 
-use serde::{Deserialize, Serialize};
-
 use super::{root, Element, Field, Load, RootRows, Wrt};
 use crate::error::{positive, Error, Result};
 
-/// A massless beam-torsion member clamped at the hub (`x = 0`), of length
-/// `ℓ_f`, carrying the blade's centrifugal tension `T₀`: its end stiffness
-/// is the exact solution of `EI u'''' − T₀ u'' = 0` ([`tension_beam`]),
-/// torsion `GJ_f/ℓ_f`; untwisted, so no lag-flap blocks (paper Eq. 14;
-/// docs/theory.md §3). It stiffens with rotor speed. Beside other tension
-/// paths it carries its share of `T₀` by `EA/ℓ_f`; the general case is the
-/// [`super::Flexbeam`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Flexstrap {
-    /// Length `ℓ_f` (m).
-    #[serde(rename = "length")]
-    pub length_f: f64,
-    /// Lag bending rigidity (N·m²).
-    #[serde(rename = "ei_lag")]
-    pub ei_lag_f: f64,
-    /// Flap bending rigidity (N·m²).
-    #[serde(rename = "ei_flap")]
-    pub ei_flap_f: f64,
-    /// Torsional rigidity (N·m²).
-    #[serde(rename = "gj")]
-    pub gj_f: f64,
-    /// Axial rigidity `EA` (N; `inf` by default): parallel tension paths
-    /// share the tension by `EA/ℓ_f` (docs/theory.md §3, "Load paths").
-    #[serde(default = "super::default_ea", skip_serializing_if = "super::is_default_ea")]
-    pub ea: f64,
-}
-
-impl super::Declared for Flexstrap {
-    const DOC: &'static str = "A massless, uniform beam-torsion member from the hub carrying the tension.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("length", "m", "length ℓ_f from the hub to the attachment").design(&["length_f"]),
-            Param::number("ei_lag", "N·m²", "lag bending rigidity").design(&["ei_lag_f"]),
-            Param::number("ei_flap", "N·m²", "flap bending rigidity").design(&["ei_flap_f"]),
-            Param::number("gj", "N·m²", "torsional rigidity").design(&["gj_f"]),
-            Param::number("ea", "N", "axial rigidity, by which parallel tension paths share the tension")
-                .or_number(super::DEFAULT_EA)
-                .design(&["ea"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// A massless beam-torsion member clamped at the hub (`x = 0`), of length
+    /// `ℓ_f`, carrying the blade's centrifugal tension `T₀`: its end stiffness
+    /// is the exact solution of `EI u'''' − T₀ u'' = 0` ([`tension_beam`]),
+    /// torsion `GJ_f/ℓ_f`; untwisted, so no lag-flap blocks (paper Eq. 14;
+    /// docs/theory.md §3). It stiffens with rotor speed. Beside other tension
+    /// paths it carries its share of `T₀` by `EA/ℓ_f`; the general case is the
+    /// [`super::Flexbeam`].
+    pub struct Flexstrap: "A massless, uniform beam-torsion member from the hub carrying the tension." {
+        length_f as "length": f64 => "m", "length ℓ_f from the hub to the attachment", design;
+        ei_lag_f as "ei_lag": f64 => "N·m²", "lag bending rigidity", design;
+        ei_flap_f as "ei_flap": f64 => "N·m²", "flap bending rigidity", design;
+        gj_f as "gj": f64 => "N·m²", "torsional rigidity", design;
+        /// Parallel tension paths share the tension by `EA/ℓ_f`
+        /// (docs/theory.md §3, "Load paths").
+        ea: f64 => "N", "axial rigidity, by which parallel tension paths share the tension",
+            default Number(super::DEFAULT_EA) skip, design;
+    }
+    example(d) {
         Flexstrap {
             length_f: d.u(0.8, 1.5),
             ei_lag_f: d.u(1.5e5, 2e5),
@@ -59,7 +33,7 @@ impl super::Declared for Flexstrap {
 }
 
 impl Element for Flexstrap {
-    super::fields!(length_f, ei_lag_f, ei_flap_f, gj_f, ea);
+    super::fields!();
     /// `ea` needs the part's name (`flexstrap.ea`): it is not in Table 1.
     fn shares(&self, param: &str) -> bool {
         param != "ea"

@@ -1,42 +1,24 @@
 //! A flap, lag or combined hinge inboard of the attachment.
 
-use serde::{Deserialize, Serialize};
-
 use super::{point_row, root, Element, Field, HingeKind, Load, RootRows, Wrt, Y, Z};
 use crate::error::{finite, Error, Result};
 
-/// A hinge at `x_h = at ≤ 0` (m from the attachment), rotations free: a
-/// flap hinge holds `z` at `(x_h, 0, 0)`, a lag hinge `y`, a combined hinge
-/// both; the rigid cuff outboard of it carries the root tension `T₀`,
-/// adding `½T₀(ℓ_ξ ξ² + ℓ_β β²)`, `ℓ = −x_h` (docs/theory.md §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Hinge {
-    /// Station (m from the attachment, `≤ 0`).
-    #[serde(default)]
-    pub at: f64,
-    /// Which translations it holds.
-    #[serde(default)]
-    pub kind: HingeKind,
-}
-
-impl super::Declared for Hinge {
-    const DOC: &'static str = "A flap, lag or combined hinge inboard of the attachment.";
-    const PARAMS: &'static [super::Param] = {
-        use super::{Fallback, Param, Shape};
-        &[
-            Param::number("at", "m", "station from the attachment (≤ 0)").or_number(0.0).design(&["at"]),
-            Param::new("kind", Shape::Choice(&["flap", "lag", "both"]), "", "which translations it holds")
-                .or(Fallback::Name("both")),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
-        Hinge { at: d.u(-0.3, 0.0), kind: super::HingeKind::Both }
+super::element! {
+    /// A hinge at `x_h = at ≤ 0` (m from the attachment), rotations free: a
+    /// flap hinge holds `z` at `(x_h, 0, 0)`, a lag hinge `y`, a combined hinge
+    /// both; the rigid cuff outboard of it carries the root tension `T₀`,
+    /// adding `½T₀(ℓ_ξ ξ² + ℓ_β β²)`, `ℓ = −x_h` (docs/theory.md §3).
+    pub struct Hinge: "A flap, lag or combined hinge inboard of the attachment." {
+        at: f64 => "m", "station from the attachment (≤ 0)", default Number(0.0), design;
+        kind: HingeKind => "", "which translations it holds", default Name("both");
+    }
+    example(d) {
+        Hinge { at: d.u(-0.3, 0.0), kind: HingeKind::Both }
     }
 }
 
 impl Element for Hinge {
-    super::fields!(at);
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         finite(Field(part, "at"), self.at)?;
         if self.at > 0.0 {

@@ -1,50 +1,28 @@
 //! The lag damper.
 
-use serde::{Deserialize, Serialize};
-
 use super::{d_point_row, damping, point_row, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, non_negative, Result};
 
-/// A viscous damper `C_ξ` (N·s/m) at `(0, ε_ξ, 0)` along `x`: rate
-/// `C_ξ ε_ξ²` on `ξ` (the paper's Eq. 13 read with `ε_ξ`; docs/theory.md §6).
-/// An elastomeric damper adds, in parallel, a spring `k` (N/m) of loss
-/// factor `η`: complex stiffness `k(1 + iη)` along the same line
-/// (docs/theory.md §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LagDamper {
-    /// Viscous rate (N·s/m).
-    pub c_xi: f64,
-    /// Offset from the radial axis (m).
-    pub eps_xi: f64,
-    /// Parallel elastomer rate (N/m, finite).
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub k: f64,
-    /// Loss factor `η` of the parallel elastomer (dimensionless, `≥ 0`).
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub loss_factor: f64,
-}
-
-impl super::Declared for LagDamper {
-    const DOC: &'static str = "A lag damper along x at an offset, with an optional parallel elastomer.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("c_xi", "N·s/m", "viscous rate").design(&["c_xi"]),
-            Param::number("eps_xi", "m", "offset from the radial axis").design(&["eps_xi"]),
-            Param::number("k", "N/m", "parallel elastomer rate (finite)").or_number(0.0).design(&["k"]),
-            Param::number("loss_factor", "1", "loss factor of the parallel elastomer")
-                .or_number(0.0)
-                .design(&["loss_factor"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// A viscous damper `C_ξ` (N·s/m) at `(0, ε_ξ, 0)` along `x`: rate
+    /// `C_ξ ε_ξ²` on `ξ` (the paper's Eq. 13 read with `ε_ξ`; docs/theory.md §6).
+    /// An elastomeric damper adds, in parallel, a spring `k` (N/m) of loss
+    /// factor `η`: complex stiffness `k(1 + iη)` along the same line
+    /// (docs/theory.md §3).
+    pub struct LagDamper: "A lag damper along x at an offset, with an optional parallel elastomer." {
+        c_xi: f64 => "N·s/m", "viscous rate", design;
+        eps_xi: f64 => "m", "offset from the radial axis", design;
+        k: f64 => "N/m", "parallel elastomer rate (finite)", default Number(0.0) skip, design;
+        /// Its complex stiffness is `k(1 + iη)`.
+        loss_factor: f64 => "1", "loss factor of the parallel elastomer", default Number(0.0) skip, design;
+    }
+    example(d) {
         LagDamper { c_xi: d.u(1e4, 1e5), eps_xi: d.u(0.05, 0.2), k: d.u(1e5, 5e5), loss_factor: d.u(0.05, 0.3) }
     }
 }
 
 impl Element for LagDamper {
-    super::fields!(c_xi, eps_xi, k, loss_factor);
+    super::fields!();
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.
     fn shares(&self, param: &str) -> bool {
         !matches!(param, "k" | "loss_factor")

@@ -1,43 +1,20 @@
 //! The lag snubber (equivalent α2).
 
-use serde::{Deserialize, Serialize};
-
 use super::{check_snubber, d_point_row, point_row, Element, Load, RootRows, Wrt, Y};
 use crate::error::Result;
 
-/// A spring `k_sξ` (N/m) at `(x_h − lever, 0, −h)` along `y`: effective lag
-/// rate `k_sξ lever²`, and with a rigid snubber `φ₀ = (lever/h) ξ` (paper
-/// Eq. 12b; docs/theory.md §6).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LagSnubber {
-    /// Rate (N/m), may be infinite.
-    pub k_sxi: f64,
-    /// Arm inboard of the hinge (m).
-    pub lever: f64,
-    /// Offset below the plane of rotation (m).
-    pub h: f64,
-    /// Hinge station `x_h` (m from the attachment).
-    #[serde(default)]
-    pub hinge: f64,
-    /// Viscous rate along the snubber (N·s/m).
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub c: f64,
-}
-
-impl super::Declared for LagSnubber {
-    const DOC: &'static str = "A lag snubber: a spring along y at an arm and an offset below the hinge.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("k_sxi", "N/m", "rate, may be infinite").design(&["k_sxi"]),
-            Param::number("lever", "m", "arm inboard of the hinge").design(&["lever"]),
-            Param::number("h", "m", "offset below the plane of rotation").design(&["h"]),
-            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
-            Param::number("c", "N·s/m", "viscous rate along the snubber").or_number(0.0).design(&["c"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// A spring `k_sξ` (N/m) at `(x_h − lever, 0, −h)` along `y`: effective lag
+    /// rate `k_sξ lever²`, and with a rigid snubber `φ₀ = (lever/h) ξ` (paper
+    /// Eq. 12b; docs/theory.md §6).
+    pub struct LagSnubber: "A lag snubber: a spring along y at an arm and an offset below the hinge." {
+        k_sxi: f64 => "N/m", "rate, may be infinite", design;
+        lever: f64 => "m", "arm inboard of the hinge", design;
+        h: f64 => "m", "offset below the plane of rotation", design;
+        hinge: f64 => "m", "hinge station from the attachment", default Number(0.0), design;
+        c: f64 => "N·s/m", "viscous rate along the snubber", default Number(0.0) skip, design;
+    }
+    example(d) {
         LagSnubber {
             k_sxi: d.u(1e5, 3e5),
             lever: d.u(0.1, 0.4),
@@ -49,7 +26,7 @@ impl super::Declared for LagSnubber {
 }
 
 impl Element for LagSnubber {
-    super::fields!(k_sxi, lever, h, hinge, c);
+    super::fields!();
     /// The generic names (`k`, `c`, `loss_factor`) need the part's name.
     fn shares(&self, param: &str) -> bool {
         !matches!(param, "c")

@@ -1,32 +1,34 @@
 //! Root hardware: a rigid mass (cuff, pitch horn, damper bracket) on the
 //! root body.
 
-use serde::{Deserialize, Serialize};
-
 use super::{difference, Element, Field, Load, RootFrame, RootInertia, RootRows, Wrt};
 use crate::error::{finite, non_negative, Result};
 
-/// A rigid mass `m` (kg) with its centre at `at` (m, from the attachment,
-/// root-body axes, as `point(at=...)`) and rotary inertia
-/// `(i_xx, i_yy, i_zz)` (kg·m², principal, about its own centre, root-body
-/// axes), carried by the root body: its kinetic energy in the rotating
-/// frame gives mass, Coriolis and centrifugal blocks on the five root DOFs,
-/// and its centrifugal force adds to the root tension that a flexstrap or a
-/// hinge's cuff carries (docs/theory.md §3, "Root hardware mass").
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HardwareMass {
-    /// Position of its centre (m, from the attachment, root-body axes).
-    pub at: [f64; 3],
-    /// Mass (kg, `≥ 0`).
-    pub mass: f64,
-    /// Principal rotary inertias `(i_xx, i_yy, i_zz)` about its centre
-    /// (kg·m², `≥ 0`, root-body axes).
-    #[serde(default)]
-    pub inertia: [f64; 3],
+super::element! {
+    /// A rigid mass `m` (kg) with its centre at `at` (m, from the attachment,
+    /// root-body axes, as `point(at=...)`) and rotary inertia
+    /// `(i_xx, i_yy, i_zz)` (kg·m², principal, about its own centre, root-body
+    /// axes), carried by the root body: its kinetic energy in the rotating
+    /// frame gives mass, Coriolis and centrifugal blocks on the five root DOFs,
+    /// and its centrifugal force adds to the root tension that a flexstrap or a
+    /// hinge's cuff carries (docs/theory.md §3, "Root hardware mass").
+    pub struct HardwareMass:
+        "Root hardware: a rigid mass with rotary inertia on the root body, its centrifugal force added to the tension a flexstrap or hinge cuff carries."
+    {
+        at: [f64; 3] => "m", "position of its centre from the attachment, root-body axes", design ["x", "y", "z"];
+        mass: f64 => "kg", "mass (≥ 0)", design;
+        /// Principal: `(i_xx, i_yy, i_zz)` in root-body axes.
+        inertia: [f64; 3] => "kg·m²", "principal rotary inertias about its centre (≥ 0)",
+            default Vector3([0.0; 3]), design ["i_xx", "i_yy", "i_zz"];
+    }
+    example(d) {
+        HardwareMass {
+            at: [d.u(-0.3, -0.1), d.u(-0.05, 0.05), d.u(-0.05, 0.05)],
+            mass: d.u(2.0, 8.0),
+            inertia: [d.u(0.005, 0.02), d.u(0.02, 0.08), d.u(0.03, 0.09)],
+        }
+    }
 }
-
-const NAMES: [&str; 7] = ["x", "y", "z", "mass", "i_xx", "i_yy", "i_zz"];
 
 type M3 = [[f64; 3]; 3];
 type M35 = [[f64; 5]; 3];
@@ -110,51 +112,19 @@ impl HardwareMass {
     }
 }
 
-impl super::Declared for HardwareMass {
-    const DOC: &'static str = "Root hardware: a rigid mass with rotary inertia on the root body, its centrifugal force added to the tension a flexstrap or hinge cuff carries.";
-    const PARAMS: &'static [super::Param] = {
-        use super::{Fallback, Param, Shape};
-        &[
-            Param::new("at", Shape::Vector3, "m", "position of its centre from the attachment, root-body axes")
-                .design(&["x", "y", "z"]),
-            Param::number("mass", "kg", "mass (≥ 0)").design(&["mass"]),
-            Param::new("inertia", Shape::Vector3, "kg·m²", "principal rotary inertias about its centre (≥ 0)")
-                .or(Fallback::Vector3([0.0; 3]))
-                .design(&["i_xx", "i_yy", "i_zz"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
-        HardwareMass {
-            at: [d.u(-0.3, -0.1), d.u(-0.05, 0.05), d.u(-0.05, 0.05)],
-            mass: d.u(2.0, 8.0),
-            inertia: [d.u(0.005, 0.02), d.u(0.02, 0.08), d.u(0.03, 0.09)],
-        }
-    }
-}
-
 impl Element for HardwareMass {
     fn mass(&self) -> Option<(f64, [f64; 3])> {
         Some((self.mass, self.at))
     }
-    fn params(&self) -> Vec<(&'static str, f64)> {
-        let v = [self.at[0], self.at[1], self.at[2], self.mass, self.inertia[0], self.inertia[1], self.inertia[2]];
-        NAMES.iter().copied().zip(v).collect()
-    }
-    fn set(&mut self, name: &str, v: f64) {
-        match NAMES.iter().position(|&n| n == name) {
-            Some(i @ 0..=2) => self.at[i] = v,
-            Some(3) => self.mass = v,
-            Some(i) => self.inertia[i - 4] = v,
-            None => {}
-        }
-    }
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
-        for (n, v) in NAMES.iter().zip(self.at) {
-            finite(Field(part, n), v)?;
-        }
-        non_negative(Field(part, "mass"), self.mass)?;
-        for (n, v) in NAMES[4..].iter().zip(self.inertia) {
-            non_negative(Field(part, n), v)?;
+        // The position (x, y, z) anywhere; the mass and the inertias >= 0.
+        for (i, (n, v)) in self.params().into_iter().enumerate() {
+            if i < 3 {
+                finite(Field(part, n), v)?;
+            } else {
+                non_negative(Field(part, n), v)?;
+            }
         }
         Ok(())
     }

@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, non_negative, stiffness, Error, Result};
 
+mod declare;
 mod element;
 mod flexbeam_modes;
 mod flexbeam_riccati;
@@ -28,7 +29,8 @@ mod registry;
 mod rows;
 mod shares;
 
-pub(crate) use element::{difference, fields};
+pub(crate) use declare::{element, fields};
+pub(crate) use element::difference;
 pub use element::{Declared, Draw, Element, Fallback, Load, Param, Shape, Wrt};
 pub use flexbeam::Profile;
 pub use flexstrap::{d_tension_beam, tension_beam};
@@ -355,22 +357,6 @@ pub(crate) fn loss_factor(part: &str, k: f64, eta: f64) -> Result<()> {
 /// (parallel paths share the tension by their bending alone,
 /// docs/theory.md §3, "Load paths").
 pub const DEFAULT_EA: f64 = f64::INFINITY;
-
-/// Serde's `default` of `ea`: [`DEFAULT_EA`].
-pub(crate) fn default_ea() -> f64 {
-    DEFAULT_EA
-}
-
-/// Serde's `skip_serializing_if` of `ea`: the default.
-pub(crate) fn is_default_ea(x: &f64) -> bool {
-    *x == DEFAULT_EA
-}
-
-/// Serde's `skip_serializing_if` for optional rates: files written before a
-/// field existed and files written now read the same.
-pub(crate) fn is_zero(x: &f64) -> bool {
-    *x == 0.0
-}
 
 /// A snubber's checks: rate `k`, lever, offset and hinge station.
 pub(crate) fn check_snubber(part: &str, k_name: &str, k: f64, lever: f64, h: f64, hinge: f64) -> Result<()> {

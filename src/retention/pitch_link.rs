@@ -1,46 +1,25 @@
 //! The pitch link with virtual δ3.
 
-use serde::{Deserialize, Serialize};
-
 use super::{d_point_row, point_row, Element, Field, Load, RootRows, Wrt, Z};
 use crate::error::{finite, stiffness, Error, Result};
 
-/// The control spring `k_c` (N/m) at `(x_h + e_θ tan δ3, e_θ, 0)` along `z`:
-/// with a rigid link `φ₀ = −tan δ3 · β` (δ3 > 0: flap up, nose down;
-/// docs/theory.md §1, §6).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PitchLink {
-    /// Control spring (N/m), may be infinite.
-    pub k_c: f64,
-    /// Pitch horn arm (m).
-    pub e_theta: f64,
-    /// Virtual δ3 (degrees).
-    #[serde(default)]
-    pub delta3_deg: f64,
-    /// Hinge station `x_h` (m from the attachment).
-    #[serde(default)]
-    pub hinge: f64,
-}
-
-impl super::Declared for PitchLink {
-    const DOC: &'static str = "The pitch link's control spring with virtual δ3.";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("k_c", "N/m", "control spring, may be infinite").design(&["k_c"]),
-            Param::number("e_theta", "m", "pitch horn arm (non-zero)").design(&["e_theta"]),
-            Param::number("delta3_deg", "deg", "virtual δ3, in (−90, 90)").or_number(0.0).design(&["delta3_deg"]),
-            Param::number("hinge", "m", "hinge station from the attachment").or_number(0.0).design(&["hinge"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// The control spring `k_c` (N/m) at `(x_h + e_θ tan δ3, e_θ, 0)` along `z`:
+    /// with a rigid link `φ₀ = −tan δ3 · β` (δ3 > 0: flap up, nose down;
+    /// docs/theory.md §1, §6).
+    pub struct PitchLink: "The pitch link's control spring with virtual δ3." {
+        k_c: f64 => "N/m", "control spring, may be infinite", design;
+        e_theta: f64 => "m", "pitch horn arm (non-zero)", design;
+        delta3_deg: f64 => "deg", "virtual δ3, in (−90, 90)", default Number(0.0), design;
+        hinge: f64 => "m", "hinge station from the attachment", default Number(0.0), design;
+    }
+    example(d) {
         PitchLink { k_c: d.u(5e5, 2e6), e_theta: d.u(0.1, 0.2), delta3_deg: d.u(-30.0, 30.0), hinge: d.u(-0.3, 0.0) }
     }
 }
 
 impl Element for PitchLink {
-    super::fields!(k_c, e_theta, delta3_deg, hinge);
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         stiffness(Field(part, "k_c"), self.k_c)?;
         finite(Field(part, "e_theta"), self.e_theta)?;

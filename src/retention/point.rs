@@ -1,53 +1,24 @@
 //! A point spring and/or viscous damper on the root body.
 
-use serde::{Deserialize, Serialize};
-
 use super::{d_point_row, damping, point_row, Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, stiffness, Error, Result};
 
-/// A spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`:
-/// its stretch is `δ = d·(t + θ × P)` (docs/theory.md §3), its row
-/// [`point_row`]. An infinite `k` makes it a constraint. A loss factor `η`
-/// makes the spring an elastomer of complex stiffness `k(1 + iη)`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Point {
-    /// Position `P` (m, from the attachment, root-body axes).
-    pub at: [f64; 3],
-    /// Direction (normalized on use).
-    pub direction: [f64; 3],
-    /// Stiffness (N/m), may be infinite.
-    #[serde(default)]
-    pub k: f64,
-    /// Viscous rate (N·s/m).
-    #[serde(default)]
-    pub c: f64,
-    /// Loss factor `η` of an elastomer (dimensionless, `≥ 0`): complex
-    /// stiffness `k(1 + iη)`; only on a finite `k`.
-    #[serde(default, skip_serializing_if = "super::is_zero")]
-    pub loss_factor: f64,
-}
-
-const NAMES: [&str; 6] = ["x", "y", "z", "dx", "dy", "dz"];
-
-impl super::Declared for Point {
-    const DOC: &'static str =
-        "A spring and/or viscous damper at a point along a direction (an infinite rate: a constraint).";
-    const PARAMS: &'static [super::Param] = {
-        use super::{Param, Shape};
-        &[
-            Param::new("at", Shape::Vector3, "m", "position from the attachment, root-body axes")
-                .design(&["x", "y", "z"]),
-            Param::new("direction", Shape::Vector3, "1", "direction of the spring (normalized on use)")
-                .design(&["dx", "dy", "dz"]),
-            Param::number("k", "N/m", "stiffness, may be infinite (a constraint)").or_number(0.0).design(&["k"]),
-            Param::number("c", "N·s/m", "viscous rate").or_number(0.0).design(&["c"]),
-            Param::number("loss_factor", "1", "loss factor of an elastomer, on a finite k")
-                .or_number(0.0)
-                .design(&["loss_factor"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// A spring (N/m) and/or viscous damper (N·s/m) at `at` along `direction`:
+    /// its stretch is `δ = d·(t + θ × P)` (docs/theory.md §3), its row
+    /// [`point_row`]. An infinite `k` makes it a constraint. A loss factor `η`
+    /// makes the spring an elastomer of complex stiffness `k(1 + iη)`.
+    pub struct Point:
+        "A spring and/or viscous damper at a point along a direction (an infinite rate: a constraint)."
+    {
+        at: [f64; 3] => "m", "position from the attachment, root-body axes", design ["x", "y", "z"];
+        direction: [f64; 3] => "1", "direction of the spring (normalized on use)", design ["dx", "dy", "dz"];
+        k: f64 => "N/m", "stiffness, may be infinite (a constraint)", default Number(0.0), design;
+        c: f64 => "N·s/m", "viscous rate", default Number(0.0), design;
+        /// Its complex stiffness is `k(1 + iη)`.
+        loss_factor: f64 => "1", "loss factor of an elastomer, on a finite k", default Number(0.0) skip, design;
+    }
+    example(d) {
         Point {
             at: [d.u(-0.2, 0.2), d.u(-0.2, 0.2), d.u(-0.2, 0.2)],
             direction: [d.u(-1.0, 1.0), d.u(-1.0, 1.0), d.u(0.5, 1.0)],
@@ -58,23 +29,10 @@ impl super::Declared for Point {
     }
 }
 
+const NAMES: [&str; 6] = ["x", "y", "z", "dx", "dy", "dz"];
+
 impl Element for Point {
-    fn params(&self) -> Vec<(&'static str, f64)> {
-        let mut p: Vec<(&'static str, f64)> =
-            NAMES.iter().copied().zip(self.at.iter().chain(&self.direction).copied()).collect();
-        p.extend([("k", self.k), ("c", self.c), ("loss_factor", self.loss_factor)]);
-        p
-    }
-    fn set(&mut self, name: &str, v: f64) {
-        match NAMES.iter().position(|&n| n == name) {
-            Some(i @ 0..=2) => self.at[i] = v,
-            Some(i) => self.direction[i - 3] = v,
-            None if name == "k" => self.k = v,
-            None if name == "c" => self.c = v,
-            None if name == "loss_factor" => self.loss_factor = v,
-            None => {}
-        }
-    }
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         for (n, v) in NAMES.iter().zip(self.at.iter().chain(&self.direction)) {
             finite(Field(part, n), *v)?;

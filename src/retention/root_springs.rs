@@ -1,46 +1,20 @@
 //! Linear and angular springs at the attachment (paper Table 1).
 
-use serde::{Deserialize, Serialize};
-
 use super::{root, unit_row, Element, Field, Load, RootRows, Wrt};
 use crate::error::{stiffness, Error, Result};
 
-/// Linear springs `k_y`, `k_z` (N/m) at the attachment and angular springs
-/// `k_ξ`, `k_β`, `k_θ` (N·m/rad); any may be infinite (a hinge at the
-/// attachment is `k_y = k_z = ∞`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RootSprings {
-    /// In-plane spring (N/m).
-    #[serde(default)]
-    pub k_y: f64,
-    /// Vertical spring (N/m).
-    #[serde(default)]
-    pub k_z: f64,
-    /// Lag spring (N·m/rad).
-    #[serde(default)]
-    pub k_xi: f64,
-    /// Flap spring (N·m/rad).
-    #[serde(default)]
-    pub k_beta: f64,
-    /// Pitch spring (N·m/rad).
-    #[serde(default)]
-    pub k_theta: f64,
-}
-
-impl super::Declared for RootSprings {
-    const DOC: &'static str = "Uncoupled springs on the root's translations and angles (paper Table 1).";
-    const PARAMS: &'static [super::Param] = {
-        use super::Param;
-        &[
-            Param::number("k_y", "N/m", "in-plane spring").or_number(0.0).design(&["k_y"]),
-            Param::number("k_z", "N/m", "vertical spring").or_number(0.0).design(&["k_z"]),
-            Param::number("k_xi", "N·m/rad", "lag spring").or_number(0.0).design(&["k_xi"]),
-            Param::number("k_beta", "N·m/rad", "flap spring").or_number(0.0).design(&["k_beta"]),
-            Param::number("k_theta", "N·m/rad", "pitch spring").or_number(0.0).design(&["k_theta"]),
-        ]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
+super::element! {
+    /// Linear springs `k_y`, `k_z` (N/m) at the attachment and angular springs
+    /// `k_ξ`, `k_β`, `k_θ` (N·m/rad); any may be infinite (a hinge at the
+    /// attachment is `k_y = k_z = ∞`).
+    pub struct RootSprings: "Uncoupled springs on the root's translations and angles (paper Table 1)." {
+        k_y: f64 => "N/m", "in-plane spring", default Number(0.0), design;
+        k_z: f64 => "N/m", "vertical spring", default Number(0.0), design;
+        k_xi: f64 => "N·m/rad", "lag spring", default Number(0.0), design;
+        k_beta: f64 => "N·m/rad", "flap spring", default Number(0.0), design;
+        k_theta: f64 => "N·m/rad", "pitch spring", default Number(0.0), design;
+    }
+    example(d) {
         RootSprings {
             k_y: d.u(3e5, 9e5),
             k_z: d.u(3e5, 9e5),
@@ -52,7 +26,7 @@ impl super::Declared for RootSprings {
 }
 
 impl Element for RootSprings {
-    super::fields!(k_y, k_z, k_xi, k_beta, k_theta);
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         for (n, v) in self.params() {
             stiffness(Field(part, n), v)?;

@@ -1,42 +1,26 @@
 //! A full 5×5 root stiffness matrix.
 
-use serde::{Deserialize, Serialize};
-
 use super::{Element, Field, Load, RootRows, Wrt};
 use crate::error::{finite, Error, Result};
 
-/// A symmetric positive semi-definite stiffness on `(v₀, ξ, w₀, β, φ₀)`
-/// (paper Eq. 14 extended with torsion; docs/theory.md §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RootStiffness {
-    /// The matrix, row-major (N/m, N/rad, N·m/rad by entry).
-    pub k: [[f64; 5]; 5],
-}
-
-impl super::Declared for RootStiffness {
-    const DOC: &'static str = "A full symmetric positive semi-definite 5×5 stiffness on the root degrees of freedom.";
-    const PARAMS: &'static [super::Param] = {
-        use super::{Param, Shape};
-        &[Param::new("k", Shape::Matrix5, "N/m, N/rad, N·m/rad", "the matrix, row-major over (v₀, ξ, w₀, β, φ₀)")]
-    };
-    fn example(d: &mut super::Draw<'_>) -> Self {
-        {
-            let mut k = [[0.0; 5]; 5];
-            k[1][1] = d.u(1e4, 5e4);
-            k[3][3] = d.u(1e4, 5e4);
-            k[1][3] = 0.3 * (k[1][1] * k[3][3]).sqrt();
-            k[3][1] = k[1][3];
-            RootStiffness { k }
-        }
+super::element! {
+    /// A symmetric positive semi-definite stiffness on `(v₀, ξ, w₀, β, φ₀)`
+    /// (paper Eq. 14 extended with torsion; docs/theory.md §3).
+    pub struct RootStiffness: "A full symmetric positive semi-definite 5×5 stiffness on the root degrees of freedom." {
+        k: [[f64; 5]; 5] => "N/m, N/rad, N·m/rad", "the matrix, row-major over (v₀, ξ, w₀, β, φ₀)";
+    }
+    example(d) {
+        let mut k = [[0.0; 5]; 5];
+        k[1][1] = d.u(1e4, 5e4);
+        k[3][3] = d.u(1e4, 5e4);
+        k[1][3] = 0.3 * (k[1][1] * k[3][3]).sqrt();
+        k[3][1] = k[1][3];
+        RootStiffness { k }
     }
 }
 
 impl Element for RootStiffness {
-    fn params(&self) -> Vec<(&'static str, f64)> {
-        vec![]
-    }
-    fn set(&mut self, _name: &str, _v: f64) {}
+    super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
         let m = &self.k;
         for i in 0..5 {
