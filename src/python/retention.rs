@@ -3,28 +3,20 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::convert::{array, dict_params, mode_counts_of, num, opt_num, triple, type_err};
+use super::convert::{array, dict_params, mode_counts_of, num, triple, type_err};
 use super::InputError;
-use crate::retention::{
-    Angular, FlapSnubber, Flexbeam, Flexstrap, HardwareMass, Hinge, LagDamper, LagSnubber, PitchLink, Point,
-    RootSprings, RootStiffness,
-};
-use crate::retention::{AngularDof, HingeKind, PartKind, Profile, Retention as CoreRetention};
+use crate::retention::{AngularDof, HingeKind, Param, PartKind, Profile, Retention as CoreRetention, Shape};
 
-/// A flexbeam property: a number, or one value per station.
-fn profile(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Profile> {
-    match obj {
-        None => Ok(Profile::Uniform(0.0)),
-        Some(o) if o.is_none() => Ok(Profile::Uniform(0.0)),
-        Some(o) => {
-            if o.is_instance_of::<pyo3::types::PyBool>() {
-                Err(type_err(field, "a number or one value per station", o))
-            } else if o.extract::<f64>().is_ok() {
-                Ok(Profile::Uniform(num(field, o)?))
-            } else {
-                Ok(Profile::Stations(array(field, o)?))
-            }
-        }
+/// A flexbeam property: a number, or one value per station (`None`: 0).
+fn profile(field: &str, o: &Bound<'_, PyAny>) -> PyResult<Profile> {
+    if o.is_none() {
+        Ok(Profile::Uniform(0.0))
+    } else if o.is_instance_of::<pyo3::types::PyBool>() {
+        Err(type_err(field, "a number or one value per station", o))
+    } else if o.extract::<f64>().is_ok() {
+        Ok(Profile::Uniform(num(field, o)?))
+    } else {
+        Ok(Profile::Stations(array(field, o)?))
     }
 }
 
@@ -66,14 +58,80 @@ fn toml_value(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Option<toml::Valu
     Ok(Some(v))
 }
 
-/// Adds a part to the retention and returns it (the builders chain).
+/// Adds the part of `type = ty` read from `table` (an input file's
+/// `[[retention]]` table without `type` and `name`) and returns the
+/// retention (the builders chain).
 fn push<'py>(
     slf: Bound<'py, Retention>,
+    ty: &str,
     name: Option<&str>,
-    kind: impl Into<PartKind>,
+    table: toml::Table,
 ) -> PyResult<Bound<'py, Retention>> {
+    let kind = crate::input::part_of_type(ty, table)?;
     slf.borrow_mut().inner.add(name, kind)?;
     Ok(slf)
+}
+
+/// A named builder's argument for the declared parameter `p` of part
+/// `part` as a value of its table, converted as its shape says (a Python
+/// type error names the argument).
+fn declared_value(p: &Param, part: &str, obj: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    use toml::Value as V;
+    let floats = |v: Vec<f64>| V::Array(v.into_iter().map(V::Float).collect());
+    Ok(match p.shape {
+        Shape::Number => V::Float(num(p.name, obj)?),
+        Shape::Vector3 => floats(triple(p.name, obj)?.to_vec()),
+        Shape::Profile => match profile(p.name, obj)? {
+            Profile::Uniform(x) => V::Float(x),
+            Profile::Stations(v) => floats(v),
+        },
+        Shape::Stations => floats(array(p.name, obj)?),
+        Shape::Counts => {
+            let c = mode_counts_of(&format!("{part}.{}", p.name), "a count of 0 or more", obj)?;
+            V::Array([c.lag, c.flap, c.torsion].map(|n| V::Integer(n as i64)).to_vec())
+        }
+        // The matrix is `K` in the errors of its checks too.
+        Shape::Matrix5 => V::Array(matrix5("K", obj)?.into_iter().map(|row| floats(row.to_vec())).collect()),
+        Shape::Choice(_) => V::String(obj.extract()?),
+    })
+}
+
+/// A 5×5 matrix of reals.
+fn matrix5(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[[f64; 5]; 5]> {
+    let np = obj.py().import("numpy")?;
+    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| type_err(field, "a 5x5 array", obj))?;
+    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
+    if shape != [5, 5] {
+        return Err(InputError::new_err(format!("`{field}`: expected a 5x5 matrix, got shape {shape:?}")));
+    }
+    let rows: Vec<Vec<f64>> = arr.call_method0("tolist")?.extract()?;
+    Ok(std::array::from_fn(|i| std::array::from_fn(|j| rows[i][j])))
+}
+
+/// A named builder: the part of `type = ty` from its arguments (`None`:
+/// left out, the declared default), each converted by its declaration
+/// ([`declared_value`]), then read as [`Retention::add`] reads its table.
+fn build<'py>(
+    slf: Bound<'py, Retention>,
+    ty: &str,
+    name: Option<&str>,
+    args: &[(&str, Option<&Bound<'py, PyAny>>)],
+) -> PyResult<Bound<'py, Retention>> {
+    let params = PartKind::entry(ty).map_or(&[][..], |e| e.params);
+    let mut table = toml::Table::new();
+    for &(key, obj) in args {
+        let (Some(obj), Some(p)) = (obj, params.iter().find(|p| p.name == key)) else { continue };
+        table.insert(key.to_string(), declared_value(p, name.unwrap_or(ty), obj)?);
+    }
+    push(slf, ty, name, table)
+}
+
+/// A named builder's arguments by name: the required ones, then (after
+/// `;`) the optional ones.
+macro_rules! args {
+    ($($req:ident),* $(; $($opt:ident),*)?) => {
+        &[$((stringify!($req), Some($req)),)* $($((stringify!($opt), $opt),)*)?]
+    };
 }
 
 /// A root retention system: named parts on the rigid root body (massless
@@ -122,8 +180,7 @@ impl Retention {
                 }
             }
         }
-        let kind = crate::input::part_of_type(element_type, table)?;
-        push(slf, name, kind)
+        push(slf, element_type, name, table)
     }
 
     /// An empty retention: a free root.
@@ -166,14 +223,7 @@ impl Retention {
         loss_factor: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = Point {
-            at: triple("at", at)?,
-            direction: triple("direction", direction)?,
-            k: opt_num("k", k)?,
-            c: opt_num("c", c)?,
-            loss_factor: opt_num("loss_factor", loss_factor)?,
-        };
-        push(slf, name, kind)
+        build(slf, "point", name, args!(at, direction; k, c, loss_factor))
     }
 
     /// Angular spring (N·m/rad) and/or damper (N·m·s/rad) on `"xi"`, `"beta"` or `"phi"`;
@@ -194,13 +244,10 @@ impl Retention {
         loss_factor: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = Angular {
-            dof: AngularDof::parse(dof)?,
-            k: opt_num("k", k)?,
-            c: opt_num("c", c)?,
-            loss_factor: opt_num("loss_factor", loss_factor)?,
-        };
-        push(slf, name, kind)
+        AngularDof::parse(dof)?;
+        let dof = pyo3::types::PyString::new(slf.py(), dof).into_any();
+        let dof = &dof;
+        build(slf, "angular", name, args!(dof; k, c, loss_factor))
     }
 
     /// Linear springs at the attachment (N/m) and angular springs (N·m/rad);
@@ -224,14 +271,7 @@ impl Retention {
         k_theta: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = RootSprings {
-            k_y: opt_num("k_y", k_y)?,
-            k_z: opt_num("k_z", k_z)?,
-            k_xi: opt_num("k_xi", k_xi)?,
-            k_beta: opt_num("k_beta", k_beta)?,
-            k_theta: opt_num("k_theta", k_theta)?,
-        };
-        push(slf, name, kind)
+        build(slf, "root_springs", name, args!(; k_y, k_z, k_xi, k_beta, k_theta))
     }
 
     /// A symmetric positive semi-definite 5×5 stiffness on (v0, ξ, w0, β, φ0).
@@ -245,20 +285,7 @@ impl Retention {
         k: &Bound<'py, PyAny>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let np = slf.py().import("numpy")?;
-        let arr = np.call_method1("asarray", (k, "float64")).map_err(|_| type_err("K", "a 5x5 array", k))?;
-        let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
-        if shape != [5, 5] {
-            return Err(InputError::new_err(format!("`K`: expected a 5x5 matrix, got shape {shape:?}")));
-        }
-        let rows: Vec<Vec<f64>> = arr.call_method0("tolist")?.extract()?;
-        let mut m = [[0.0; 5]; 5];
-        for i in 0..5 {
-            for j in 0..5 {
-                m[i][j] = rows[i][j];
-            }
-        }
-        push(slf, name, RootStiffness { k: m })
+        build(slf, "root_stiffness", name, args!(k))
     }
 
     /// A flexstrap from the hub to the attachment (length m, rigidities N·m²),
@@ -283,17 +310,7 @@ impl Retention {
         ea: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = Flexstrap {
-            length_f: num("length", length)?,
-            ei_lag_f: num("ei_lag", ei_lag)?,
-            ei_flap_f: num("ei_flap", ei_flap)?,
-            gj_f: num("gj", gj)?,
-            ea: match ea {
-                Some(x) if !x.is_none() => num("ea", x)?,
-                _ => crate::retention::DEFAULT_EA,
-            },
-        };
-        push(slf, name, kind)
+        build(slf, "flexstrap", name, args!(length, ei_lag, ei_flap, gj; ea))
     }
 
     /// A flexbeam from the hub clamp (`span[0]`, the hub radius ≥ 0) to the attachment
@@ -333,31 +350,7 @@ impl Retention {
         ea: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let modes = match modes {
-            Some(m) if !m.is_none() => {
-                let field = format!("{}.modes", name.unwrap_or("flexbeam"));
-                let c = mode_counts_of(&field, "a count of 0 or more", m)?;
-                [c.lag, c.flap, c.torsion]
-            }
-            _ => Flexbeam::DEFAULT_MODES,
-        };
-        let kind = Flexbeam {
-            span: array("span", span)?,
-            ei_lag: profile("ei_lag", Some(ei_lag))?,
-            ei_flap: profile("ei_flap", Some(ei_flap))?,
-            gj: profile("gj", Some(gj))?,
-            mass: profile("mass", mass)?,
-            i_yy: profile("i_yy", i_yy)?,
-            i_zz: profile("i_zz", i_zz)?,
-            twist_deg: profile("twist_deg", twist_deg)?,
-            modes,
-            ea: match ea {
-                Some(x) if !x.is_none() => num("ea", x)?,
-                _ => crate::retention::DEFAULT_EA,
-            },
-            scales: Default::default(),
-        };
-        push(slf, name, kind)
+        build(slf, "flexbeam", name, args!(span, ei_lag, ei_flap, gj; mass, i_yy, i_zz, twist_deg, modes, ea))
     }
 
     /// A hinge at `at` ≤ 0 (m from the attachment, default 0): `kind` "flap",
@@ -369,8 +362,10 @@ impl Retention {
         kind: &str,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = Hinge { at: opt_num("at", at)?, kind: HingeKind::parse(kind)? };
-        push(slf, name, kind)
+        HingeKind::parse(kind)?;
+        let kind = pyo3::types::PyString::new(slf.py(), kind).into_any();
+        let kind = Some(&kind);
+        build(slf, "hinge", name, args!(; at, kind))
     }
 
     /// Pitch link (control spring `k_c`, N/m) at (hinge + e_theta·tan δ3, e_theta, 0) along z.
@@ -390,13 +385,7 @@ impl Retention {
         hinge: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = PitchLink {
-            k_c: num("k_c", k_c)?,
-            e_theta: num("e_theta", e_theta)?,
-            delta3_deg: opt_num("delta3_deg", delta3_deg)?,
-            hinge: opt_num("hinge", hinge)?,
-        };
-        push(slf, name, kind)
+        build(slf, "pitch_link", name, args!(k_c, e_theta; delta3_deg, hinge))
     }
 
     /// Lag snubber (N/m) at (hinge − lever, 0, −h) along y, viscous rate `c` (N·s/m) along it.
@@ -419,14 +408,7 @@ impl Retention {
         c: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = LagSnubber {
-            k_sxi: num("k_sxi", k_sxi)?,
-            lever: num("lever", lever)?,
-            h: num("h", h)?,
-            hinge: opt_num("hinge", hinge)?,
-            c: opt_num("c", c)?,
-        };
-        push(slf, name, kind)
+        build(slf, "lag_snubber", name, args!(k_sxi, lever, h; hinge, c))
     }
 
     /// Flap snubber (N/m) at (hinge − lever, 0, −h) along z, viscous rate `c` (N·s/m) along it.
@@ -449,14 +431,7 @@ impl Retention {
         c: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = FlapSnubber {
-            k_sbeta: num("k_sbeta", k_sbeta)?,
-            lever: num("lever", lever)?,
-            h: num("h", h)?,
-            hinge: opt_num("hinge", hinge)?,
-            c: opt_num("c", c)?,
-        };
-        push(slf, name, kind)
+        build(slf, "flap_snubber", name, args!(k_sbeta, lever, h; hinge, c))
     }
 
     /// Lag damper (N·s/m) at (0, eps_xi, 0) along x: rate c_xi·eps_xi² on ξ; an
@@ -477,13 +452,7 @@ impl Retention {
         loss_factor: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = LagDamper {
-            c_xi: num("c_xi", c_xi)?,
-            eps_xi: num("eps_xi", eps_xi)?,
-            k: opt_num("k", k)?,
-            loss_factor: opt_num("loss_factor", loss_factor)?,
-        };
-        push(slf, name, kind)
+        build(slf, "lag_damper", name, args!(c_xi, eps_xi; k, loss_factor))
     }
 
     /// Root hardware (cuff, pitch horn, damper bracket): a rigid mass (kg) on the
@@ -504,15 +473,7 @@ impl Retention {
         inertia: Option<&Bound<'py, PyAny>>,
         name: Option<&str>,
     ) -> PyResult<Bound<'py, Self>> {
-        let kind = HardwareMass {
-            at: triple("at", at)?,
-            mass: num("mass", mass)?,
-            inertia: match inertia {
-                Some(i) => triple("inertia", i)?,
-                None => [0.0; 3],
-            },
-        };
-        push(slf, name, kind)
+        build(slf, "mass", name, args!(at, mass; inertia))
     }
 
     /// A copy with design parameters changed by name (Table 1 names such as
