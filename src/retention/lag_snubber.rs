@@ -1,57 +1,8 @@
 //! The lag snubber (equivalent α2).
 
-use super::{check_snubber, d_point_row, point_row, Element, Load, RootRows, Wrt, Y};
-use crate::error::Result;
-
-super::element! {
+super::snubber::snubber! {
     /// A spring `k_sξ` (N/m) at `(x_h − lever, 0, −h)` along `y`: effective lag
     /// rate `k_sξ lever²`, and with a rigid snubber `φ₀ = (lever/h) ξ` (paper
     /// Eq. 12b; docs/theory.md §6).
-    pub struct LagSnubber: "A lag snubber: a spring along y at an arm and an offset below the hinge." {
-        k_sxi: f64 => "N/m", "rate, may be infinite", design;
-        lever: f64 => "m", "arm inboard of the hinge", design;
-        h: f64 => "m", "offset below the plane of rotation", design;
-        hinge: f64 => "m", "hinge station from the attachment", default Number(0.0), design;
-        c: f64 => "N·s/m", "viscous rate along the snubber", default Number(0.0) skip, design;
-    }
-    example(d) {
-        LagSnubber {
-            k_sxi: d.u(1e5, 3e5),
-            lever: d.u(0.1, 0.4),
-            h: d.u(0.02, 0.08),
-            hinge: d.u(-0.3, 0.0),
-            c: d.u(0.0, 50.0),
-        }
-    }
-}
-
-impl Element for LagSnubber {
-    super::fields!();
-    /// The generic names (`k`, `c`, `loss_factor`) need the part's name.
-    fn shares(&self, param: &str) -> bool {
-        !matches!(param, "c")
-    }
-    fn validate(&self, part: &str) -> Result<()> {
-        check_snubber(part, "k_sxi", self.k_sxi, self.lever, self.h, self.hinge)?;
-        super::damping(super::Field(part, "c"), self.c)
-    }
-    fn rows(&self, part: &str, _t0: f64, rows: &mut RootRows) {
-        rows.add_element(part, point_row([self.hinge - self.lever, 0.0, -self.h], Y), self.k_sxi, self.c);
-    }
-    /// At `(x_h − lever, 0, −h)`: the position enters the row linearly;
-    /// linear in the rate and `c`.
-    fn d_rows(&self, part: &str, _load: &Load, wrt: Wrt<'_>, rows: &mut RootRows) -> Result<()> {
-        let Wrt::Param(name) = wrt else { return Ok(()) };
-        let p = [self.hinge - self.lever, 0.0, -self.h];
-        let (dp, dk, dc) = match name {
-            "k_sxi" => ([0.0; 3], 1.0, 0.0),
-            "c" => ([0.0; 3], 0.0, 1.0),
-            "lever" => ([-1.0, 0.0, 0.0], 0.0, 0.0),
-            "hinge" => ([1.0, 0.0, 0.0], 0.0, 0.0),
-            "h" => ([0.0, 0.0, -1.0], 0.0, 0.0),
-            _ => return Ok(()),
-        };
-        let dg = d_point_row(p, Y, dp, [0.0; 3]);
-        rows.add_d_element(super::Field(part, name), point_row(p, Y), dg, (self.k_sxi, dk), (self.c, dc))
-    }
+    LagSnubber: "A lag snubber: a spring along y at an arm and an offset below the hinge.", k_sxi, Y, (1e5, 3e5)
 }

@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, non_negative, stiffness, Error, Result};
+use crate::error::{finite, non_negative, Error, Result};
 
 mod declare;
 mod element;
@@ -28,6 +28,7 @@ mod profile;
 mod registry;
 mod rows;
 mod shares;
+mod snubber;
 
 pub(crate) use declare::{element, fields};
 pub(crate) use element::difference;
@@ -357,14 +358,6 @@ pub(crate) fn loss_factor(part: &str, k: f64, eta: f64) -> Result<()> {
 /// (parallel paths share the tension by their bending alone,
 /// docs/theory.md §3, "Load paths").
 pub const DEFAULT_EA: f64 = f64::INFINITY;
-
-/// A snubber's checks: rate `k`, lever, offset and hinge station.
-pub(crate) fn check_snubber(part: &str, k_name: &str, k: f64, lever: f64, h: f64, hinge: f64) -> Result<()> {
-    stiffness(Field(part, k_name), k)?;
-    finite(Field(part, "lever"), lever)?;
-    finite(Field(part, "h"), h)?;
-    finite(Field(part, "hinge"), hinge)
-}
 
 /// `part.param`, formatted only when an error needs it.
 #[derive(Clone, Copy)]
