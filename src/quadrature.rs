@@ -38,7 +38,14 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
 /// `breaks` (sorted), with each interval split into panels no longer than
 /// `max_panel`.
 pub fn composite(breaks: &[f64], max_panel: f64, points_per_panel: usize) -> (Vec<f64>, Vec<f64>) {
-    let (gx, gw) = gauss_legendre(points_per_panel);
+    let rule = gauss_legendre(points_per_panel);
+    panels(breaks, max_panel, |_| &rule)
+}
+
+/// The points and weights of `rule(h)` (a Gauss-Legendre rule on
+/// `[-1, 1]`) on each panel of `breaks`, each interval split into equal
+/// panels of length `h` no longer than `max_panel`.
+fn panels<'r>(breaks: &[f64], max_panel: f64, rule: impl Fn(f64) -> &'r (Vec<f64>, Vec<f64>)) -> (Vec<f64>, Vec<f64>) {
     let mut xs = Vec::new();
     let mut ws = Vec::new();
     for pair in breaks.windows(2) {
@@ -48,9 +55,10 @@ pub fn composite(breaks: &[f64], max_panel: f64, points_per_panel: usize) -> (Ve
         }
         let np = ((b - a) / max_panel).ceil().max(1.0) as usize;
         let h = (b - a) / np as f64;
+        let (gx, gw) = rule(h);
         for p in 0..np {
             let lo = a + p as f64 * h;
-            for (x, w) in gx.iter().zip(&gw) {
+            for (x, w) in gx.iter().zip(gw) {
                 xs.push(lo + 0.5 * h * (x + 1.0));
                 ws.push(0.5 * h * w);
             }
@@ -85,25 +93,7 @@ pub fn composite_graded(breaks: &[f64], max_panel: f64, points_per_panel: usize)
         }
         points_per_panel
     };
-    let mut xs = Vec::new();
-    let mut ws = Vec::new();
-    for pair in breaks.windows(2) {
-        let (a, b) = (pair[0], pair[1]);
-        if b <= a {
-            continue;
-        }
-        let np = ((b - a) / max_panel).ceil().max(1.0) as usize;
-        let h = (b - a) / np as f64;
-        let (gx, gw) = &rules[points(h)];
-        for p in 0..np {
-            let lo = a + p as f64 * h;
-            for (x, w) in gx.iter().zip(gw) {
-                xs.push(lo + 0.5 * h * (x + 1.0));
-                ws.push(0.5 * h * w);
-            }
-        }
-    }
-    (xs, ws)
+    panels(breaks, max_panel, |h| &rules[points(h)])
 }
 
 #[cfg(test)]
