@@ -105,25 +105,23 @@ pub struct RootInertia {
 impl RootInertia {
     /// Adds another element's blocks.
     pub fn add(&mut self, o: &RootInertia) {
-        for i in 0..5 {
-            for j in 0..5 {
-                self.mass[i][j] += o.mass[i][j];
-                self.gyroscopic[i][j] += o.gyroscopic[i][j];
-                self.centrifugal[i][j] += o.centrifugal[i][j];
-            }
-        }
-        self.tension += o.tension;
+        self.add_scaled(o, 1.0);
     }
     /// Adds `s` times another's blocks.
     pub fn add_scaled(&mut self, o: &RootInertia, s: f64) {
-        for i in 0..5 {
-            for j in 0..5 {
-                self.mass[i][j] += s * o.mass[i][j];
-                self.gyroscopic[i][j] += s * o.gyroscopic[i][j];
-                self.centrifugal[i][j] += s * o.centrifugal[i][j];
-            }
-        }
+        add_scaled5(&mut self.mass, &o.mass, s);
+        add_scaled5(&mut self.gyroscopic, &o.gyroscopic, s);
+        add_scaled5(&mut self.centrifugal, &o.centrifugal, s);
         self.tension += s * o.tension;
+    }
+}
+
+/// `a += s b` of 5×5 blocks.
+fn add_scaled5(a: &mut [[f64; 5]; 5], b: &[[f64; 5]; 5], s: f64) {
+    for (ra, rb) in a.iter_mut().zip(b) {
+        for (x, y) in ra.iter_mut().zip(rb) {
+            *x += s * y;
+        }
     }
 }
 
@@ -131,13 +129,9 @@ impl RootRows {
     /// Adds `s` times another's blocks (and its constraint rows, entry by
     /// entry, where both have the same number of them).
     pub fn add_scaled(&mut self, o: &RootRows, s: f64) {
-        for i in 0..5 {
-            for j in 0..5 {
-                self.stiffness[i][j] += s * o.stiffness[i][j];
-                self.damping[i][j] += s * o.damping[i][j];
-                self.structural[i][j] += s * o.structural[i][j];
-            }
-        }
+        add_scaled5(&mut self.stiffness, &o.stiffness, s);
+        add_scaled5(&mut self.damping, &o.damping, s);
+        add_scaled5(&mut self.structural, &o.structural, s);
         self.inertia.add_scaled(&o.inertia, s);
         if self.constraints.len() == o.constraints.len() {
             for (a, b) in self.constraints.iter_mut().zip(&o.constraints) {
