@@ -72,6 +72,21 @@ pub(crate) struct Station {
     pub p: Vec<f64>,
 }
 
+impl Station {
+    /// A point of mass `mass` (kg) with no aerodynamics nor rotary inertia
+    /// (a point mass, the tip) at `s` (m), twist `twist` (rad), its rows
+    /// `(v, w, φ)` and `P(s)`.
+    fn point(
+        s: f64,
+        mass: f64,
+        twist: f64,
+        (v, w, phi): ([Vec<f64>; 2], [Vec<f64>; 2], Vec<f64>),
+        p: Vec<f64>,
+    ) -> Self {
+        Station { s, mass, lift: 0.0, drag: 0.0, i_diff: 0.0, twist, v, w, phi, p }
+    }
+}
+
 /// The blade's integration points and what the loads need of the rotor.
 #[derive(Debug, Clone)]
 pub(crate) struct Geometry {
@@ -204,54 +219,18 @@ impl Geometry {
             for (i, &(s, mk)) in blade.point_masses().iter().enumerate() {
                 if !point_done[i] && (s - b).abs() <= 1e-12 * len {
                     point_done[i] = true;
-                    let (v, w, phi) = rows(s);
-                    stations.push(Station {
-                        s,
-                        mass: mk,
-                        lift: 0.0,
-                        drag: 0.0,
-                        i_diff: 0.0,
-                        twist: interp(&sec.twist_deg, s).to_radians(),
-                        v,
-                        w,
-                        phi,
-                        p: p_start.clone(),
-                    });
+                    let twist = interp(&sec.twist_deg, s).to_radians();
+                    stations.push(Station::point(s, mk, twist, rows(s), p_start.clone()));
                 }
             }
         }
         for (i, &(s, mk)) in blade.point_masses().iter().enumerate() {
             if !point_done[i] {
                 // At the root (s = 0): no foreshortening yet.
-                let (v, w, phi) = rows(s);
-                let st = Station {
-                    s,
-                    mass: mk,
-                    lift: 0.0,
-                    drag: 0.0,
-                    i_diff: 0.0,
-                    twist: 0.0,
-                    v,
-                    w,
-                    phi,
-                    p: vec![0.0; nb * nb],
-                };
-                stations.push(st);
+                stations.push(Station::point(s, mk, 0.0, rows(s), vec![0.0; nb * nb]));
             }
         }
-        let (v, w, phi) = rows(len);
-        let tip = Station {
-            s: len,
-            mass: 0.0,
-            lift: 0.0,
-            drag: 0.0,
-            i_diff: 0.0,
-            twist: interp(&sec.twist_deg, len).to_radians(),
-            v,
-            w,
-            phi,
-            p: p_start,
-        };
+        let tip = Station::point(len, 0.0, interp(&sec.twist_deg, len).to_radians(), rows(len), p_start);
         Geometry { lay, nb, attachment: blade.attachment(), radius: blade.radius(), stations, tip, elastic }
     }
 }
