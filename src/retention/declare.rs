@@ -32,10 +32,8 @@ pub(crate) trait Value: Clone + PartialEq {
 impl Value for f64 {
     const SHAPE: Shape = Shape::Number;
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Number(x) => x,
-            _ => unreachable!("a number's default is a number"),
-        }
+        let Fallback::Number(x) = f else { unreachable!("a number's default is a number") };
+        x
     }
     fn design(&self, names: &'static [&'static str], out: &mut Vec<(&'static str, f64)>) {
         out.extend(names.iter().map(|&n| (n, *self)));
@@ -48,10 +46,8 @@ impl Value for f64 {
 impl Value for [f64; 3] {
     const SHAPE: Shape = Shape::Vector3;
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Vector3(x) => x,
-            _ => unreachable!("a vector's default is a vector"),
-        }
+        let Fallback::Vector3(x) = f else { unreachable!("a vector's default is a vector") };
+        x
     }
     fn design(&self, names: &'static [&'static str], out: &mut Vec<(&'static str, f64)>) {
         out.extend(names.iter().copied().zip(*self));
@@ -66,10 +62,8 @@ impl Value for [f64; 3] {
 impl Value for Profile {
     const SHAPE: Shape = Shape::Profile;
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Number(x) => Profile::Uniform(x),
-            _ => unreachable!("a profile's default is a number"),
-        }
+        let Fallback::Number(x) = f else { unreachable!("a profile's default is a number") };
+        Profile::Uniform(x)
     }
     /// A uniform default: every value that value (one per station or one).
     fn same(&self, d: &Self) -> bool {
@@ -90,10 +84,8 @@ impl Value for Vec<f64> {
 impl Value for [usize; 3] {
     const SHAPE: Shape = Shape::Counts;
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Counts(c) => c,
-            _ => unreachable!("counts' default are counts"),
-        }
+        let Fallback::Counts(c) = f else { unreachable!("counts' default are counts") };
+        c
     }
 }
 
@@ -107,20 +99,16 @@ impl Value for [[f64; 5]; 5] {
 impl Value for AngularDof {
     const SHAPE: Shape = Shape::Choice(&["xi", "beta", "phi"]);
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Name(n) => AngularDof::parse(n).expect("a declared default is one of the names"),
-            _ => unreachable!("a choice's default is a name"),
-        }
+        let Fallback::Name(n) = f else { unreachable!("a choice's default is a name") };
+        AngularDof::parse(n).expect("a declared default is one of the names")
     }
 }
 
 impl Value for HingeKind {
     const SHAPE: Shape = Shape::Choice(&["flap", "lag", "both"]);
     fn from_fallback(f: Fallback) -> Self {
-        match f {
-            Fallback::Name(n) => HingeKind::parse(n).expect("a declared default is one of the names"),
-            _ => unreachable!("a choice's default is a name"),
-        }
+        let Fallback::Name(n) = f else { unreachable!("a choice's default is a name") };
+        HingeKind::parse(n).expect("a declared default is one of the names")
     }
 }
 
