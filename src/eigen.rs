@@ -102,9 +102,16 @@ pub fn mass_factor(a: &Mat<f64>) -> Result<Mat<f64>> {
 }
 
 fn state_form_factored(l_inv: Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<StateForm> {
-    let n = l_inv.nrows();
     let bt = congruence(&l_inv, b);
     let kt = congruence(&l_inv, c);
+    let (matrix, w) = scaled_state_matrix(&kt, &bt);
+    Ok(StateForm { matrix, l_inv, w })
+}
+
+/// The state matrix `[[−B̃, −K̃W⁻¹], [W, 0]]` of `y'' + B̃y' + K̃y = 0`
+/// with `W = diag(√|K̃ᵢᵢ|)` (floored at `1e-16` of the largest), and `W`.
+pub(crate) fn scaled_state_matrix(kt: &Mat<f64>, bt: &Mat<f64>) -> (Mat<f64>, Vec<f64>) {
+    let n = kt.nrows();
     let kmax = (0..n).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
     let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
     let w: Vec<f64> = (0..n).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
@@ -116,7 +123,7 @@ fn state_form_factored(l_inv: Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<St
         }
         s[(n + j, j)] = w[j];
     }
-    Ok(StateForm { matrix: s, l_inv, w })
+    (s, w)
 }
 
 thread_local! {

@@ -95,17 +95,7 @@ impl Reduced {
         keep: usize,
     ) -> Result<DampedParts> {
         let m = kt.nrows();
-        let kmax = (0..m).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
-        let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
-        let w: Vec<f64> = (0..m).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
-        let mut s = Mat::<f64>::zeros(2 * m, 2 * m);
-        for j in 0..m {
-            for i in 0..m {
-                s[(i, j)] = -bt[(i, j)];
-                s[(i, m + j)] = -kt[(i, j)] / w[j];
-            }
-            s[(m + j, j)] = w[j];
-        }
+        let (s, _) = eigen::scaled_state_matrix(kt, bt);
         let all = eigen::eigenvalues(&s)?;
         let kinds = classify(&all, omega_ref);
         let abs: Vec<f64> = all.iter().map(|l| l.norm()).collect();
