@@ -114,25 +114,20 @@ impl Rotor {
         };
         let (flo, _) = eval(lo)?;
         let (fhi, _) = eval(hi)?;
+        // An end of the bracket that already meets the target.
+        let end = |value: f64, f: f64| Solved {
+            parameter: param.into(),
+            value,
+            achieved: f + want,
+            iterations: 0,
+            solves: 2,
+            bisections: 0,
+        };
         if flo.abs() <= tol {
-            return Ok(Solved {
-                parameter: param.into(),
-                value: lo,
-                achieved: flo + want,
-                iterations: 0,
-                solves: 2,
-                bisections: 0,
-            });
+            return Ok(end(lo, flo));
         }
         if fhi.abs() <= tol {
-            return Ok(Solved {
-                parameter: param.into(),
-                value: hi,
-                achieved: fhi + want,
-                iterations: 0,
-                solves: 2,
-                bisections: 0,
-            });
+            return Ok(end(hi, fhi));
         }
         if flo.signum() == fhi.signum() {
             return Err(Error::invalid(
