@@ -334,3 +334,35 @@ macro_rules! write_value {
     }};
 }
 pub(crate) use write_value;
+
+#[cfg(test)]
+mod tests {
+    use crate::retention::{Flexbeam, LagSnubber, Profile, Retention};
+
+    /// The written part's keys.
+    fn keys(r: &Retention) -> Vec<String> {
+        let doc: toml::Table = r.to_toml().unwrap().parse().unwrap();
+        doc["retention"].as_array().unwrap()[0].as_table().unwrap().keys().cloned().collect()
+    }
+
+    #[test]
+    fn a_default_is_left_out_of_the_file_only_where_declared_skip() {
+        // The snubber's hinge station (default 0) is written, its viscous
+        // rate (default 0, `skip`) is not; both read back.
+        let mut r = Retention::free();
+        r.add(None, LagSnubber { k_sxi: 1e5, lever: 0.3, h: 0.05, hinge: 0.0, c: 0.0 }).unwrap();
+        let k = keys(&r);
+        assert!(k.contains(&"hinge".to_string()) && !k.contains(&"c".to_string()), "{k:?}");
+        assert_eq!(Retention::from_toml(&r.to_toml().unwrap()).unwrap(), r);
+        // A flexbeam's table of zeros at every station is its default (left
+        // out), as is the axial rigidity `inf`; a non-zero table is written.
+        let mut beam = Flexbeam::new(vec![0.0, 0.2, 0.4], 1e5, 3e4, 2e3);
+        beam.mass = Profile::Stations(vec![0.0; 3]);
+        beam.i_yy = Profile::Stations(vec![0.0, 1e-3, 0.0]);
+        let mut r = Retention::free();
+        r.add(None, beam).unwrap();
+        let k = keys(&r);
+        assert!(!k.contains(&"mass".to_string()) && !k.contains(&"ea".to_string()), "{k:?}");
+        assert!(k.contains(&"i_yy".to_string()) && !k.contains(&"modes".to_string()), "{k:?}");
+    }
+}

@@ -7,8 +7,10 @@ use crate::error::Result;
 
 /// One kind of retention element: its named design parameters, its
 /// validation and its rows over the five root DOFs. Adding an element is one
-/// file implementing this and [`Declared`], and one line in the `elements!`
-/// list of `retention/mod.rs` (which makes [`PartKind`](super::PartKind)).
+/// file declaring it with `element!` (`retention/declare.rs`: the struct,
+/// its input form and its [`Declared`]) and implementing this, and one line
+/// in the `elements!` list of `retention/mod.rs` (which makes
+/// [`PartKind`](super::PartKind)).
 pub trait Element {
     /// The design parameters by name (SI; degrees where the name says so).
     fn params(&self) -> Vec<(&'static str, f64)>;

@@ -4,7 +4,8 @@
 //!
 //! Each element is one type in its own file, behind the [`Element`] trait
 //! (its named parameters, its validation, its rows) and its [`Declared`]
-//! parameters (name, unit, default, doc line, design names: declared once);
+//! parameters (name, unit, default, doc line, design names: declared once,
+//! by `element!`, which makes the struct and its input form from them);
 //! the one `elements!` list below makes the serde-tagged [`PartKind`], both
 //! the model and the input file's `[[retention]]` schema
 //! (`type = "pitch_link"`, then the element's fields), and its
