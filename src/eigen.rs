@@ -133,6 +133,17 @@ thread_local! {
         std::cell::RefCell::new((0, faer::dyn_stack::MemBuffer::new(faer::dyn_stack::StackReq::EMPTY)));
 }
 
+/// Runs `f` on the thread's workspace, grown first to what `req` needs.
+fn with_workspace<T>(req: faer::dyn_stack::StackReq, f: impl FnOnce(&mut faer::dyn_stack::MemStack) -> T) -> T {
+    WORKSPACE.with(|ws| {
+        let mut ws = ws.borrow_mut();
+        if ws.0 < req.unaligned_bytes_required() {
+            *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
+        }
+        f(faer::dyn_stack::MemStack::new(&mut ws.1))
+    })
+}
+
 /// Real eigen-decomposition of `m` with a per-thread workspace: `(Re λ,
 /// Im λ, right eigenvectors packed as faer packs them)`.
 fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>)> {
@@ -143,25 +154,19 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = if vectors { Mat::<f64>::zeros(n, n) } else { Mat::<f64>::zeros(0, 0) };
-    WORKSPACE
-        .with(|ws| {
-            let mut ws = ws.borrow_mut();
-            if ws.0 < req.unaligned_bytes_required() {
-                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
-            }
-            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-            evd::evd_real(
-                m.as_ref(),
-                s_re.as_mut(),
-                s_im.as_mut(),
-                None,
-                if vectors { Some(u.as_mut()) } else { None },
-                faer::Par::Seq,
-                stack,
-                Default::default(),
-            )
-        })
-        .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    with_workspace(req, |stack| {
+        evd::evd_real(
+            m.as_ref(),
+            s_re.as_mut(),
+            s_im.as_mut(),
+            None,
+            if vectors { Some(u.as_mut()) } else { None },
+            faer::Par::Seq,
+            stack,
+            Default::default(),
+        )
+    })
+    .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
     let re = (0..n).map(|i| s_re.column_vector()[i]).collect();
     let im = (0..n).map(|i| s_im.column_vector()[i]).collect();
     Ok((re, im, u))
@@ -185,23 +190,17 @@ pub(crate) fn self_adjoint_evd_into(m: faer::MatRef<'_, f64>, s: &mut [f64], u: 
     use faer::linalg::evd::{self, ComputeEigenvectors};
     let n = m.nrows();
     let req = evd::self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, faer::Par::Seq, Default::default());
-    WORKSPACE
-        .with(|ws| {
-            let mut ws = ws.borrow_mut();
-            if ws.0 < req.unaligned_bytes_required() {
-                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
-            }
-            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-            evd::self_adjoint_evd(
-                m,
-                faer::diag::DiagMut::from_slice_mut(s),
-                Some(u),
-                faer::Par::Seq,
-                stack,
-                Default::default(),
-            )
-        })
-        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
+    with_workspace(req, |stack| {
+        evd::self_adjoint_evd(
+            m,
+            faer::diag::DiagMut::from_slice_mut(s),
+            Some(u),
+            faer::Par::Seq,
+            stack,
+            Default::default(),
+        )
+    })
+    .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
 }
 
 /// The eigenvalues of a small dense real matrix, without vectors: the
