@@ -100,25 +100,22 @@ impl BladeModel {
                 let mj = crate::analysis::mac(&v0, &real[j].1, a);
                 mi.total_cmp(&mj)
             });
-            let Some(b) = best else {
-                // No partner in the basis's reach (a free lag mode's second zero
-                // root, or the fast root of a very strong damper): the partner
-                // of the 1-DOF projection on this root's vector, whose roots
-                // are the exact one and `−uᵀBu/uᵀAu − λ₀` (Vieta).
-                let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
-                let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
-                let partner = if mu > 0.0 { -c / mu - l0 } else { 0.0 };
-                n_real += 1;
-                let (slow, fast) = if l0 >= partner { (l0, partner) } else { (partner, l0) };
-                cand.push((
-                    (slow * fast).abs().sqrt(),
-                    (c64::new(slow, 0.0), c64::new(fast, 0.0)),
-                    v0,
-                    format!("lag (real pair {n_real})"),
-                ));
-                continue;
+            let l1 = match best {
+                Some(b) => real.remove(b).0,
+                None => {
+                    // No partner in the basis's reach (a free lag mode's second
+                    // zero root, or the fast root of a very strong damper): the
+                    // partner of the 1-DOF projection on this root's vector,
+                    // whose roots are the exact one and `−uᵀBu/uᵀAu − λ₀` (Vieta).
+                    let u: Vec<f64> = v0.iter().map(|x| x.re).collect();
+                    let (mu, c) = (quad_form(&u, &sys.a), quad_form(&u, &sys.b));
+                    if mu > 0.0 {
+                        -c / mu - l0
+                    } else {
+                        0.0
+                    }
+                }
             };
-            let (l1, _) = real.remove(b);
             n_real += 1;
             // The slower root (larger real part) first: its vector is the shape.
             let (slow, fast) = if l0 >= l1 { (l0, l1) } else { (l1, l0) };
