@@ -33,6 +33,19 @@ struct Cache {
     damped_light: usize,
 }
 
+/// The value a cache holds for `key`, if any.
+fn cached<K: PartialEq, V: Clone>(entries: &[(K, V)], key: &K) -> Option<V> {
+    entries.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
+}
+
+/// Adds `(key, value)` to a cache of at most 64 entries, the oldest dropped.
+fn cache<K, V>(entries: &mut Vec<(K, V)>, key: K, value: V) {
+    if entries.len() >= 64 {
+        entries.remove(0);
+    }
+    entries.push((key, value));
+}
+
 /// The blade's matrices, the retention's rows and their cached reduction.
 type OnReduction = (Arc<BladeMatrices>, RootRows, Arc<Reduced>);
 
@@ -183,17 +196,14 @@ impl Rotor {
     pub fn blade_matrices(&self, collective: f64, coning: f64) -> Result<Arc<BladeMatrices>> {
         let key = (collective.to_bits(), coning.to_bits());
         if let Ok(c) = self.cache.lock() {
-            if let Some((_, m)) = c.entries.iter().find(|(k, _)| *k == key) {
-                return Ok(m.clone());
+            if let Some(m) = cached(&c.entries, &key) {
+                return Ok(m);
             }
         }
         let m = Arc::new(self.blade.matrices(collective, coning)?);
         if let Ok(mut c) = self.cache.lock() {
             c.builds += 1;
-            if c.entries.len() >= 64 {
-                c.entries.remove(0);
-            }
-            c.entries.push((key, m.clone()));
+            cache(&mut c.entries, key, m.clone());
         }
         Ok(m)
     }
@@ -223,8 +233,8 @@ impl Rotor {
     fn reduced(&self, bm: &BladeMatrices, rows: &RootRows) -> Result<Arc<Reduced>> {
         let key = constraint_key(bm.theta0, bm.beta_c, rows);
         if let Ok(c) = self.cache.lock() {
-            if let Some((_, r)) = c.reduced.iter().find(|(k, _)| *k == key) {
-                return Ok(r.clone());
+            if let Some(r) = cached(&c.reduced, &key) {
+                return Ok(r);
             }
         }
         // Computed outside the lock: parallel variants with different
@@ -232,10 +242,7 @@ impl Rotor {
         let r = Arc::new(Reduced::new(bm, rows)?);
         if let Ok(mut c) = self.cache.lock() {
             c.reductions += 1;
-            if c.reduced.len() >= 64 {
-                c.reduced.remove(0);
-            }
-            c.reduced.push((key, r.clone()));
+            cache(&mut c.reduced, key, r.clone());
         }
         Ok(r)
     }
