@@ -446,6 +446,27 @@ pub enum RootKind {
     Discarded,
 }
 
+/// The roots by [`classify`]: the oscillatory ones' indices by ascending
+/// `|λ|`, and the real and static ones as `(Re λ, index)` ascending (a
+/// static root as 0).
+pub(crate) fn split_roots(lambda: &[c64], omega_ref: f64) -> (Vec<usize>, Vec<(f64, usize)>) {
+    let kinds = classify(lambda, omega_ref);
+    // |λ| once per root (the sort would take it per comparison).
+    let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
+    let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+    osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+    let mut real: Vec<(f64, usize)> = Vec::new();
+    for (i, k) in kinds.iter().enumerate() {
+        match k {
+            RootKind::Real => real.push((lambda[i].re, i)),
+            RootKind::Zero => real.push((0.0, i)),
+            _ => {}
+        }
+    }
+    real.sort_by(|a, b| a.0.total_cmp(&b.0));
+    (osc, real)
+}
+
 /// Sorts each eigenvalue: static if `|λ| < √ε·ω_ref`; real if
 /// `|Im λ| ≤ 1e-9|λ|` (kept only below `ω_ref`, above which the basis
 /// resolves no real root); otherwise oscillatory when `Im λ > 0`.

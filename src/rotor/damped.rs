@@ -12,7 +12,7 @@ use faer::{c64, Mat};
 use super::{Operating, Reduced, Rotor};
 use crate::assembly::Method;
 use crate::blade::BladeMatrices;
-use crate::eigen::{self, classify, RootKind};
+use crate::eigen;
 use crate::error::{Error, Result};
 use crate::modes::Modes;
 
@@ -97,20 +97,8 @@ impl Reduced {
         let m = kt.nrows();
         let (s, _) = eigen::scaled_state_matrix(kt, bt);
         let all = eigen::eigenvalues(&s)?;
-        let kinds = classify(&all, omega_ref);
-        let abs: Vec<f64> = all.iter().map(|l| l.norm()).collect();
-        let mut osc: Vec<usize> = (0..all.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
-        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+        let (mut osc, real) = eigen::split_roots(&all, omega_ref);
         osc.truncate(keep);
-        let mut real: Vec<(f64, usize)> = Vec::new();
-        for (i, k) in kinds.iter().enumerate() {
-            match k {
-                RootKind::Real => real.push((all[i].re, i)),
-                RootKind::Zero => real.push((0.0, i)),
-                _ => {}
-            }
-        }
-        real.sort_by(|a, b| a.0.total_cmp(&b.0));
         let n_osc = osc.len();
         // (as reported, as solved): a real root as its real part, a static one as 0.
         let picked: Vec<(c64, c64)> = osc

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use faer::{c64, Mat};
 
 use crate::blade::BladeMatrices;
-use crate::eigen::{classify, RootKind};
+use crate::eigen::split_roots;
 use crate::modes::{dominant, ModeKind, Modes};
 use crate::rotor::{DampedLight, Light, Reduced};
 
@@ -111,20 +111,7 @@ impl Step {
         // Root i belongs to mode i / 2; the conjugate of an oscillatory
         // root has no vector.
         let vector = |i: usize| (i % 2 == 0 || light.w2[i / 2] < 0.0).then_some(i / 2);
-        let kinds = classify(&lambda, light.omega_ref);
-        // |λ| once per root (the sort would take it per comparison).
-        let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
-        let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
-        osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
-        let mut real: Vec<(f64, usize)> = Vec::new();
-        for (i, k) in kinds.iter().enumerate() {
-            match k {
-                RootKind::Real => real.push((lambda[i].re, i)),
-                RootKind::Zero => real.push((0.0, i)),
-                _ => {}
-            }
-        }
-        real.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (osc, real) = split_roots(&lambda, light.omega_ref);
         let energy = |v: Option<usize>| v.map_or([0.0; 3], |k| light.energy[k]);
         let n_osc = osc.len().min(keep);
         let m = light.y.nrows();
