@@ -29,13 +29,12 @@ super::element! {
     }
 }
 
-const NAMES: [&str; 6] = ["x", "y", "z", "dx", "dy", "dz"];
-
 impl Element for Point {
     super::fields!();
     fn validate(&self, part: &str) -> Result<()> {
-        for (n, v) in NAMES.iter().zip(self.at.iter().chain(&self.direction)) {
-            finite(Field(part, n), *v)?;
+        // The position's and the direction's components (x, …, dz) come first.
+        for (n, v) in self.params().into_iter().take(6) {
+            finite(Field(part, n), v)?;
         }
         if self.direction.iter().all(|&x| x == 0.0) {
             return Err(Error::invalid(Field(part, "direction"), "(0, 0, 0)", "a non-zero direction vector"));
@@ -63,13 +62,14 @@ impl Element for Point {
         let g = point_row(self.at, d);
         let (mut dp, mut dd) = ([0.0; 3], [0.0; 3]);
         let (mut dk, mut dc, mut deta) = (0.0, 0.0, 0.0);
-        match NAMES.iter().position(|&x| x == name) {
+        // The position's and the direction's components (x, …, dz) come first.
+        match self.params().iter().position(|p| p.0 == name) {
             Some(i @ 0..=2) => dp[i] = 1.0,
-            Some(i) => dd = std::array::from_fn(|j| ((j == i - 3) as u8 as f64 - d[j] * d[i - 3]) / n),
-            None if name == "k" => dk = 1.0,
-            None if name == "c" => dc = 1.0,
-            None if name == "loss_factor" => deta = 1.0,
-            None => return Ok(()),
+            Some(i @ 3..=5) => dd = std::array::from_fn(|j| ((j == i - 3) as u8 as f64 - d[j] * d[i - 3]) / n),
+            _ if name == "k" => dk = 1.0,
+            _ if name == "c" => dc = 1.0,
+            _ if name == "loss_factor" => deta = 1.0,
+            _ => return Ok(()),
         }
         let dg = d_point_row(self.at, d, dp, dd);
         rows.add_d_element(super::Field(part, name), g, dg, (self.k, dk), (self.c, dc))?;
