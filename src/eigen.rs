@@ -102,9 +102,16 @@ pub fn mass_factor(a: &Mat<f64>) -> Result<Mat<f64>> {
 }
 
 fn state_form_factored(l_inv: Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<StateForm> {
-    let n = l_inv.nrows();
     let bt = congruence(&l_inv, b);
     let kt = congruence(&l_inv, c);
+    let (matrix, w) = scaled_state_matrix(&kt, &bt);
+    Ok(StateForm { matrix, l_inv, w })
+}
+
+/// The state matrix `[[−B̃, −K̃W⁻¹], [W, 0]]` of `y'' + B̃y' + K̃y = 0`
+/// with `W = diag(√|K̃ᵢᵢ|)` (floored at `1e-16` of the largest), and `W`.
+pub(crate) fn scaled_state_matrix(kt: &Mat<f64>, bt: &Mat<f64>) -> (Mat<f64>, Vec<f64>) {
+    let n = kt.nrows();
     let kmax = (0..n).map(|i| kt[(i, i)].abs()).fold(0.0, f64::max);
     let floor = if kmax > 0.0 { 1e-16 * kmax } else { 1.0 };
     let w: Vec<f64> = (0..n).map(|i| kt[(i, i)].abs().max(floor).sqrt()).collect();
@@ -116,7 +123,7 @@ fn state_form_factored(l_inv: Mat<f64>, b: &Mat<f64>, c: &Mat<f64>) -> Result<St
         }
         s[(n + j, j)] = w[j];
     }
-    Ok(StateForm { matrix: s, l_inv, w })
+    (s, w)
 }
 
 thread_local! {
@@ -124,6 +131,17 @@ thread_local! {
     /// across the solves of a sweep.
     static WORKSPACE: std::cell::RefCell<(usize, faer::dyn_stack::MemBuffer)> =
         std::cell::RefCell::new((0, faer::dyn_stack::MemBuffer::new(faer::dyn_stack::StackReq::EMPTY)));
+}
+
+/// Runs `f` on the thread's workspace, grown first to what `req` needs.
+fn with_workspace<T>(req: faer::dyn_stack::StackReq, f: impl FnOnce(&mut faer::dyn_stack::MemStack) -> T) -> T {
+    WORKSPACE.with(|ws| {
+        let mut ws = ws.borrow_mut();
+        if ws.0 < req.unaligned_bytes_required() {
+            *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
+        }
+        f(faer::dyn_stack::MemStack::new(&mut ws.1))
+    })
 }
 
 /// Real eigen-decomposition of `m` with a per-thread workspace: `(Re λ,
@@ -136,25 +154,19 @@ fn evd_real(m: &Mat<f64>, vectors: bool) -> Result<(Vec<f64>, Vec<f64>, Mat<f64>
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = if vectors { Mat::<f64>::zeros(n, n) } else { Mat::<f64>::zeros(0, 0) };
-    WORKSPACE
-        .with(|ws| {
-            let mut ws = ws.borrow_mut();
-            if ws.0 < req.unaligned_bytes_required() {
-                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
-            }
-            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-            evd::evd_real(
-                m.as_ref(),
-                s_re.as_mut(),
-                s_im.as_mut(),
-                None,
-                if vectors { Some(u.as_mut()) } else { None },
-                faer::Par::Seq,
-                stack,
-                Default::default(),
-            )
-        })
-        .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
+    with_workspace(req, |stack| {
+        evd::evd_real(
+            m.as_ref(),
+            s_re.as_mut(),
+            s_im.as_mut(),
+            None,
+            if vectors { Some(u.as_mut()) } else { None },
+            faer::Par::Seq,
+            stack,
+            Default::default(),
+        )
+    })
+    .map_err(|e| Error::Numerical(format!("eigen-solver: {e:?}")))?;
     let re = (0..n).map(|i| s_re.column_vector()[i]).collect();
     let im = (0..n).map(|i| s_im.column_vector()[i]).collect();
     Ok((re, im, u))
@@ -178,23 +190,17 @@ pub(crate) fn self_adjoint_evd_into(m: faer::MatRef<'_, f64>, s: &mut [f64], u: 
     use faer::linalg::evd::{self, ComputeEigenvectors};
     let n = m.nrows();
     let req = evd::self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, faer::Par::Seq, Default::default());
-    WORKSPACE
-        .with(|ws| {
-            let mut ws = ws.borrow_mut();
-            if ws.0 < req.unaligned_bytes_required() {
-                *ws = (req.unaligned_bytes_required(), faer::dyn_stack::MemBuffer::new(req));
-            }
-            let stack = faer::dyn_stack::MemStack::new(&mut ws.1);
-            evd::self_adjoint_evd(
-                m,
-                faer::diag::DiagMut::from_slice_mut(s),
-                Some(u),
-                faer::Par::Seq,
-                stack,
-                Default::default(),
-            )
-        })
-        .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
+    with_workspace(req, |stack| {
+        evd::self_adjoint_evd(
+            m,
+            faer::diag::DiagMut::from_slice_mut(s),
+            Some(u),
+            faer::Par::Seq,
+            stack,
+            Default::default(),
+        )
+    })
+    .map_err(|e| Error::Numerical(format!("symmetric eigen-solver: {e:?}")))
 }
 
 /// The eigenvalues of a small dense real matrix, without vectors: the
@@ -438,6 +444,27 @@ pub enum RootKind {
     /// The conjugate partner of an oscillatory root, or a real root faster
     /// than `ω_ref` (not resolved by the basis).
     Discarded,
+}
+
+/// The roots by [`classify`]: the oscillatory ones' indices by ascending
+/// `|λ|`, and the real and static ones as `(Re λ, index)` ascending (a
+/// static root as 0).
+pub(crate) fn split_roots(lambda: &[c64], omega_ref: f64) -> (Vec<usize>, Vec<(f64, usize)>) {
+    let kinds = classify(lambda, omega_ref);
+    // |λ| once per root (the sort would take it per comparison).
+    let abs: Vec<f64> = lambda.iter().map(|l| l.norm()).collect();
+    let mut osc: Vec<usize> = (0..lambda.len()).filter(|&i| kinds[i] == RootKind::Oscillatory).collect();
+    osc.sort_by(|&i, &j| abs[i].total_cmp(&abs[j]));
+    let mut real: Vec<(f64, usize)> = Vec::new();
+    for (i, k) in kinds.iter().enumerate() {
+        match k {
+            RootKind::Real => real.push((lambda[i].re, i)),
+            RootKind::Zero => real.push((0.0, i)),
+            _ => {}
+        }
+    }
+    real.sort_by(|a, b| a.0.total_cmp(&b.0));
+    (osc, real)
 }
 
 /// Sorts each eigenvalue: static if `|λ| < √ε·ω_ref`; real if

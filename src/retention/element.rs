@@ -7,8 +7,10 @@ use crate::error::Result;
 
 /// One kind of retention element: its named design parameters, its
 /// validation and its rows over the five root DOFs. Adding an element is one
-/// file implementing this and [`Declared`], and one line in the `elements!`
-/// list of `retention/mod.rs` (which makes [`PartKind`](super::PartKind)).
+/// file declaring it with `element!` (`retention/declare.rs`: the struct,
+/// its input form and its [`Declared`]) and implementing this, and one line
+/// in the `elements!` list of `retention/mod.rs` (which makes
+/// [`PartKind`](super::PartKind)).
 pub trait Element {
     /// The design parameters by name (SI; degrees where the name says so).
     fn params(&self) -> Vec<(&'static str, f64)>;
@@ -120,22 +122,6 @@ pub(crate) fn difference(f: impl Fn(f64) -> [[f64; 5]; 5], v: f64, h: f64, forwa
         })
     })
 }
-
-/// `params` and `set` of an element whose parameters are its `f64` fields.
-macro_rules! fields {
-    ($($name:ident),*) => {
-        fn params(&self) -> Vec<(&'static str, f64)> {
-            vec![$((stringify!($name), self.$name)),*]
-        }
-        fn set(&mut self, name: &str, value: f64) {
-            match name {
-                $(stringify!($name) => self.$name = value,)*
-                _ => {}
-            }
-        }
-    };
-}
-pub(crate) use fields;
 
 /// What a declared parameter holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

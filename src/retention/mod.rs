@@ -4,7 +4,8 @@
 //!
 //! Each element is one type in its own file, behind the [`Element`] trait
 //! (its named parameters, its validation, its rows) and its [`Declared`]
-//! parameters (name, unit, default, doc line, design names: declared once);
+//! parameters (name, unit, default, doc line, design names: declared once,
+//! by `element!`, which makes the struct and its input form from them);
 //! the one `elements!` list below makes the serde-tagged [`PartKind`], both
 //! the model and the input file's `[[retention]]` schema
 //! (`type = "pitch_link"`, then the element's fields), and its
@@ -16,8 +17,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, non_negative, stiffness, Error, Result};
+use crate::error::{finite, non_negative, Error, Result};
 
+mod declare;
 mod element;
 mod flexbeam_modes;
 mod flexbeam_riccati;
@@ -27,8 +29,10 @@ mod profile;
 mod registry;
 mod rows;
 mod shares;
+mod snubber;
 
-pub(crate) use element::{difference, fields};
+pub(crate) use declare::{element, fields};
+pub(crate) use element::difference;
 pub use element::{Declared, Draw, Element, Fallback, Load, Param, Shape, Wrt};
 pub use flexbeam::Profile;
 pub use flexstrap::{d_tension_beam, tension_beam};
@@ -355,30 +359,6 @@ pub(crate) fn loss_factor(part: &str, k: f64, eta: f64) -> Result<()> {
 /// (parallel paths share the tension by their bending alone,
 /// docs/theory.md §3, "Load paths").
 pub const DEFAULT_EA: f64 = f64::INFINITY;
-
-/// Serde's `default` of `ea`: [`DEFAULT_EA`].
-pub(crate) fn default_ea() -> f64 {
-    DEFAULT_EA
-}
-
-/// Serde's `skip_serializing_if` of `ea`: the default.
-pub(crate) fn is_default_ea(x: &f64) -> bool {
-    *x == DEFAULT_EA
-}
-
-/// Serde's `skip_serializing_if` for optional rates: files written before a
-/// field existed and files written now read the same.
-pub(crate) fn is_zero(x: &f64) -> bool {
-    *x == 0.0
-}
-
-/// A snubber's checks: rate `k`, lever, offset and hinge station.
-pub(crate) fn check_snubber(part: &str, k_name: &str, k: f64, lever: f64, h: f64, hinge: f64) -> Result<()> {
-    stiffness(Field(part, k_name), k)?;
-    finite(Field(part, "lever"), lever)?;
-    finite(Field(part, "h"), h)?;
-    finite(Field(part, "hinge"), hinge)
-}
 
 /// `part.param`, formatted only when an error needs it.
 #[derive(Clone, Copy)]
