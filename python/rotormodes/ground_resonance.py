@@ -63,7 +63,8 @@ class GroundResonanceModes:
     ``λ`` (1/s) the fixed-frame roots; ``blade_mode`` and ``harmonic`` each
     mode's blade mode (from 1; 0 for a hub mode) and multiblade harmonic
     (0 collective, 1 cyclic, the reactionless ones above); ``tolerance``
-    (1/s) the stability threshold.
+    (1/s) the stability threshold; ``least`` the label and damping ratio
+    :meth:`least_damped` returns.
     """
 
     rpm: float
