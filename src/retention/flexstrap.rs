@@ -41,7 +41,8 @@ impl Element for Flexstrap {
     fn validate(&self, part: &str) -> Result<()> {
         for (n, v) in self.params() {
             if n != "ea" {
-                positive(Field(part, n), v)?;
+                let key = super::names::declared_key(<Self as super::Declared>::PARAMS, n);
+                positive(Field(part, key), v)?;
             }
         }
         if !(self.ea > 0.0) {

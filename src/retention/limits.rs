@@ -144,7 +144,8 @@ impl super::Retention {
                 };
                 if let Some((lim, what)) = limit {
                     if !(v.abs() <= lim) {
-                        return Err(crate::Error::invalid(super::Field(&p.name, n), v, what));
+                        let key = super::names::input_key(p, n);
+                        return Err(crate::Error::invalid(super::Field(&p.name, key), v, what));
                     }
                 }
             }

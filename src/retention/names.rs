@@ -5,7 +5,10 @@ use crate::error::{Error, Result};
 
 impl Retention {
     /// Names of every design parameter: the bare Table-1 names of the named
-    /// helpers (`k_c`, `delta3_deg`, `h`, `k_y`, …) and `part.param` for all.
+    /// helpers (`k_c`, `delta3_deg`, `h`, `k_y`, `length_f`, …) and
+    /// `part.key` for all, spelt as the builder and the input file spell
+    /// the key (`flexstrap.length`; `flexstrap.length_f`, the Table-1
+    /// spelling, is accepted too).
     pub fn param_names(&self) -> Vec<String> {
         let mut out = Vec::new();
         for p in &self.parts {
@@ -13,7 +16,7 @@ impl Retention {
                 if p.kind.element().shares(n) {
                     out.push(n.to_string());
                 }
-                out.push(format!("{}.{}", p.name, n));
+                out.push(format!("{}.{}", p.name, input_key(p, n)));
             }
         }
         out.sort();
@@ -102,8 +105,24 @@ impl Retention {
 }
 
 pub(super) fn matches_name(p: &Part, param: &str, name: &str) -> bool {
-    (p.kind.element().shares(param) && name == param)
-        || name.strip_prefix(p.name.as_str()).and_then(|r| r.strip_prefix('.')) == Some(param)
+    if p.kind.element().shares(param) && name == param {
+        return true;
+    }
+    let own = name.strip_prefix(p.name.as_str()).and_then(|r| r.strip_prefix('.'));
+    own == Some(param) || own == Some(input_key(p, param))
+}
+
+/// The builder's argument and the input file's key that gives the design
+/// parameter `param` of `p` (`length` for a flexstrap's `length_f`); a key
+/// with several components (a point's `k_x`, …) or none declared is the
+/// parameter's own name.
+pub(crate) fn input_key<'a>(p: &Part, param: &'a str) -> &'a str {
+    declared_key(p.kind.declared(), param)
+}
+
+/// [`input_key`] from an element's declaration.
+pub(crate) fn declared_key<'a>(declared: &[super::Param], param: &'a str) -> &'a str {
+    declared.iter().find(|q| q.design == [param]).map_or(param, |q| q.name)
 }
 
 /// The design parameters of a part, by name.

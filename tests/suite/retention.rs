@@ -428,3 +428,27 @@ fn bad_elements_name_the_element_and_field() {
     k[1][0] = 1.0;
     bad(PartKind::RootStiffness(RootStiffness { k }), "root_stiffness.K");
 }
+
+#[test]
+fn a_flexstrap_parameter_has_the_input_files_spelling() {
+    // One spelling across the builder, the input file and `with_params`:
+    // Case III's flexstrap is written `length = …` and addressed
+    // `flexstrap.length`; the Table-1 names (`length_f`, and
+    // `flexstrap.length_f`) reach the same field.
+    let r = paper::case("III", ModeCounts::default(), &[]).unwrap();
+    let ret = r.retention();
+    let names = ret.param_names();
+    for key in ["length", "ei_lag", "ei_flap", "gj"] {
+        assert!(names.contains(&format!("flexstrap.{key}")), "{names:?}");
+        assert!(!names.contains(&format!("flexstrap.{key}_f")), "{names:?}");
+        assert!(names.contains(&format!("{key}_f")), "{names:?}");
+        assert!(r.to_toml().unwrap().contains(&format!("\n{key} = ")));
+    }
+    assert_eq!(ret.param_unit("flexstrap.length").unwrap(), "m");
+    assert_eq!(ret.param("flexstrap.length").unwrap(), ret.param("length_f").unwrap());
+    let by = |name: &str| ret.with_params(&[(name, 1.2)]).unwrap();
+    assert_eq!(by("flexstrap.length"), by("length_f"));
+    assert_eq!(by("flexstrap.length"), by("flexstrap.length_f"));
+    assert_eq!(by("flexstrap.length").param("length_f").unwrap(), 1.2);
+    assert!(matches!(ret.with_params(&[("flexstrap.lengthx", 1.0)]), Err(Error::UnknownName { .. })));
+}
