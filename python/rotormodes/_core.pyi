@@ -21,9 +21,6 @@ __all__ = [
     "Aerodynamics",
     "Hover",
     "HoverSweep",
-    "_hover",
-    "_hover_sweep",
-    "_hover_sensitivities",
     "Blade",
     "Retention",
     "Rotor",
@@ -32,8 +29,6 @@ __all__ = [
     "paper_case",
     "_bench",
     "_placement",
-    "_sensitivities",
-    "_solve_for",
     "paper_tables",
     "InputError",
     "InputTypeError",
@@ -386,7 +381,6 @@ class Modes:
         self, modes: Iterable[int | str] | None = None, stations: int = 60, fig: Any = None
     ) -> Any: ...
     def _repr_html_(self) -> str: ...
-    def _energy_by_part(self) -> dict[str, Any]: ...
     def energy_by_part(self) -> EnergyByPart: ...
     def __len__(self) -> int: ...
 
@@ -494,16 +488,6 @@ class Rotor:
         threads: int | None = None,
         operating_rpm: float | None = None,
     ) -> Campbell: ...
-    def _campbell(
-        self,
-        rpm: _ArrayLike,
-        n_modes: int | None = None,
-        collective_deg: float | None = None,
-        coning_deg: float | None = None,
-        method: str = "lagrange",
-        threads: int | None = None,
-        operating_rpm: float | None = None,
-    ) -> dict[str, Any]: ...
     def sweep(
         self,
         parameter: str,
@@ -516,18 +500,6 @@ class Rotor:
         coning_deg: float | None = None,
         method: str = "lagrange",
     ) -> Sweep: ...
-    def _sweep(
-        self,
-        parameter: str,
-        values: _ArrayLike,
-        rpm: float | None = None,
-        n_modes: int | None = None,
-        parameter2: str | None = None,
-        values2: _ArrayLike | None = None,
-        collective_deg: float | None = None,
-        coning_deg: float | None = None,
-        method: str = "lagrange",
-    ) -> dict[str, Any]: ...
     def effective_delta3_ratio(
         self,
         rpm: float,
@@ -606,27 +578,6 @@ def _placement(
     rpm_band: _ArrayLike | None = None,
     margin: float | None = None,
     rotor: Rotor | None = None,
-    collective_deg: float | None = None,
-    coning_deg: float | None = None,
-    method: str = "lagrange",
-) -> dict[str, Any]: ...
-def _sensitivities(
-    rotor: Rotor,
-    rpm: float,
-    parameters: Sequence[str] | str,
-    collective_deg: float | None = None,
-    coning_deg: float | None = None,
-    method: str = "lagrange",
-) -> dict[str, Any]: ...
-def _solve_for(
-    rotor: Rotor,
-    parameter: str,
-    mode: str,
-    rpm: float,
-    bounds: tuple[float, float],
-    damping_ratio: float | None = None,
-    frequency: float | None = None,
-    per_rev: float | None = None,
     collective_deg: float | None = None,
     coning_deg: float | None = None,
     method: str = "lagrange",
@@ -773,29 +724,3 @@ class HoverSweep:
         title: str | None = None,
     ) -> Any: ...
     def __len__(self) -> int: ...
-
-def _hover(
-    rotor: Rotor,
-    rpm: float,
-    collective_deg: float,
-    aerodynamics: Aerodynamics,
-    precone_deg: float = 0.0,
-    steady_lag: bool = True,
-) -> Hover: ...
-def _hover_sweep(
-    rotor: Rotor,
-    swept: str,
-    values: _ArrayLike,
-    fixed: float,
-    aerodynamics: Aerodynamics,
-    n_modes: int = 6,
-    precone_deg: float = 0.0,
-) -> HoverSweep: ...
-def _hover_sensitivities(
-    rotor: Rotor,
-    rpm: float,
-    collective_deg: float,
-    aerodynamics: Aerodynamics,
-    parameters: Sequence[str] | str,
-    precone_deg: float = 0.0,
-) -> dict[str, Any]: ...

@@ -1,8 +1,8 @@
 """Energy by part: which retention element (or the blade) each mode loads,
 and which damper dissipates its energy (docs/theory.md §5, "Energy by part").
 
-The shares are computed by the Rust core (``Modes._energy_by_part``); this
-module wraps them with tables and exports.
+The shares are computed by the Rust core (``Modes.energy_by_part``); this
+module's class holds them and gives them tables and exports.
 """
 
 from __future__ import annotations
@@ -115,7 +115,7 @@ class EnergyByPart:
         return pd.DataFrame(rows, columns=cols)
 
     def _repr_html_(self) -> str:
-        from .results import _html_table
+        from ._html import table
 
         cols = list(self._columns(None))
         header = ["part", *(self.kind[i] for i in cols)]
@@ -128,26 +128,4 @@ class EnergyByPart:
             ["damping ratio (energy)", *(f"{self.predicted_damping_ratio[i]:.3e}" for i in cols)]
         )
         notes = [] if self.has_dampers else ["no damper in the retention: nothing dissipates"]
-        return _html_table("Strain energy by part", header, rows, notes)
-
-
-def _energy_by_part(self) -> EnergyByPart:
-    """Energy by part (docs/theory.md §5): for each mode, the share of its
-    strain energy in each retention part and in the blade (elastic and
-    centrifugal), each damper's share of the dissipation, and the damping
-    ratio the energy method predicts. Returns an :class:`EnergyByPart`."""
-    d = self._energy_by_part()
-    return EnergyByPart(
-        parts=list(d["parts"]),
-        kind=list(self.kind),
-        frequency=self.frequency,
-        damping_ratio=self.damping_ratio,
-        strain=d["strain"],
-        viscous=d["viscous"],
-        structural=d["structural"],
-        predicted_damping_ratio=d["predicted_damping_ratio"],
-        has_dampers=bool(d["has_dampers"]),
-    )
-
-
-_core.Modes.energy_by_part = _energy_by_part
+        return table("Strain energy by part", header, rows, notes)

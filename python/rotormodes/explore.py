@@ -27,7 +27,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from .explore_page import _explore
 from .explore_page import app as app  # re-exported: rotormodes.explore.app
 from .explore_page import serve as serve  # re-exported: rotormodes.explore.serve
 
@@ -347,9 +346,6 @@ def mode_rows(modes, n=None) -> list[dict]:
             }
         )
     return rows
-
-
-_core.Rotor.explore = _explore
 
 
 def _top(header: str) -> str:

@@ -265,20 +265,18 @@ def _app(explorer: Explorer, save_path=None):
     return page
 
 
-def _explore(self, hub=None, blades=None, **kw):
-    """The design explorer in a notebook: sliders for every design parameter
-    and the Campbell diagram, damping, mode table, achieved δ3/α2,
-    divergence speed and (with ``hub``: a hub dict or a TOML file's path)
-    the ground-resonance margin of ``blades`` blades, updated on every
-    change (docs/explore.md). ``kw``: the other keywords of
-    :class:`rotormodes.explore.Explorer` (``rpm_max``, ``n_speeds``,
-    ``n_modes``). Returns the Panel layout (shown by Jupyter)."""
+def notebook(rotor, hub=None, blades=None, **kw):
+    """``Rotor.explore``: the design explorer of ``rotor`` in a notebook
+    (sliders for every design parameter and the figures and tables they
+    update, docs/explore.md), with ``hub``, ``blades`` and the other
+    keywords ``kw`` of :class:`rotormodes.explore.Explorer`. Returns the
+    Panel layout (shown by Jupyter)."""
     import panel as pn
 
     from .explore import Explorer
 
     pn.extension()
-    return app(Explorer(self, hub=hub, blades=blades, **kw))
+    return app(Explorer(rotor, hub=hub, blades=blades, **kw))
 
 
 def serve(

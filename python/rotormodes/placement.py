@@ -135,7 +135,7 @@ class Placement:
         return "\n".join(out) + "\n"
 
     def _repr_html_(self) -> str:
-        from .results import _html_table
+        from ._html import table as _html_table
 
         def f(x, spec):
             return "" if x is None else format(x, spec)

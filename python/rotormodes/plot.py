@@ -3,7 +3,7 @@ mode shapes (matplotlib; ``pip install 'rotormodes[plot]'``).
 
 The result types' ``plot`` methods (:meth:`rotormodes.Campbell.plot`,
 :meth:`rotormodes.Sweep.plot`, :meth:`rotormodes.ground_resonance.Coleman.plot`,
-``Modes.plot_shapes``) call the functions here, which may also be called
+``Modes.plot_shapes``, ``HoverSweep.plot``) call the functions here, which may also be called
 directly with the result as first argument.
 
 The figures are made for a design review:
@@ -34,6 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from ._plot_hover import hover_sweep as hover_sweep  # HoverSweep.plot
 
 UNITS = ("rad/s", "Hz", "per_rev")
 

@@ -1,8 +1,9 @@
-"""Result containers for tracked solves (Campbell diagrams, sweeps) and the
-plotting methods of the core result types.
+"""Result containers for tracked solves (Campbell diagrams, sweeps).
 
-The Rust core computes and tracks; the arrays it returns are wrapped here
-and given plots and exports. Nothing numerical is done here.
+The Rust core computes and tracks (``Rotor.campbell``, ``Rotor.sweep``);
+the arrays it returns are wrapped here and given plots
+(:mod:`rotormodes.plot`), HTML tables and exports. Nothing numerical is
+done here.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from . import _html
 from . import plot as _plot
 
 UNITS = ("rad/s", "Hz", "per_rev")
@@ -46,12 +47,6 @@ def collected(messages, along="diagram") -> str:
     head = f"{n} curve{'s' if n != 1 else ''} change name along the {along}"
     head += " (each keeps its name at the reference speed):"
     return "\n  ".join([head, *messages])
-
-
-def _warn_collected(messages, along="diagram") -> None:
-    """One warning for all the name changes of a diagram."""
-    if messages:
-        warnings.warn(collected(messages, along), stacklevel=3)
 
 
 @dataclass(frozen=True)
@@ -220,6 +215,10 @@ class Campbell:
         """Markers of a placement result on the frequency axes."""
         _plot._mark_placement(self, ax, placement, units, lines)
 
+    def _repr_html_(self) -> str:
+        """The Campbell data as an HTML table (:func:`rotormodes._html.campbell`)."""
+        return _html.campbell(self)
+
 
 @dataclass(frozen=True)
 class Sweep:
@@ -309,189 +308,6 @@ class Sweep:
         more than a decade). Returns the (upper) axes."""
         return _plot.sweep(self, ax=ax, quantity=quantity, damping=damping, log=log)
 
-
-def _campbell(
-    self,
-    rpm,
-    n_modes=8,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-    threads=None,
-    operating_rpm=None,
-) -> Campbell:
-    """Campbell diagram: ``n_modes`` modes tracked over ``rpm`` (array) by
-    mass-weighted MAC, the step refined locally at veerings. The curves are
-    the lowest modes at ``operating_rpm`` (default: the rotor's operating
-    speed when it has one, else the highest speed), kept over the whole
-    range even where they are real roots (frequency 0: a rigid mode at rest,
-    an overdamped mode, a divergence). Warns once for the curves whose name changes.
-
-    ``rpm`` in rpm; ``collective_deg``, ``coning_deg`` collective pitch and
-    coning (deg; default the rotor's stored operating point, else 0);
-    ``method`` as in :meth:`Rotor.modes`;
-    ``threads=None`` uses all cores. Returns a :class:`Campbell`.
-    """
-    data = self._campbell(
-        rpm,
-        n_modes=n_modes,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
-        threads=threads,
-        operating_rpm=operating_rpm,
-    )
-    op = operating_rpm if operating_rpm is not None else self.operating["rpm"]
-    c = Campbell(
-        **data,
-        operating_rpm=float(op) if op and op > 0 else None,
-        _source=(self, collective_deg, coning_deg, method),
-    )
-    _warn_collected(c.warnings)
-    return c
-
-
-def _sweep(
-    self,
-    parameter,
-    values,
-    rpm=None,
-    n_modes=8,
-    parameter2=None,
-    values2=None,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-) -> Sweep:
-    """Sweep over a named parameter (any retention parameter; a table's
-    scale such as ``flexbeam.ei_lag_scale`` or ``blade.mass_scale``;
-    ``blade.point_masses[k].mass``; ``rpm``, ``collective_deg``,
-    ``coning_deg``), optionally on a grid with a second
-    one; modes tracked like the Campbell diagram (the curves are the lowest
-    modes at the first value). Returns a :class:`Sweep`.
-
-    ``values`` (and ``values2`` of ``parameter2``) in the parameter's SI unit
-    (deg for ``_deg``, rpm for ``rpm``); ``rpm``: the rotor speed where
-    ``rpm`` is not swept (default the rotor's operating speed, else 0);
-    ``n_modes`` curves; ``collective_deg``, ``coning_deg`` (deg; default the
-    rotor's stored operating point, else 0);
-    ``method`` as in :meth:`Rotor.modes`."""
-    data = self._sweep(
-        parameter,
-        values,
-        rpm=rpm,
-        n_modes=n_modes,
-        parameter2=parameter2,
-        values2=values2,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
-    )
-    s = Sweep(**data)
-    _warn_collected(s.warnings, along="sweep")
-    return s
-
-
-def _plot_shapes(self, modes=None, stations=60, fig=None):
-    """Complex mode shapes in the style of the paper's Fig. 6: ``v`` and
-    ``w`` (m) and ``φ`` (deg) along the span from the attachment, real parts
-    dashed and imaginary parts solid, one panel per component. ``modes``:
-    indices or names ("lag 1"); default the first three; ``stations``: the
-    number of points along the span; ``fig``: a matplotlib figure to draw
-    in (a new one when None). Returns the figure
-    (:func:`rotormodes.plot.shapes`).
-    """
-    return _plot.shapes(self, modes=modes, stations=stations, fig=fig)
-
-
-def _html_table(caption, header, rows, notes=()) -> str:
-    """An HTML table (escaped text) for notebooks' rich display."""
-    from html import escape
-
-    head = "".join(f"<th>{escape(str(h))}</th>" for h in header)
-    body = "".join(
-        "<tr>" + "".join(f"<td>{escape(str(c))}</td>" for c in row) + "</tr>" for row in rows
-    )
-    tail = "".join(f"<p><small>{escape(n)}</small></p>" for n in notes)
-    return (
-        f"<table><caption>{escape(caption)}</caption><thead><tr>{head}</tr></thead>"
-        f"<tbody>{body}</tbody></table>{tail}"
-    )
-
-
-def _fmt(x, spec=".4f") -> str:
-    return "—" if not np.isfinite(x) else format(float(x), spec)
-
-
-def _modes_html(self) -> str:
-    """The mode table as HTML (Jupyter's rich display): name, natural
-    frequency (rad/s, Hz), per rev, damping ratio, converged."""
-    per_rev = self.per_rev
-    rows = [
-        (
-            i + 1,
-            self.labels[i],
-            _fmt(self.frequency[i]),
-            _fmt(self.frequency_hz[i]),
-            "—" if per_rev is None else _fmt(per_rev[i], ".3f"),
-            _fmt(self.damping_ratio[i], ".3e"),
-            "yes" if self.converged[i] else "no (add modes)",
-        )
-        for i in range(len(self))
-    ]
-    caption = (
-        f"Modes at {self.rpm:g} rpm ({self.omega:.3f} rad/s), collective "
-        f"{self.collective_deg:g} deg, coning {self.coning_deg:g} deg"
-    )
-    header = ["#", "mode", "frequency (rad/s)", "frequency (Hz)", "per rev", "damping ratio"]
-    notes = list(self.warnings)
-    if self.n_zero_roots:
-        notes.append(f"{self.n_zero_roots} zero root(s) not listed")
-    return _html_table(caption, [*header, "converged"], rows, notes)
-
-
-def _tracked_html(caption, name, values, frequency, damping, kind, warnings_) -> str:
-    header = [name] + [f"{k} (rad/s)" for k in kind] + [f"{k} ζ" for k in kind]
-    rows = [
-        [_fmt(v, "g"), *(_fmt(f) for f in frequency[i]), *(_fmt(z, ".3e") for z in damping[i])]
-        for i, v in enumerate(values)
-    ]
-    return _html_table(caption, header, rows, warnings_)
-
-
-def _campbell_html(self) -> str:
-    """The Campbell data as an HTML table: one row per rotor speed (rpm),
-    each curve's natural frequency (rad/s) and damping ratio."""
-    caption = f"Campbell diagram: {len(self.kind)} curves over {len(self.rpm)} speeds"
-    return _tracked_html(
-        caption,
-        "rpm",
-        self.rpm,
-        self.frequency,
-        self.damping_ratio,
-        self.kind,
-        self.warnings,
-    )
-
-
-def _sweep_html(self) -> str:
-    """The sweep as an HTML table: one row per parameter value, each curve's
-    natural frequency (rad/s) and damping ratio (the first ``values2`` row
-    of a two-parameter grid, whose size the caption gives)."""
-    freq = self.frequency if self.frequency.ndim == 2 else self.frequency[0]
-    zeta = self.damping_ratio if self.damping_ratio.ndim == 2 else self.damping_ratio[0]
-    caption = f"Sweep of {self.parameter}"
-    if self.values2 is not None:
-        caption += f" at {self.parameter2} = {self.values2[0]:g} (of {len(self.values2)} values)"
-    return _tracked_html(caption, self.parameter, self.values, freq, zeta, self.kind, self.warnings)
-
-
-Campbell._repr_html_ = _campbell_html  # type: ignore[attr-defined]
-Sweep._repr_html_ = _sweep_html  # type: ignore[attr-defined]
-
-# The core's types take their Python-side methods here (the bindings only
-# convert; the wrapping and plotting live in Python).
-_core.Rotor.campbell = _campbell
-_core.Rotor.sweep = _sweep
-_core.Modes.plot_shapes = _plot_shapes
-_core.Modes._repr_html_ = _modes_html
+    def _repr_html_(self) -> str:
+        """The sweep as an HTML table (:func:`rotormodes._html.sweep`)."""
+        return _html.sweep(self)

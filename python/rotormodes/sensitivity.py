@@ -1,5 +1,6 @@
-"""Design sensitivities (docs/theory.md §8): the Rust core differentiates,
-this module wraps its arrays and gives them tables and exports."""
+"""Design sensitivities (docs/theory.md §8): the Rust core differentiates
+(``Rotor.sensitivities``, ``Rotor.solve_for``, ``Rotor.hover_sensitivities``),
+this module's classes hold its arrays and give them tables and exports."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ from typing import NamedTuple
 import numpy as np
 
 from . import _core
-from .results import _fmt, _html_table, _warn
+from ._html import fmt as _fmt
+from ._html import table as _html_table
 
 
 class Normalized(NamedTuple):
@@ -172,38 +174,6 @@ class Sensitivities:
         return _html_table(caption, header, rows, self.warnings)
 
 
-def _sensitivities(
-    self,
-    rpm,
-    parameters,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-) -> Sensitivities:
-    """Design sensitivities of every mode at ``rpm`` with respect to
-    ``parameters``: any name of ``Retention.params`` (``k_xi``,
-    ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
-    ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
-    (docs/theory.md §8; by central differences of the solve, with a
-    warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg;
-    None: the rotor's stored operating point, else 0),
-    with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
-    ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
-    masked entries. Returns a :class:`Sensitivities`."""
-    data = _core._sensitivities(
-        self,
-        rpm,
-        parameters,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
-    )
-    data["_table"] = data.pop("table")
-    s = Sensitivities(**data)
-    _warn(s.warnings)
-    return s
-
-
 @dataclass(frozen=True)
 class Solved:
     """The result of ``Rotor.solve_for``: ``parameter`` at ``value`` puts
@@ -236,52 +206,3 @@ def _pair(field, value):
 
 def _is_number(x):
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
-
-
-def _solve_for(
-    self,
-    parameter,
-    mode="lag 1",
-    damping_ratio=None,
-    frequency=None,
-    per_rev=None,
-    *,
-    rpm,
-    bounds,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-) -> Solved:
-    """The value of ``parameter`` (a retention parameter name, ``rpm``,
-    ``collective_deg`` or ``coning_deg``) in ``bounds = (lo, hi)`` at which
-    the mode named ``mode`` meets exactly one target: ``damping_ratio``,
-    ``frequency`` (rad/s) or ``per_rev``. Newton's method on the analytic
-    derivative (``Rotor.sensitivities``), bracketed by the bounds (a step
-    leaving the bracket bisects). Raises ``InputError`` when the target is
-    not between the values at the bounds. Returns a :class:`Solved`."""
-    if not isinstance(parameter, str):
-        raise _core.InputTypeError(
-            f"`parameter`: expected a parameter name (str), got {parameter!r}"
-        )
-    if not isinstance(mode, str):
-        raise _core.InputTypeError(
-            f"`mode`: expected a mode name such as 'lag 1' (str), got {mode!r}"
-        )
-    data = _core._solve_for(
-        self,
-        parameter,
-        mode,
-        rpm,
-        _pair("bounds", bounds),
-        damping_ratio=damping_ratio,
-        frequency=frequency,
-        per_rev=per_rev,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
-    )
-    return Solved(**data)
-
-
-_core.Rotor.sensitivities = _sensitivities
-_core.Rotor.solve_for = _solve_for

@@ -5,63 +5,13 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::blade_geometry::{extras, masses, masses_out};
+use super::blade_geometry::{basis_arg, basis_arg_at, extras, masses, masses_out, scalar_extras};
 use super::convert::{array, num, operating, opt_modes, type_err, vec1};
+use super::pycall::{call, kwargs};
 use super::retention::Retention;
-use crate::blade::{Basis, Blade as CoreBlade, SectionExtras, Sections};
+use crate::blade::{Blade as CoreBlade, Sections};
 use crate::retention::Retention as CoreRetention;
 use crate::rotor::Rotor as CoreRotor;
-
-/// `basis=` (a name, default the crate's default basis) and `reference_rpm=`.
-fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, PyAny>>) -> PyResult<Basis> {
-    basis_arg_at(basis, reference_rpm, None, None)
-}
-
-/// As [`basis_arg`] with `reference_collective_deg=`, `reference_coning_deg=`.
-fn basis_arg_at(
-    basis: Option<&Bound<'_, PyAny>>,
-    reference_rpm: Option<&Bound<'_, PyAny>>,
-    reference_collective_deg: Option<&Bound<'_, PyAny>>,
-    reference_coning_deg: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Basis> {
-    let opt = |field: &str, v: Option<&Bound<'_, PyAny>>| -> PyResult<Option<f64>> {
-        match v {
-            Some(r) if !r.is_none() => Ok(Some(num(field, r)?)),
-            _ => Ok(None),
-        }
-    };
-    let rpm = opt("reference_rpm", reference_rpm)?;
-    let coll = opt("reference_collective_deg", reference_collective_deg)?;
-    let cone = opt("reference_coning_deg", reference_coning_deg)?;
-    let name = match basis {
-        Some(b) if !b.is_none() => b.extract::<String>().map_err(|_| type_err("basis", "a string", b))?,
-        _ if rpm.is_some() || coll.is_some() || cone.is_some() => "enriched".to_string(),
-        _ => Basis::default().name().to_string(),
-    };
-    Ok(Basis::parse_at(&name, rpm, coll, cone)?)
-}
-
-/// One value each (a uniform blade's offsets and axial stiffness).
-fn scalar_extras(
-    cg_offset: Option<&Bound<'_, PyAny>>,
-    tension_offset: Option<&Bound<'_, PyAny>>,
-    shear_offset: Option<&Bound<'_, PyAny>>,
-    ea: Option<&Bound<'_, PyAny>>,
-) -> PyResult<SectionExtras> {
-    let one = |f: &str, o: Option<&Bound<'_, PyAny>>| -> PyResult<Vec<f64>> {
-        match o {
-            Some(v) if !v.is_none() => Ok(vec![num(f, v)?]),
-            _ => Ok(vec![]),
-        }
-    };
-    Ok(SectionExtras {
-        cg_offset: one("cg_offset", cg_offset)?,
-        tension_offset: one("tension_offset", tension_offset)?,
-        shear_offset: one("shear_offset", shear_offset)?,
-        ea: one("ea", ea)?,
-        inertia_twist_deg: vec![],
-    })
-}
 
 /// A rotor blade outboard of its attachment point (SI units).
 ///
@@ -279,6 +229,107 @@ impl Blade {
             CoreBlade::from_parts(r, a, sections, x, masses(point_masses)?, modes, basis_arg(basis, reference_rpm)?)?;
         super::warn_implausible(py, inner.implausible())?;
         Ok(Blade { inner })
+    }
+
+    /// A blade from a BModes deck (``path``: the main ``.bmi`` file; its
+    /// section-properties file is found relative to it).
+    ///
+    /// Uses the tip radius ``radius`` (m), ``hub_rad`` as the attachment (m),
+    /// every section column with its multiplier (span fraction, structural
+    /// twist and inertia twist in deg, mass per length kg/m, flap and lag mass
+    /// moments of inertia per length kg·m, flap and lag bending stiffnesses and
+    /// the torsion stiffness N·m², axial stiffness N, c.g., shear-centre and
+    /// tension-centre offsets m) and the tip mass (kg) at the tip with its
+    /// chordwise (``cm_loc``) and axial (``cm_axial``) offsets (m) and its
+    /// inertias ``izz_tip`` (torsion), ``iyy_tip`` (flap), ``ixx_tip`` (lag)
+    /// (kg·m²), as BModes' user guide (NREL/TP-500-39133) defines them. The
+    /// axial stiffness is carried (``Blade.sections["ea"]``): the blade stays
+    /// inextensible. ``modes``: (lag, flap, torsion) mode counts; ``basis``:
+    /// passed to the Blade constructor when given. Fields our model does not
+    /// carry (the tip mass's products of inertia) raise one
+    /// :class:`~rotormodes.InputError` listing each with its file and line,
+    /// unless named in ``ignore`` (which drops any field knowingly). The
+    /// rotor-level fields are read by :meth:`Rotor.from_bmodes`.
+    #[staticmethod]
+    #[pyo3(signature = (path, modes=None, basis=None, ignore=None))]
+    #[pyo3(text_signature = "(path, modes=None, basis=None, ignore=())")]
+    fn from_bmodes<'py>(
+        path: &Bound<'py, PyAny>,
+        modes: Option<&Bound<'py, PyAny>>,
+        basis: Option<&Bound<'py, PyAny>>,
+        ignore: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = path.py();
+        call(py, "formats.bmodes", "blade_from_bmodes", (path,), Some(&kwargs!(py, modes, basis, ignore)))
+    }
+
+    /// A blade from an OpenFAST ElastoDyn blade file: span fraction
+    /// ``BlFract``, structural twist ``StrcTwst`` (deg), mass per length
+    /// ``BMassDen`` (kg/m) scaled by ``AdjBlMs``, flap and edge stiffness
+    /// ``FlpStff``, ``EdgStff`` (N·m²) scaled by ``AdjFlSt``, ``AdjEdSt``.
+    ///
+    /// ElastoDyn has no torsion data: ``gj`` (N·m²) and the mass moments of
+    /// inertia per length ``i_yy``, ``i_zz`` (kg·m) must be given, each a
+    /// number or an array over the file's stations, unless the file has the
+    /// FAST v7 columns ``GJStff``, ``FlpIner``, ``EdgIner``; those files' axial
+    /// stiffness ``EAStff`` (N) is carried, the edgewise c.g. offset
+    /// ``EdgcgOf`` and elastic-axis offset ``EdgEAOf`` (the shear and tension
+    /// centre) are read as the section offsets (m); their flapwise offsets,
+    /// ``Alpha``, ``PrecrvRef`` and ``PreswpRef`` are refused when nonzero, in
+    /// one error with the structural damping. ``path`` may be the main
+    /// ElastoDyn file, whose ``TipRad`` and ``HubRad`` (m) give the radius and
+    /// the attachment and whose ``BldFile(1)`` names the blade file; for a
+    /// blade file give ``radius`` and ``attachment`` (m). ElastoDyn's
+    /// structural damping (``BldFlDmp``, ``BldEdDmp``, % of critical of its
+    /// own assumed modes) is not in our model: nonzero values raise unless
+    /// named in ``ignore``; the modal stiffness tuners must be 1. The
+    /// ``PitchAxis`` column (aerodynamic layout) and ElastoDyn's mode-shape
+    /// polynomials (its results, not properties) are not used. ``modes``:
+    /// (lag, flap, torsion) mode counts; ``basis``: "cantilever" or
+    /// "enriched", passed to the Blade constructor when given.
+    #[staticmethod]
+    #[pyo3(signature = (path, *, gj=None, i_yy=None, i_zz=None, radius=None, attachment=None, modes=None, basis=None, ignore=None))]
+    #[pyo3(
+        text_signature = "(path, *, gj=None, i_yy=None, i_zz=None, radius=None, attachment=None, modes=None, basis=None, ignore=())"
+    )]
+    #[allow(clippy::too_many_arguments)]
+    fn from_elastodyn<'py>(
+        path: &Bound<'py, PyAny>,
+        gj: Option<&Bound<'py, PyAny>>,
+        i_yy: Option<&Bound<'py, PyAny>>,
+        i_zz: Option<&Bound<'py, PyAny>>,
+        radius: Option<&Bound<'py, PyAny>>,
+        attachment: Option<&Bound<'py, PyAny>>,
+        modes: Option<&Bound<'py, PyAny>>,
+        basis: Option<&Bound<'py, PyAny>>,
+        ignore: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = path.py();
+        let kw = kwargs!(py, gj, i_yy, i_zz, radius, attachment, modes, basis, ignore);
+        call(py, "formats.elastodyn", "blade_from_elastodyn", (path,), Some(&kw))
+    }
+
+    /// Writes the blade as a BModes deck: ``path`` (the ``.bmi`` file) and
+    /// ``<stem>_sec_props.dat`` beside it. ``rpm`` (rpm) and ``hub_conn`` (1
+    /// cantilevered, 4 pinned) are written to the deck's general block;
+    /// ``n_el`` is BModes' number of beam elements (its discretization, evenly
+    /// spaced). The offsets, the inertia twist and the axial stiffness are
+    /// written as the blade carries them (an infinite axial stiffness as 1e6
+    /// times the largest bending stiffness over the length squared: effectively
+    /// inextensible); a point mass at the tip as the tip mass, with its
+    /// chordwise and axial offsets and inertias. Point masses elsewhere, or
+    /// with an offset normal to the chord, cannot be written. Returns ``path``.
+    #[pyo3(signature = (path, rpm=None, hub_conn=None, n_el=None))]
+    #[pyo3(text_signature = "($self, path, rpm=0.0, hub_conn=1, n_el=40)")]
+    fn to_bmodes<'py>(
+        slf: &Bound<'py, Self>,
+        path: &Bound<'py, PyAny>,
+        rpm: Option<&Bound<'py, PyAny>>,
+        hub_conn: Option<&Bound<'py, PyAny>>,
+        n_el: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        call(py, "formats.bmodes_writer", "blade_to_bmodes", (slf, path), Some(&kwargs!(py, rpm, hub_conn, n_el)))
     }
 
     /// Pickling: the blade travels as its exact TOML section table.

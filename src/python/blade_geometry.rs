@@ -1,13 +1,13 @@
 //! Arguments of the section offsets and of point masses with geometry
-//! (docs/theory.md §2, "Section offsets and point masses"): conversion only,
-//! the checks are the core's.
+//! (docs/theory.md §2, "Section offsets and point masses") and of the
+//! basis: conversion only, the checks are the core's.
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use super::convert::{array, num, triple, type_err};
 use super::InputError;
-use crate::blade::{PointMass, SectionExtras};
+use crate::blade::{Basis, PointMass, SectionExtras};
 
 /// A column given as a number (every station) or an array (one per station).
 pub(crate) fn column(field: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
@@ -114,4 +114,55 @@ pub(crate) fn masses_out<'py>(py: Python<'py>, masses: &[PointMass]) -> PyResult
         list.append(d)?;
     }
     Ok(list)
+}
+
+/// `basis=` (a name, default the crate's default basis) and `reference_rpm=`.
+pub(crate) fn basis_arg(basis: Option<&Bound<'_, PyAny>>, reference_rpm: Option<&Bound<'_, PyAny>>) -> PyResult<Basis> {
+    basis_arg_at(basis, reference_rpm, None, None)
+}
+
+/// As [`basis_arg`] with `reference_collective_deg=`, `reference_coning_deg=`.
+pub(crate) fn basis_arg_at(
+    basis: Option<&Bound<'_, PyAny>>,
+    reference_rpm: Option<&Bound<'_, PyAny>>,
+    reference_collective_deg: Option<&Bound<'_, PyAny>>,
+    reference_coning_deg: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Basis> {
+    let opt = |field: &str, v: Option<&Bound<'_, PyAny>>| -> PyResult<Option<f64>> {
+        match v {
+            Some(r) if !r.is_none() => Ok(Some(num(field, r)?)),
+            _ => Ok(None),
+        }
+    };
+    let rpm = opt("reference_rpm", reference_rpm)?;
+    let coll = opt("reference_collective_deg", reference_collective_deg)?;
+    let cone = opt("reference_coning_deg", reference_coning_deg)?;
+    let name = match basis {
+        Some(b) if !b.is_none() => b.extract::<String>().map_err(|_| type_err("basis", "a string", b))?,
+        _ if rpm.is_some() || coll.is_some() || cone.is_some() => "enriched".to_string(),
+        _ => Basis::default().name().to_string(),
+    };
+    Ok(Basis::parse_at(&name, rpm, coll, cone)?)
+}
+
+/// One value each (a uniform blade's offsets and axial stiffness).
+pub(crate) fn scalar_extras(
+    cg_offset: Option<&Bound<'_, PyAny>>,
+    tension_offset: Option<&Bound<'_, PyAny>>,
+    shear_offset: Option<&Bound<'_, PyAny>>,
+    ea: Option<&Bound<'_, PyAny>>,
+) -> PyResult<SectionExtras> {
+    let one = |f: &str, o: Option<&Bound<'_, PyAny>>| -> PyResult<Vec<f64>> {
+        match o {
+            Some(v) if !v.is_none() => Ok(vec![num(f, v)?]),
+            _ => Ok(vec![]),
+        }
+    };
+    Ok(SectionExtras {
+        cg_offset: one("cg_offset", cg_offset)?,
+        tension_offset: one("tension_offset", tension_offset)?,
+        shear_offset: one("shear_offset", shear_offset)?,
+        ea: one("ea", ea)?,
+        inertia_twist_deg: vec![],
+    })
 }

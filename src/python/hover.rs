@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::convert::{array, num, type_err, vec1};
+use super::pycall::kwargs;
 use super::rotor::Rotor;
 use super::InputError;
 use crate::aero::{self, Chord};
@@ -392,6 +393,22 @@ impl HoverSweep {
     fn warnings(&self) -> Vec<String> {
         self.inner.warnings.clone()
     }
+    /// The damping ratio of the lag curves (or of ``modes``: curve indices)
+    /// against the swept value, the zero line and each crossing of it (the
+    /// stability boundary) marked, on ``ax`` (a new figure when None) with
+    /// ``title``. Returns the matplotlib Axes; ``path`` saves the figure (PNG)
+    /// (:func:`rotormodes.plot.hover_sweep`).
+    #[pyo3(signature = (modes=None, ax=None, path=None, title=None))]
+    fn plot<'py>(
+        slf: &Bound<'py, Self>,
+        modes: Option<&Bound<'py, PyAny>>,
+        ax: Option<&Bound<'py, PyAny>>,
+        path: Option<&Bound<'py, PyAny>>,
+        title: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        super::pycall::call(py, "plot", "hover_sweep", (slf,), Some(&kwargs!(py, modes, ax, path, title)))
+    }
     fn __len__(&self) -> usize {
         self.inner.values.len()
     }
@@ -405,10 +422,8 @@ impl HoverSweep {
     }
 }
 
-/// Data of `Rotor.hover`.
-#[pyfunction]
-#[pyo3(signature = (rotor, rpm, collective_deg, aerodynamics, precone_deg=0.0, steady_lag=true))]
-pub(crate) fn _hover(
+/// `Rotor.hover`.
+pub(crate) fn hover_modes(
     py: Python<'_>,
     rotor: &Bound<'_, PyAny>,
     rpm: &Bound<'_, PyAny>,
@@ -427,12 +442,11 @@ pub(crate) fn _hover(
     Ok(Hover { inner: h })
 }
 
-/// Data of `Rotor.hover_stability` (`swept="collective_deg"`, `fixed` the
-/// rpm) and `Rotor.hover_campbell` (`swept="rpm"`, `fixed` the collective).
-#[pyfunction]
-#[pyo3(signature = (rotor, swept, values, fixed, aerodynamics, n_modes=6, precone_deg=0.0))]
+/// `Rotor.hover_stability` (`swept="collective_deg"`, `fixed` the rpm) and
+/// `Rotor.hover_campbell` (`swept="rpm"`, `fixed` the collective), the
+/// sweep's notes shown as warnings.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn _hover_sweep(
+pub(crate) fn hover_sweep(
     py: Python<'_>,
     rotor: &Bound<'_, PyAny>,
     swept: &str,
@@ -457,13 +471,12 @@ pub(crate) fn _hover_sweep(
     };
     let inner = &rotor.get().inner;
     let s = py.detach(|| inner.hover_sweep(kind, &vals, &base, &air, n_modes))?;
+    super::pycall::warn(py, &s.warnings)?;
     Ok(HoverSweep { inner: s })
 }
 
-/// Data of `Rotor.hover_sensitivities` (wrapped by `rotormodes.Sensitivities`).
-#[pyfunction]
-#[pyo3(signature = (rotor, rpm, collective_deg, aerodynamics, parameters, precone_deg=0.0))]
-pub(crate) fn _hover_sensitivities<'py>(
+/// `Rotor.hover_sensitivities` (a `rotormodes.Sensitivities`).
+pub(crate) fn hover_sensitivities<'py>(
     py: Python<'py>,
     rotor: &Bound<'py, PyAny>,
     rpm: &Bound<'py, PyAny>,
@@ -471,7 +484,7 @@ pub(crate) fn _hover_sensitivities<'py>(
     aerodynamics: &Bound<'py, PyAny>,
     parameters: &Bound<'py, PyAny>,
     precone_deg: f64,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let rotor = rotor_of(rotor)?;
     let point =
         HoverPoint { rpm: num("rpm", rpm)?, collective_deg: num("collective_deg", collective_deg)?, precone_deg };
@@ -482,15 +495,12 @@ pub(crate) fn _hover_sensitivities<'py>(
         let refs: Vec<&str> = params.iter().map(String::as_str).collect();
         inner.hover_sensitivities(&point, &air, &refs)
     })?;
-    super::sensitivity::sensitivities_dict(py, &s, point.rpm, point.collective_deg, precone_deg)
+    super::sensitivity::sensitivities_result(py, &s, point.rpm, point.collective_deg, precone_deg)
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(_hover_sensitivities, m)?)?;
     m.add_class::<Aerodynamics>()?;
     m.add_class::<Hover>()?;
     m.add_class::<HoverSweep>()?;
-    m.add_function(wrap_pyfunction!(_hover, m)?)?;
-    m.add_function(wrap_pyfunction!(_hover_sweep, m)?)?;
     Ok(())
 }

@@ -10,9 +10,11 @@ mod hover;
 mod modes;
 mod paper_data;
 mod placement;
+mod pycall;
 mod results;
 mod retention;
 mod rotor;
+mod rotor_ops;
 mod sensitivity;
 
 use pyo3::create_exception;
@@ -127,8 +129,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<modes::Modes>()?;
     m.add_class::<ground_resonance::GroundResonance>()?;
     m.add_function(wrap_pyfunction!(paper_case, m)?)?;
-    m.add_function(wrap_pyfunction!(sensitivity::_sensitivities, m)?)?;
-    m.add_function(wrap_pyfunction!(sensitivity::_solve_for, m)?)?;
     paper_data::register(m)?;
     hover::register(m)?;
     placement::register(m)?;

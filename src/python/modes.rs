@@ -6,6 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use super::convert::{array, vec1};
+use super::pycall::{call, kwargs};
 use crate::modes::Modes as CoreModes;
 
 /// Modes at one operating point, sorted by natural frequency.
@@ -176,9 +177,11 @@ impl Modes {
     fn blade_length(&self) -> f64 {
         self.inner.blade().length()
     }
-    /// Energy by part as plain data (wrapped by `rotormodes.EnergyByPart`
-    /// in `Modes.energy_by_part`; docs/theory.md §5).
-    fn _energy_by_part<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    /// Energy by part (docs/theory.md §5): for each mode, the share of its
+    /// strain energy in each retention part and in the blade (elastic and
+    /// centrifugal), each damper's share of the dissipation, and the damping
+    /// ratio the energy method predicts. Returns an :class:`EnergyByPart`.
+    fn energy_by_part<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let e = self.inner.energy_by_part()?;
         let grid = |v: &Vec<Vec<f64>>| {
             let c = e.columns.len();
@@ -186,12 +189,37 @@ impl Modes {
         };
         let out = pyo3::types::PyDict::new(py);
         out.set_item("parts", e.columns.clone())?;
+        out.set_item("kind", self.kind())?;
+        out.set_item("frequency", self.frequency(py))?;
+        out.set_item("damping_ratio", self.damping_ratio(py))?;
         out.set_item("strain", grid(&e.strain))?;
         out.set_item("viscous", grid(&e.viscous))?;
         out.set_item("structural", grid(&e.structural))?;
         out.set_item("predicted_damping_ratio", vec1(py, e.predicted_damping_ratio.clone()))?;
         out.set_item("has_dampers", e.has_dampers)?;
-        Ok(out)
+        call(py, "energy", "EnergyByPart", (), Some(&out))
+    }
+    /// Complex mode shapes in the style of the paper's Fig. 6: ``v`` and
+    /// ``w`` (m) and ``φ`` (deg) along the span from the attachment, real parts
+    /// dashed and imaginary parts solid, one panel per component. ``modes``:
+    /// indices or names ("lag 1"); default the first three; ``stations``: the
+    /// number of points along the span; ``fig``: a matplotlib figure to draw
+    /// in (a new one when None). Returns the figure
+    /// (:func:`rotormodes.plot.shapes`).
+    #[pyo3(signature = (modes=None, stations=None, fig=None), text_signature = "($self, modes=None, stations=60, fig=None)")]
+    fn plot_shapes<'py>(
+        slf: &Bound<'py, Self>,
+        modes: Option<&Bound<'py, PyAny>>,
+        stations: Option<&Bound<'py, PyAny>>,
+        fig: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        call(py, "plot", "shapes", (slf,), Some(&kwargs!(py, modes, stations, fig)))
+    }
+    /// The mode table as HTML (Jupyter's rich display): name, natural
+    /// frequency (rad/s, Hz), per rev, damping ratio, converged.
+    fn _repr_html_<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        call(slf.py(), "_html", "modes", (slf,), None)
     }
     fn __len__(&self) -> usize {
         self.inner.len()

@@ -6,50 +6,12 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::blade::Blade;
-use super::convert::{array, count, dict_params, maybe_num, mode_counts, num, operating, operating_on, type_err, vec1};
+use super::convert::{dict_params, maybe_num, mode_counts, num, operating_on, type_err};
 use super::modes::Modes;
+use super::pycall::{call, kwargs};
 use super::retention::Retention;
-use super::InputError;
-use crate::blade::ModeCounts;
-use crate::error::Error;
-use crate::retention::Retention as CoreRetention;
-use crate::rotor::{Operating, Rotor as CoreRotor};
+use crate::rotor::Rotor as CoreRotor;
 use crate::Method;
-
-pub(crate) fn designs_arg(
-    rotor: &CoreRotor,
-    rpm: &Bound<'_, PyAny>,
-    params: Option<&Bound<'_, PyDict>>,
-    collective_deg: Option<&Bound<'_, PyAny>>,
-    coning_deg: Option<&Bound<'_, PyAny>>,
-) -> PyResult<(crate::batch::Designs, Operating)> {
-    let mut names = vec![];
-    let mut cols: Vec<Vec<f64>> = vec![];
-    let mut op = operating_on(rotor, None, collective_deg, coning_deg)?;
-    // A number (a 0-d array included), not a 1-element array.
-    let ndim = rpm.getattr("ndim").ok().and_then(|d| d.extract::<usize>().ok()).unwrap_or(0);
-    if ndim == 0 && rpm.extract::<f64>().is_ok() && !rpm.is_instance_of::<pyo3::types::PyBool>() {
-        op.rpm = num("rpm", rpm)?;
-    } else {
-        names.push("rpm".to_string());
-        cols.push(array("rpm", rpm)?);
-    }
-    if let Some(d) = params {
-        for (k, v) in d.iter() {
-            let k: String = k.extract()?;
-            cols.push(array(&k, &v)?);
-            names.push(k);
-        }
-    }
-    let n = cols.iter().map(|c| c.len()).max().unwrap_or(1);
-    for (name, c) in names.iter().zip(&cols) {
-        if c.len() != n {
-            return Err(Error::LengthMismatch { field: name.clone(), got: c.len(), expected: n }.into());
-        }
-    }
-    let values = (0..n).map(|i| cols.iter().map(|c| c[i]).collect()).collect();
-    Ok((crate::batch::Designs { names, values }, op))
-}
 
 /// A blade on its root retention system (clamped when `retention` is None).
 ///
@@ -74,19 +36,7 @@ impl Rotor {
     #[new]
     #[pyo3(signature = (blade, retention=None))]
     fn new(blade: &Bound<'_, PyAny>, retention: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let blade = blade.cast::<Blade>().map_err(|_| type_err("blade", "a rotormodes.Blade", blade))?;
-        let ret = match retention {
-            None => CoreRetention::clamped(),
-            Some(r) if r.is_none() => CoreRetention::clamped(),
-            Some(r) => r
-                .cast::<Retention>()
-                .map_err(|_| type_err("retention", "a rotormodes.Retention", r))?
-                .borrow()
-                .inner
-                .clone(),
-        };
-        ret.check_blade(&blade.get().inner)?;
-        Ok(Rotor { inner: CoreRotor::new(blade.get().inner.clone(), ret) })
+        Rotor::new_of(blade, retention)
     }
 
     /// Modes at `rpm` (≥ 0), collective and coning in degrees. `method` is
@@ -98,23 +48,13 @@ impl Rotor {
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange", check=false))]
     fn modes(
         &self,
-        py: Python<'_>,
         rpm: &Bound<'_, PyAny>,
         collective_deg: Option<&Bound<'_, PyAny>>,
         coning_deg: Option<&Bound<'_, PyAny>>,
         method: &str,
         check: bool,
     ) -> PyResult<Modes> {
-        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-        let method = Method::parse(method)?;
-        let rotor = &self.inner;
-        op.check()?;
-        super::warn_speed(py, rotor, [op.rpm])?;
-        if check {
-            return Ok(Modes { inner: py.detach(|| rotor.modes_checked(&op, method))? });
-        }
-        let modes = py.detach(|| rotor.modes(&op, method))?;
-        Ok(Modes { inner: modes })
+        self.modes_of(rpm.py(), rpm, (collective_deg, coning_deg), method, check)
     }
 
     /// Equivalent hinge offsets and root spring rates at `rpm` (> 0) from
@@ -128,28 +68,12 @@ impl Rotor {
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None, method="lagrange"))]
     fn equivalent_hinges<'py>(
         &self,
-        py: Python<'py>,
         rpm: &Bound<'py, PyAny>,
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-        let method = Method::parse(method)?;
-        let rotor = &self.inner;
-        op.check()?;
-        super::warn_speed(py, rotor, [op.rpm])?;
-        let h = py.detach(|| rotor.equivalent_hinges(&op, method))?;
-        let d = PyDict::new(py);
-        d.set_item("rpm", h.rpm)?;
-        d.set_item("flap_per_rev", h.flap_per_rev)?;
-        d.set_item("lag_per_rev", h.lag_per_rev)?;
-        d.set_item("flap_offset", h.flap_offset)?;
-        d.set_item("lag_offset", h.lag_offset)?;
-        d.set_item("flap_spring", h.flap_spring)?;
-        d.set_item("lag_spring", h.lag_spring)?;
-        d.set_item("inertia", h.inertia)?;
-        Ok(d)
+        self.equivalent_hinges_of(rpm.py(), rpm, (collective_deg, coning_deg), method)
     }
 
     /// The same blade (sharing its modal matrices) on another retention.
@@ -190,15 +114,24 @@ impl Rotor {
         Ok(Rotor { inner: self.inner.with_params(&refs)? })
     }
 
-    /// Campbell diagram data (wrapped by `rotormodes.Campbell` in
-    /// `Rotor.campbell`): `n_modes` modes tracked over `rpm`, the curves and
-    /// their names taken at `operating_rpm` (the rotor's operating speed
-    /// when None and positive, else the highest speed).
+    /// Campbell diagram: ``n_modes`` modes tracked over ``rpm`` (array) by
+    /// mass-weighted MAC, the step refined locally at veerings. The curves are
+    /// the lowest modes at ``operating_rpm`` (default: the rotor's operating
+    /// speed when it has one, else the highest speed), kept over the whole
+    /// range even where they are real roots (frequency 0: a rigid mode at rest,
+    /// an overdamped mode, a divergence). Warns once for the curves whose name changes.
+    ///
+    /// ``rpm`` in rpm; ``collective_deg``, ``coning_deg`` collective pitch and
+    /// coning (deg; default the rotor's stored operating point, else 0);
+    /// ``method`` as in :meth:`Rotor.modes`;
+    /// ``threads=None`` uses all cores. Returns a :class:`Campbell`.
     #[pyo3(signature = (rpm, n_modes=None, collective_deg=None, coning_deg=None, method="lagrange", threads=None, operating_rpm=None))]
+    #[pyo3(
+        text_signature = "($self, rpm, n_modes=8, collective_deg=None, coning_deg=None, method='lagrange', threads=None, operating_rpm=None)"
+    )]
     #[allow(clippy::too_many_arguments)]
-    fn _campbell<'py>(
-        &self,
-        py: Python<'py>,
+    fn campbell<'py>(
+        slf: &Bound<'py, Self>,
         rpm: &Bound<'py, PyAny>,
         n_modes: Option<&Bound<'py, PyAny>>,
         collective_deg: Option<&Bound<'py, PyAny>>,
@@ -206,30 +139,29 @@ impl Rotor {
         method: &str,
         threads: Option<usize>,
         operating_rpm: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let rpms = array("rpm", rpm)?;
-        let reference = maybe_num("operating_rpm", operating_rpm)?;
-        let op = operating_on(&self.inner, reference, collective_deg, coning_deg)?;
-        op.check()?;
-        let method = Method::parse(method)?;
-        let n_modes = count("n_modes", n_modes, 8)?;
-        let rotor = &self.inner;
-        let t = py.detach(|| {
-            crate::batch::with_threads(threads, || crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))
-        })??;
-        super::warn_speed(py, rotor, rpms.iter().copied())?;
-        let kw = super::results::tracked(py, &t)?;
-        kw.set_item("rpm", vec1(py, rpms))?;
-        Ok(kw)
+    ) -> PyResult<Bound<'py, PyAny>> {
+        super::results::campbell(slf, rpm, n_modes, collective_deg, coning_deg, method, threads, operating_rpm)
     }
 
-    /// Sweep data (wrapped by `rotormodes.Sweep` in `Rotor.sweep`): modes
-    /// tracked over a named parameter (any retention or blade design
-    /// parameter, e.g. `flexbeam.ei_lag_scale`, `blade.mass_scale`, `rpm`,
-    /// `collective_deg`, `coning_deg`), optionally on a grid with a second.
+    /// Sweep over a named parameter (any retention parameter; a table's
+    /// scale such as ``flexbeam.ei_lag_scale`` or ``blade.mass_scale``;
+    /// ``blade.point_masses[k].mass``; ``rpm``, ``collective_deg``,
+    /// ``coning_deg``), optionally on a grid with a second
+    /// one; modes tracked like the Campbell diagram (the curves are the lowest
+    /// modes at the first value). Returns a :class:`Sweep`.
+    ///
+    /// ``values`` (and ``values2`` of ``parameter2``) in the parameter's SI unit
+    /// (deg for ``_deg``, rpm for ``rpm``); ``rpm``: the rotor speed where
+    /// ``rpm`` is not swept (default the rotor's operating speed, else 0);
+    /// ``n_modes`` curves; ``collective_deg``, ``coning_deg`` (deg; default the
+    /// rotor's stored operating point, else 0);
+    /// ``method`` as in :meth:`Rotor.modes`.
     #[pyo3(signature = (parameter, values, rpm=None, n_modes=None, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(
+        text_signature = "($self, parameter, values, rpm=None, n_modes=8, parameter2=None, values2=None, collective_deg=None, coning_deg=None, method='lagrange')"
+    )]
     #[allow(clippy::too_many_arguments)]
-    fn _sweep<'py>(
+    fn sweep<'py>(
         &self,
         py: Python<'py>,
         parameter: &str,
@@ -241,41 +173,189 @@ impl Rotor {
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let v1 = array("values", values)?;
-        let op = operating_on(&self.inner, maybe_num("rpm", rpm)?, collective_deg, coning_deg)?;
-        let rpm = op.rpm;
-        let method = Method::parse(method)?;
-        let v2 = match (parameter2, values2) {
-            (Some(_), Some(v)) => Some(array("values2", v)?),
-            (None, None) => None,
-            _ => return Err(InputError::new_err("`parameter2` and `values2` go together")),
-        };
-        let n_modes = count("n_modes", n_modes, 8)?;
-        let rotor = &self.inner;
-        let t = py.detach(|| {
-            let mut params: Vec<(&str, &[f64])> = vec![(parameter, v1.as_slice())];
-            if let (Some(p2), Some(v2)) = (parameter2, v2.as_ref()) {
-                params.push((p2, v2.as_slice()));
-            }
-            crate::analysis::sweep(rotor, &op, &params, n_modes, method)
-        })?;
-        let swept = |p: Option<&str>, v: Option<&Vec<f64>>| {
-            if p == Some("rpm") {
-                v.cloned().unwrap_or_default()
-            } else {
-                vec![]
-            }
-        };
-        let speeds = [vec![rpm], swept(Some(parameter), Some(&v1)), swept(parameter2, v2.as_ref())].concat();
-        super::warn_speed(py, rotor, speeds)?;
-        let kw = super::results::tracked(py, &t)?;
-        kw.set_item("parameter", parameter)?;
-        kw.set_item("values", vec1(py, v1))?;
-        kw.set_item("parameter2", parameter2)?;
-        kw.set_item("values2", v2.map(|v| vec1(py, v)))?;
-        kw.set_item("rpm_base", rpm)?;
-        Ok(kw)
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let args = (parameter, values, rpm, n_modes, parameter2, values2);
+        super::results::sweep(py, &self.inner, args, collective_deg, coning_deg, method)
+    }
+
+    /// Design sensitivities of every mode at ``rpm`` with respect to
+    /// ``parameters``: any name of ``Retention.params`` (``k_xi``,
+    /// ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
+    /// ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
+    /// (docs/theory.md §8; by central differences of the solve, with a
+    /// warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg;
+    /// None: the rotor's stored operating point, else 0),
+    /// with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
+    /// ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
+    /// masked entries. Returns a :class:`Sensitivities`.
+    #[pyo3(signature = (rpm, parameters, collective_deg=None, coning_deg=None, method="lagrange"))]
+    fn sensitivities<'py>(
+        slf: &Bound<'py, Self>,
+        rpm: &Bound<'py, PyAny>,
+        parameters: &Bound<'py, PyAny>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        super::sensitivity::sensitivities(slf.py(), slf.as_any(), rpm, parameters, collective_deg, coning_deg, method)
+    }
+
+    /// The value of ``parameter`` (a retention parameter name, ``rpm``,
+    /// ``collective_deg`` or ``coning_deg``) in ``bounds = (lo, hi)`` at which
+    /// the mode named ``mode`` meets exactly one target: ``damping_ratio``,
+    /// ``frequency`` (rad/s) or ``per_rev``. Newton's method on the analytic
+    /// derivative (``Rotor.sensitivities``), bracketed by the bounds (a step
+    /// leaving the bracket bisects). Raises ``InputError`` when the target is
+    /// not between the values at the bounds. Returns a :class:`Solved`.
+    #[pyo3(signature = (parameter, mode=None, damping_ratio=None, frequency=None, per_rev=None, *, rpm, bounds, collective_deg=None, coning_deg=None, method="lagrange"))]
+    #[pyo3(
+        text_signature = "($self, parameter, mode='lag 1', damping_ratio=None, frequency=None, per_rev=None, *, rpm, bounds, collective_deg=None, coning_deg=None, method='lagrange')"
+    )]
+    #[allow(clippy::too_many_arguments)]
+    fn solve_for<'py>(
+        slf: &Bound<'py, Self>,
+        parameter: &Bound<'py, PyAny>,
+        mode: Option<&Bound<'py, PyAny>>,
+        damping_ratio: Option<f64>,
+        frequency: Option<f64>,
+        per_rev: Option<f64>,
+        rpm: &Bound<'py, PyAny>,
+        bounds: &Bound<'py, PyAny>,
+        collective_deg: Option<&Bound<'py, PyAny>>,
+        coning_deg: Option<&Bound<'py, PyAny>>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let lag1 = pyo3::types::PyString::new(py, "lag 1").into_any();
+        let targets = (damping_ratio, frequency, per_rev);
+        let (rotor, mode) = (slf.as_any(), mode.unwrap_or(&lag1));
+        super::sensitivity::solve_for(
+            py,
+            rotor,
+            parameter,
+            mode,
+            rpm,
+            bounds,
+            targets,
+            collective_deg,
+            coning_deg,
+            method,
+        )
+    }
+
+    /// Hover modes at ``rpm`` (> 0) and collective ``collective_deg`` (the
+    /// root pitch at zero flap, degrees) with ``aerodynamics`` (an
+    /// :class:`Aerodynamics`); ``precone_deg`` cones the root body (default:
+    /// the rotor's stored coning, else 0). The steady
+    /// state is in ``.equilibrium``; the modes (``.frequency`` ``|λ|``,
+    /// ``.damping_ratio``, ``.kind``, ``.eigenvalues``, ``.stable``) are those
+    /// of the equations linearized about it, inflow frozen (docs/theory.md §9).
+    /// ``steady_lag=False`` linearizes as if the steady lag deflection were
+    /// zero (the same equilibrium), to measure what the lag lean is worth.
+    #[pyo3(signature = (rpm, collective_deg, aerodynamics, precone_deg=None, steady_lag=true))]
+    fn hover(
+        slf: &Bound<'_, Self>,
+        rpm: &Bound<'_, PyAny>,
+        collective_deg: &Bound<'_, PyAny>,
+        aerodynamics: &Bound<'_, PyAny>,
+        precone_deg: Option<f64>,
+        steady_lag: bool,
+    ) -> PyResult<super::hover::Hover> {
+        let precone = slf.get().precone(precone_deg);
+        super::hover::hover_modes(slf.py(), slf.as_any(), rpm, collective_deg, aerodynamics, precone, steady_lag)
+    }
+
+    /// Hover modes over the collectives ``collective_deg`` (degrees) at
+    /// ``rpm`` with ``aerodynamics`` (and ``precone_deg``, as :meth:`hover`):
+    /// ``.collective_deg``, ``.frequency`` and ``.damping_ratio``
+    /// (n_collective x n_modes, the lowest ``n_modes`` modes of the first
+    /// point followed by shape), ``.kind``; ``.plot()`` draws the lag damping
+    /// with the stability boundary.
+    #[pyo3(signature = (rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=None))]
+    fn hover_stability(
+        slf: &Bound<'_, Self>,
+        rpm: &Bound<'_, PyAny>,
+        collective_deg: &Bound<'_, PyAny>,
+        aerodynamics: &Bound<'_, PyAny>,
+        n_modes: usize,
+        precone_deg: Option<f64>,
+    ) -> PyResult<super::hover::HoverSweep> {
+        let (py, precone) = (slf.py(), slf.get().precone(precone_deg));
+        let swept = "collective_deg";
+        super::hover::hover_sweep(py, slf.as_any(), swept, collective_deg, rpm, aerodynamics, n_modes, precone)
+    }
+
+    /// Hover modes over the rotor speeds ``rpm`` at ``collective_deg`` with
+    /// ``aerodynamics``: as :meth:`hover_stability` (``n_modes`` curves,
+    /// ``precone_deg``) with ``.rpm`` the swept values.
+    #[pyo3(signature = (rpm, collective_deg, aerodynamics, n_modes=6, precone_deg=None))]
+    fn hover_campbell(
+        slf: &Bound<'_, Self>,
+        rpm: &Bound<'_, PyAny>,
+        collective_deg: &Bound<'_, PyAny>,
+        aerodynamics: &Bound<'_, PyAny>,
+        n_modes: usize,
+        precone_deg: Option<f64>,
+    ) -> PyResult<super::hover::HoverSweep> {
+        let (py, precone) = (slf.py(), slf.get().precone(precone_deg));
+        super::hover::hover_sweep(py, slf.as_any(), "rpm", rpm, collective_deg, aerodynamics, n_modes, precone)
+    }
+
+    /// First derivatives of every hover mode (the order of :meth:`hover` at
+    /// ``rpm``, ``collective_deg``, ``precone_deg`` with ``aerodynamics``)
+    /// with respect to ``parameters``: retention parameter
+    /// names, ``rpm``, ``collective_deg``, ``precone_deg``, ``chord`` (a
+    /// constant chord), ``lift_slope``, ``drag_coefficient``,
+    /// ``air_density``. The retention rows are differentiated analytically,
+    /// the steady state and the aerodynamic terms by central differences of
+    /// their assembly (docs/theory.md §9). Returns a :class:`Sensitivities`.
+    #[pyo3(signature = (rpm, collective_deg, aerodynamics, parameters, precone_deg=None))]
+    fn hover_sensitivities<'py>(
+        slf: &Bound<'py, Self>,
+        rpm: &Bound<'py, PyAny>,
+        collective_deg: &Bound<'py, PyAny>,
+        aerodynamics: &Bound<'py, PyAny>,
+        parameters: &Bound<'py, PyAny>,
+        precone_deg: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (py, precone) = (slf.py(), slf.get().precone(precone_deg));
+        let (rotor, air) = (slf.as_any(), aerodynamics);
+        super::hover::hover_sensitivities(py, rotor, rpm, collective_deg, air, parameters, precone)
+    }
+
+    /// The design explorer in a notebook: sliders for every design parameter
+    /// and the Campbell diagram, damping, mode table, achieved δ3/α2,
+    /// divergence speed and (with ``hub``: a hub dict or a TOML file's path)
+    /// the ground-resonance margin of ``blades`` blades, updated on every
+    /// change (docs/explore.md). ``kw``: the other keywords of
+    /// :class:`rotormodes.explore.Explorer` (``rpm_max``, ``n_speeds``,
+    /// ``n_modes``). Returns the Panel layout (shown by Jupyter).
+    #[pyo3(signature = (hub=None, blades=None, **kw))]
+    fn explore<'py>(
+        slf: &Bound<'py, Self>,
+        hub: Option<&Bound<'py, PyAny>>,
+        blades: Option<&Bound<'py, PyAny>>,
+        kw: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        call(slf.py(), "explore_page", "notebook", (slf, hub, blades), kw)
+    }
+
+    /// A rotor from a BModes deck: the blade (:meth:`Blade.from_bmodes`), the
+    /// root connection (``hub_conn`` 1: clamped; 4: pinned, i.e. flap and lag
+    /// hinges at the attachment with the pitch held) and the operating point:
+    /// ``rot_rpm × rpm_mult`` (rpm), ``precone`` as the coning angle and
+    /// ``bl_thp`` as the collective pitch (deg). ``path``, ``modes``,
+    /// ``basis`` and ``ignore`` as for :meth:`Blade.from_bmodes`.
+    #[staticmethod]
+    #[pyo3(signature = (path, modes=None, basis=None, ignore=None), text_signature = "(path, modes=None, basis=None, ignore=())")]
+    fn from_bmodes<'py>(
+        path: &Bound<'py, PyAny>,
+        modes: Option<&Bound<'py, PyAny>>,
+        basis: Option<&Bound<'py, PyAny>>,
+        ignore: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = path.py();
+        call(py, "formats.bmodes", "rotor_from_bmodes", (path,), Some(&kwargs!(py, modes, basis, ignore)))
     }
 
     /// Batched solve of many variants in one call, in parallel with the GIL
@@ -290,7 +370,6 @@ impl Rotor {
     #[allow(clippy::too_many_arguments)]
     fn batch<'py>(
         &self,
-        py: Python<'py>,
         rpm: &Bound<'py, PyAny>,
         params: Option<&Bound<'py, PyDict>>,
         n_modes: Option<&Bound<'py, PyAny>>,
@@ -300,28 +379,7 @@ impl Rotor {
         method: &str,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let (designs, op) = designs_arg(&self.inner, rpm, params, collective_deg, coning_deg)?;
-        let method = Method::parse(method)?;
-        let n_modes = count("n_modes", n_modes, 8)?;
-        let rotor = &self.inner;
-        let speeds = match designs.names.iter().position(|n| n == "rpm") {
-            Some(k) => designs.values.iter().map(|v| v[k]).collect(),
-            None => vec![op.rpm],
-        };
-        let r = py.detach(|| {
-            crate::batch::with_threads(threads, || crate::batch::solve(rotor, &op, &designs, n_modes, vectors, method))
-        })??;
-        super::warn_speed(py, rotor, speeds)?;
-        let n = designs.len();
-        let out = PyDict::new(py);
-        let grid = |v: &Vec<f64>| Array2::from_shape_fn((n, n_modes), |(i, j)| v[i * n_modes + j]).into_pyarray(py);
-        out.set_item("frequency", grid(&r.frequency))?;
-        out.set_item("damping_ratio", grid(&r.damping_ratio))?;
-        if let Some(all) = r.modes {
-            let list: Vec<Modes> = all.into_iter().map(|m| Modes { inner: m }).collect();
-            out.set_item("modes", list)?;
-        }
-        Ok(out)
+        self.batch_of(rpm.py(), rpm, params, n_modes, vectors, (collective_deg, coning_deg), method, threads)
     }
 
     /// Divergence speed (rpm) of many variants in parallel (NaN where none,
@@ -331,18 +389,12 @@ impl Rotor {
     #[pyo3(signature = (params, collective_deg=None, coning_deg=None, threads=None))]
     fn batch_divergence<'py>(
         &self,
-        py: Python<'py>,
         params: &Bound<'py, PyDict>,
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let zero = 0.0f64.into_pyobject(py)?.into_any();
-        let (designs, op) = designs_arg(&self.inner, &zero, Some(params), collective_deg, coning_deg)?;
-        let rotor = &self.inner;
-        let r =
-            py.detach(|| crate::batch::with_threads(threads, || crate::batch::divergence(rotor, &op, &designs)))??;
-        Ok(vec1(py, r))
+        self.batch_divergence_of(params.py(), params, (collective_deg, coning_deg), threads)
     }
 
     /// Effective δ3 as a fraction of its kinematic value in the first flap
@@ -357,7 +409,7 @@ impl Rotor {
         coning_deg: Option<&Bound<'_, PyAny>>,
         method: &str,
     ) -> PyResult<Option<f64>> {
-        self.coupling(crate::analysis::effective_delta3, rpm, collective_deg, coning_deg, method)
+        self.coupling(crate::analysis::effective_delta3, rpm, (collective_deg, coning_deg), method)
     }
 
     /// Effective α2 as a fraction of its kinematic value in the first lag
@@ -371,7 +423,7 @@ impl Rotor {
         coning_deg: Option<&Bound<'_, PyAny>>,
         method: &str,
     ) -> PyResult<Option<f64>> {
-        self.coupling(crate::analysis::effective_alpha2, rpm, collective_deg, coning_deg, method)
+        self.coupling(crate::analysis::effective_alpha2, rpm, (collective_deg, coning_deg), method)
     }
 
     /// The abscissa of paper Figs. 7-8 from the finite root stiffness:
@@ -436,14 +488,7 @@ impl Rotor {
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let op = operating_on(&self.inner, None, collective_deg, coning_deg)?;
-        let d = crate::analysis::divergence(&self.inner, op.collective(), op.coning())?;
-        let out = PyDict::new(py);
-        out.set_item("rpm", d.rpm)?;
-        out.set_item("neutral", d.neutral)?;
-        out.set_item("searched_to_rpm", d.searched_to_rpm)?;
-        out.set_item("rigid_rpm", crate::analysis::rigid_divergence_rpm(&self.inner)?)?;
-        Ok(out)
+        self.divergence_of(py, collective_deg, coning_deg)
     }
 
     /// Paper Eq. 15: the rigid-blade two-DOF divergence speed (rpm) of this
@@ -488,15 +533,11 @@ impl Rotor {
     #[pyo3(signature = (rpm, collective_deg=None, coning_deg=None))]
     fn with_operating(
         &self,
-        py: Python<'_>,
         rpm: &Bound<'_, PyAny>,
         collective_deg: Option<&Bound<'_, PyAny>>,
         coning_deg: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Rotor> {
-        let op = operating(num("rpm", rpm)?, collective_deg, coning_deg)?;
-        op.check()?;
-        super::warn_speed(py, &self.inner, [op.rpm])?;
-        Ok(Rotor { inner: self.inner.with_operating(op) })
+        self.with_operating_of(rpm, collective_deg, coning_deg)
     }
 
     /// Whether the rotor has an operating point (from an input file's
@@ -510,12 +551,7 @@ impl Rotor {
     /// `collective_deg`, `coning_deg` (zeros when none was set).
     #[getter]
     fn operating<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let o = self.inner.default_operating();
-        let d = PyDict::new(py);
-        d.set_item("rpm", o.rpm)?;
-        d.set_item("collective_deg", o.collective_deg)?;
-        d.set_item("coning_deg", o.coning_deg)?;
-        Ok(d)
+        self.operating_of(py)
     }
 
     /// Convergence study (paper Fig. 4): the lowest `n_modes` frequencies
@@ -526,7 +562,6 @@ impl Rotor {
     #[allow(clippy::too_many_arguments)]
     fn convergence<'py>(
         &self,
-        py: Python<'py>,
         modes: &Bound<'py, PyAny>,
         rpm: &Bound<'py, PyAny>,
         n_modes: Option<&Bound<'py, PyAny>>,
@@ -534,17 +569,7 @@ impl Rotor {
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let bases: Vec<ModeCounts> = modes
-            .try_iter()
-            .map_err(|_| type_err("modes", "a list of (lag, flap, torsion) tuples", modes))?
-            .map(|m| mode_counts(&m?))
-            .collect::<PyResult<_>>()?;
-        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-        let method = Method::parse(method)?;
-        let rotor = &self.inner;
-        let n_modes = count("n_modes", n_modes, 6)?;
-        let f = py.detach(|| crate::analysis::convergence(rotor, &bases, &op, n_modes, method))?;
-        Ok(Array2::from_shape_fn((f.len(), n_modes), |(i, j)| f[i][j]).into_pyarray(py))
+        self.convergence_of(rpm.py(), (modes, rpm, n_modes), (collective_deg, coning_deg), method)
     }
 
     /// The same rotor with another number of cantilever modes per family.
@@ -570,22 +595,5 @@ impl Rotor {
     fn __repr__(&self) -> String {
         let names: Vec<String> = self.inner.retention().parts().iter().map(|p| p.name.clone()).collect();
         format!("Rotor(radius={}, retention=[{}])", self.inner.blade().radius(), names.join(", "))
-    }
-}
-
-type CouplingFn = fn(&CoreRotor, &Operating, Method) -> crate::error::Result<Option<crate::analysis::Coupling>>;
-
-impl Rotor {
-    /// An effective-coupling ratio (paper Eq. 12a or 12b) at the given point.
-    fn coupling(
-        &self,
-        which: CouplingFn,
-        rpm: &Bound<'_, PyAny>,
-        collective_deg: Option<&Bound<'_, PyAny>>,
-        coning_deg: Option<&Bound<'_, PyAny>>,
-        method: &str,
-    ) -> PyResult<Option<f64>> {
-        let op = operating_on(&self.inner, Some(num("rpm", rpm)?), collective_deg, coning_deg)?;
-        Ok(which(&self.inner, &op, Method::parse(method)?)?.map(|c| c.ratio))
     }
 }

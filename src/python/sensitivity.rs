@@ -1,5 +1,6 @@
-//! `Rotor.sensitivities` (wrapped by `rotormodes.Sensitivities`): the
-//! design sensitivities of docs/theory.md §8 as arrays.
+//! `Rotor.sensitivities` and `Rotor.solve_for`: the design sensitivities
+//! of docs/theory.md §8 as arrays (in a `rotormodes.Sensitivities`) and the
+//! design values meeting a target (a `rotormodes.Solved`).
 
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray};
@@ -7,6 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::convert::{num, operating_on, type_err, vec1};
+use super::pycall::{call, warn};
 use super::rotor::Rotor;
 use crate::rotor::{Operating, Rotor as CoreRotor};
 use crate::Method;
@@ -39,11 +41,9 @@ fn study_args<'a>(
     Ok((inner, op, Method::parse(method)?))
 }
 
-/// Data of `Rotor.sensitivities`: derivatives of every mode (the order of
+/// `Rotor.sensitivities`: derivatives of every mode (the order of
 /// `Rotor.modes`) with respect to `parameters`, with their validity.
-#[pyfunction]
-#[pyo3(signature = (rotor, rpm, parameters, collective_deg=None, coning_deg=None, method="lagrange"))]
-pub(crate) fn _sensitivities<'py>(
+pub(crate) fn sensitivities<'py>(
     py: Python<'py>,
     rotor: &Bound<'py, PyAny>,
     rpm: &Bound<'py, PyAny>,
@@ -51,25 +51,25 @@ pub(crate) fn _sensitivities<'py>(
     collective_deg: Option<&Bound<'py, PyAny>>,
     coning_deg: Option<&Bound<'py, PyAny>>,
     method: &str,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let (inner, op, method) = study_args(rotor, rpm, collective_deg, coning_deg, method)?;
     let params = names(parameters)?;
     let s = py.detach(|| {
         let refs: Vec<&str> = params.iter().map(String::as_str).collect();
         inner.sensitivities(&op, &refs, method)
     })?;
-    sensitivities_dict(py, &s, op.rpm, op.collective_deg, op.coning_deg)
+    sensitivities_result(py, &s, op.rpm, op.collective_deg, op.coning_deg)
 }
 
-/// The arrays of a [`crate::analysis::Sensitivities`] at an operating point
-/// (what `rotormodes.Sensitivities` is built from).
-pub(crate) fn sensitivities_dict<'py>(
+/// A [`crate::analysis::Sensitivities`] at an operating point as a
+/// `rotormodes.Sensitivities`, its warnings (the masked entries) shown.
+pub(crate) fn sensitivities_result<'py>(
     py: Python<'py>,
     s: &crate::analysis::Sensitivities,
     rpm: f64,
     collective_deg: f64,
     coning_deg: f64,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let (m, p) = (s.eigenvalues.len(), s.params.len());
     let grid = |v: &Vec<Vec<f64>>| Array2::from_shape_fn((m, p), |(i, j)| v[i][j]).into_pyarray(py);
     let (nf, nz) = s.normalized();
@@ -94,35 +94,55 @@ pub(crate) fn sensitivities_dict<'py>(
     d.set_item("warnings", s.warnings.clone())?;
     d.set_item("residual", s.residual)?;
     d.set_item("converged", s.converged.clone().into_pyarray(py))?;
-    d.set_item("table", s.table())?;
+    d.set_item("_table", s.table())?;
     d.set_item("rpm", rpm)?;
     d.set_item("collective_deg", collective_deg)?;
     d.set_item("coning_deg", coning_deg)?;
-    Ok(d)
+    let out = call(py, "sensitivity", "Sensitivities", (), Some(&d))?;
+    warn(py, &s.warnings)?;
+    Ok(out)
 }
 
-/// Data of `Rotor.solve_for`: the value of `parameter` in `bounds` at which
-/// `mode` meets exactly one of `damping_ratio`, `frequency` (rad/s) or
-/// `per_rev` (Newton on the analytic derivative, bracketed).
-#[pyfunction]
-#[pyo3(signature = (rotor, parameter, mode, rpm, bounds, damping_ratio=None, frequency=None, per_rev=None, collective_deg=None, coning_deg=None, method="lagrange"))]
+/// `(lo, hi)` from a pair of numbers, or an `InputTypeError` naming `field`.
+fn pair(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
+    let err = || type_err(field, "a (lo, hi) pair of numbers", obj);
+    if obj.is_instance_of::<pyo3::types::PyString>() {
+        return Err(err());
+    }
+    let items: Vec<Bound<'_, PyAny>> =
+        obj.try_iter().map_err(|_| err())?.collect::<PyResult<_>>().map_err(|_| err())?;
+    match items.as_slice() {
+        [lo, hi] => Ok((num(field, lo).map_err(|_| err())?, num(field, hi).map_err(|_| err())?)),
+        _ => Err(err()),
+    }
+}
+
+/// The targets of `Rotor.solve_for`: `(damping_ratio, frequency, per_rev)`.
+pub(crate) type Targets = (Option<f64>, Option<f64>, Option<f64>);
+
+/// `Rotor.solve_for`: the value of `parameter` in `bounds` at which `mode`
+/// meets exactly one of `damping_ratio`, `frequency` (rad/s) or `per_rev`
+/// (Newton on the analytic derivative, bracketed), as a `rotormodes.Solved`.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn _solve_for<'py>(
+pub(crate) fn solve_for<'py>(
     py: Python<'py>,
     rotor: &Bound<'py, PyAny>,
-    parameter: &str,
-    mode: &str,
+    parameter: &Bound<'py, PyAny>,
+    mode: &Bound<'py, PyAny>,
     rpm: &Bound<'py, PyAny>,
-    bounds: (f64, f64),
-    damping_ratio: Option<f64>,
-    frequency: Option<f64>,
-    per_rev: Option<f64>,
+    bounds: &Bound<'py, PyAny>,
+    (damping_ratio, frequency, per_rev): Targets,
     collective_deg: Option<&Bound<'py, PyAny>>,
     coning_deg: Option<&Bound<'py, PyAny>>,
     method: &str,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     use crate::analysis::Target;
+    let parameter: String =
+        parameter.extract().map_err(|_| type_err("parameter", "a parameter name (str)", parameter))?;
+    let mode: String = mode.extract().map_err(|_| type_err("mode", "a mode name such as 'lag 1' (str)", mode))?;
+    let (parameter, mode) = (parameter.as_str(), mode.as_str());
     let (inner, op, method) = study_args(rotor, rpm, collective_deg, coning_deg, method)?;
+    let bounds = pair("bounds", bounds)?;
     let targets: Vec<Target> =
         [damping_ratio.map(Target::DampingRatio), frequency.map(Target::Frequency), per_rev.map(Target::PerRev)]
             .into_iter()
@@ -147,5 +167,5 @@ pub(crate) fn _solve_for<'py>(
     d.set_item("iterations", s.iterations)?;
     d.set_item("solves", s.solves)?;
     d.set_item("bisections", s.bisections)?;
-    Ok(d)
+    call(py, "sensitivity", "Solved", (), Some(&d))
 }

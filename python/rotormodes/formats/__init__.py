@@ -27,7 +27,6 @@ flapwise axis (our ``i_zz``); ``hub_conn`` 1 is a cantilevered root and
 
 from __future__ import annotations
 
-from .. import _core
 from .bmodes import SEC_COLUMNS, BModesDeck, blade_from_bmodes, rotor_from_bmodes
 from .bmodes_writer import blade_to_bmodes
 from .elastodyn import blade_from_elastodyn
@@ -40,8 +39,3 @@ __all__ = [
     "blade_to_bmodes",
     "rotor_from_bmodes",
 ]
-
-_core.Blade.from_bmodes = staticmethod(blade_from_bmodes)
-_core.Blade.from_elastodyn = staticmethod(blade_from_elastodyn)
-_core.Blade.to_bmodes = blade_to_bmodes
-_core.Rotor.from_bmodes = staticmethod(rotor_from_bmodes)
