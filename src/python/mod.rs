@@ -16,6 +16,7 @@ mod retention;
 mod rotor;
 mod rotor_ops;
 mod sensitivity;
+mod tracked;
 
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyUserWarning, PyValueError};
@@ -132,6 +133,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     paper_data::register(m)?;
     hover::register(m)?;
     placement::register(m)?;
+    tracked::register(m)?;
     bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.

@@ -1,15 +1,13 @@
-//! `Rotor.campbell` and `Rotor.sweep`: tracked results (Campbell diagrams,
-//! sweeps) as arrays and lists that `rotormodes.results.Campbell` and
-//! `Sweep` wrap.
+//! `Rotor.campbell` and `Rotor.sweep`: the modes tracked over rotor speed
+//! or design parameters, as a `Campbell` or a `Sweep`
+//! ([`super::tracked`]).
 
-use numpy::ndarray::Array2;
-use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
 
-use super::convert::{array, count, maybe_num, operating_on, vec1};
+use super::convert::{array, count, maybe_num, operating_on};
 use super::pycall::{call, warn};
 use super::rotor::Rotor;
+use super::tracked::{Campbell, Sweep};
 use super::InputError;
 use crate::Method;
 
@@ -23,7 +21,7 @@ fn warn_collected(py: Python<'_>, messages: &[String], along: &str) -> PyResult<
     warn(py, &[note])
 }
 
-/// `Rotor.campbell`: the tracked diagram over `rpm` as a `Campbell`.
+/// `Rotor.campbell`: the tracked diagram over `rpm`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn campbell<'py>(
     slf: &Bound<'py, Rotor>,
@@ -34,7 +32,7 @@ pub(crate) fn campbell<'py>(
     method_name: &str,
     threads: Option<usize>,
     operating_rpm: Option<&Bound<'py, PyAny>>,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Bound<'py, Campbell>> {
     let py = slf.py();
     let rotor = &slf.get().inner;
     let rpms = array("rpm", rpm)?;
@@ -47,15 +45,13 @@ pub(crate) fn campbell<'py>(
         crate::batch::with_threads(threads, || crate::analysis::campbell(rotor, &rpms, n_modes, &op, method))
     })??;
     super::warn_speed(py, rotor, rpms.iter().copied())?;
-    let kw = tracked(py, &t)?;
-    kw.set_item("rpm", vec1(py, rpms))?;
     // The speed the plot marks: the call's, else the stored one; none at rest.
     let marked = reference.unwrap_or(rotor.default_operating().rpm);
-    kw.set_item("operating_rpm", (marked > 0.0).then_some(marked))?;
     // What `Campbell.placement` solves again to refine crossings.
-    kw.set_item("_source", (slf, collective_deg, coning_deg, method_name))?;
-    let c = call(py, "results", "Campbell", (), Some(&kw))?;
-    warn_collected(py, &t.warnings, "diagram")?;
+    let source = (slf, collective_deg, coning_deg, method_name).into_pyobject(py)?.into_any().unbind();
+    let notes = t.warnings.clone();
+    let c = Bound::new(py, Campbell::new(py, t, rpms, (marked > 0.0).then_some(marked), source)?)?;
+    warn_collected(py, &notes, "diagram")?;
     Ok(c)
 }
 
@@ -70,8 +66,7 @@ pub(crate) type SweepArgs<'a, 'py> = (
     Option<&'a Bound<'py, PyAny>>,
 );
 
-/// `Rotor.sweep`: the tracked modes over one parameter or a grid of two as
-/// a `Sweep`.
+/// `Rotor.sweep`: the tracked modes over one parameter or a grid of two.
 pub(crate) fn sweep<'py>(
     py: Python<'py>,
     rotor: &crate::rotor::Rotor,
@@ -79,7 +74,7 @@ pub(crate) fn sweep<'py>(
     collective_deg: Option<&Bound<'py, PyAny>>,
     coning_deg: Option<&Bound<'py, PyAny>>,
     method: &str,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Bound<'py, Sweep>> {
     let v1 = array("values", values)?;
     let op = operating_on(rotor, maybe_num("rpm", rpm)?, collective_deg, coning_deg)?;
     let rpm = op.rpm;
@@ -106,54 +101,9 @@ pub(crate) fn sweep<'py>(
     };
     let speeds = [vec![rpm], swept(Some(parameter), Some(&v1)), swept(parameter2, v2.as_ref())].concat();
     super::warn_speed(py, rotor, speeds)?;
-    let kw = tracked(py, &t)?;
-    kw.set_item("parameter", parameter)?;
-    kw.set_item("values", vec1(py, v1))?;
-    kw.set_item("parameter2", parameter2)?;
-    kw.set_item("values2", v2.map(|v| vec1(py, v)))?;
-    kw.set_item("rpm_base", rpm)?;
-    let s = call(py, "results", "Sweep", (), Some(&kw))?;
-    warn_collected(py, &t.warnings, "sweep")?;
+    let notes = t.warnings.clone();
+    let second = parameter2.zip(v2);
+    let s = Bound::new(py, Sweep::new(py, t, (parameter, v1), second, rpm)?)?;
+    warn_collected(py, &notes, "sweep")?;
     Ok(s)
-}
-
-/// A tracked result as plain data (arrays, lists) for the Python result
-/// classes to wrap.
-fn tracked<'py>(py: Python<'py>, t: &crate::analysis::Tracked) -> PyResult<Bound<'py, PyDict>> {
-    let kw = PyDict::new(py);
-    let grid = |v: &Vec<Vec<f64>>| {
-        let (r, c) = (v.len(), v.first().map_or(0, |x| x.len()));
-        Array2::from_shape_fn((r, c), |(i, j)| v[i][j]).into_pyarray(py)
-    };
-    let (r, c) = (t.energy.len(), t.energy.first().map_or(0, |x| x.len()));
-    let energy = numpy::ndarray::Array3::from_shape_fn((r, c, 3), |(i, j, k)| t.energy[i][j][k]).into_pyarray(py);
-    kw.set_item("frequency", grid(&t.frequency))?;
-    kw.set_item("damping_ratio", grid(&t.damping_ratio))?;
-    kw.set_item("real_part", grid(&t.real_part))?;
-    kw.set_item("energy_fractions", energy)?;
-    // Each distinct name becomes one Python string, shared by the lists.
-    let mut strings: Vec<(&str, Bound<'py, PyString>)> = vec![];
-    let mut rows = Vec::with_capacity(t.kind.len());
-    for row in &t.kind {
-        let mut out = Vec::with_capacity(row.len());
-        for name in row {
-            let s = match strings.iter().find(|(k, _)| *k == name.as_str()) {
-                Some((_, s)) => s.clone(),
-                None => {
-                    let s = PyString::new(py, name);
-                    strings.push((name.as_str(), s.clone()));
-                    s
-                }
-            };
-            out.push(s);
-        }
-        rows.push(PyList::new(py, out)?);
-    }
-    kw.set_item("kind_at", PyList::new(py, rows)?)?;
-    kw.set_item("kind", t.names.clone())?;
-    kw.set_item("labels", t.labels.clone())?;
-    kw.set_item("reference", t.reference)?;
-    kw.set_item("warnings", t.warnings.clone())?;
-    kw.set_item("refinements", t.refinements)?;
-    Ok(kw)
 }

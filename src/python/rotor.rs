@@ -139,7 +139,7 @@ impl Rotor {
         method: &str,
         threads: Option<usize>,
         operating_rpm: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyAny>> {
+    ) -> PyResult<Bound<'py, super::tracked::Campbell>> {
         super::results::campbell(slf, rpm, n_modes, collective_deg, coning_deg, method, threads, operating_rpm)
     }
 
@@ -173,7 +173,7 @@ impl Rotor {
         collective_deg: Option<&Bound<'py, PyAny>>,
         coning_deg: Option<&Bound<'py, PyAny>>,
         method: &str,
-    ) -> PyResult<Bound<'py, PyAny>> {
+    ) -> PyResult<Bound<'py, super::tracked::Sweep>> {
         let args = (parameter, values, rpm, n_modes, parameter2, values2);
         super::results::sweep(py, &self.inner, args, collective_deg, coning_deg, method)
     }
