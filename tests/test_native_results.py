@@ -1,0 +1,141 @@
+"""The native classes carry their own methods (none is attached from Python
+at import), and the tracked results (``Campbell``, ``Sweep``) are typed
+results of the Rust core with numpy arrays."""
+
+import inspect
+import math
+import types
+import warnings
+
+import numpy as np
+import pytest
+
+import rotormodes as rm
+from rotormodes import _core
+
+NATIVE = (
+    rm.Blade,
+    rm.Retention,
+    rm.Rotor,
+    rm.Modes,
+    rm.Aerodynamics,
+    rm.Hover,
+    rm.HoverSweep,
+    rm.Campbell,
+    rm.Sweep,
+)
+NATIVE_KINDS = (
+    types.BuiltinFunctionType,
+    types.MethodDescriptorType,
+    types.GetSetDescriptorType,
+    types.WrapperDescriptorType,
+    types.ClassMethodDescriptorType,
+)
+
+
+def native(attr) -> bool:
+    """Whether a class attribute is the extension module's own (through
+    the keyword check's wrapper, which keeps the wrapped callable)."""
+    if isinstance(attr, staticmethod):
+        attr = attr.__func__
+    while getattr(attr, "_keywords_checked", False):
+        attr = attr.__wrapped__
+    return isinstance(attr, NATIVE_KINDS)
+
+
+@pytest.mark.parametrize("cls", NATIVE, ids=lambda c: c.__name__)
+def test_every_method_of_a_native_class_is_native(cls):
+    assert cls.__module__ == "rotormodes._core"
+    foreign = [
+        name
+        for name, attr in vars(cls).items()
+        if (not name.startswith("__") or name == "__init__") and not native(attr)
+    ]
+    assert not foreign, f"{cls.__name__}: attached from Python: {foreign}"
+
+
+def test_the_methods_once_attached_are_there_with_their_signatures():
+    expected = {
+        rm.Rotor: [
+            *("campbell", "sweep", "sensitivities", "solve_for", "explore", "from_bmodes"),
+            *("hover", "hover_stability", "hover_campbell", "hover_sensitivities"),
+        ],
+        rm.Blade: ["from_bmodes", "from_elastodyn", "to_bmodes"],
+        rm.Modes: ["plot_shapes", "_repr_html_", "energy_by_part"],
+        rm.HoverSweep: ["plot"],
+    }
+    for cls, names in expected.items():
+        for name in names:
+            assert native(vars(cls)[name]), f"{cls.__name__}.{name}"
+    sig = inspect.signature(rm.Rotor.campbell)
+    assert sig.parameters["n_modes"].default == 8
+    sig = inspect.signature(rm.Rotor.solve_for)
+    assert sig.parameters["mode"].default == "lag 1"
+    assert sig.parameters["rpm"].kind is inspect.Parameter.KEYWORD_ONLY
+    sig = inspect.signature(rm.Blade.to_bmodes)
+    assert [sig.parameters[p].default for p in ("rpm", "hub_conn", "n_el")] == [0.0, 1, 40]
+    sig = inspect.signature(rm.Modes.plot_shapes)
+    assert sig.parameters["stations"].default == 60
+
+
+def test_a_misspelt_keyword_of_a_new_native_method_answers_did_you_mean(bir):
+    rotor = rm.Rotor(rm.Blade.uniform(**bir, modes=(2, 4, 1)))
+    with pytest.raises(TypeError, match="did you mean `n_modes`"):
+        rotor.campbell([0.0, 30.0], n_mode=3)
+    with pytest.raises(TypeError, match="did you mean `stations`"):
+        rotor.modes(rpm=10.0).plot_shapes(station=10)
+
+
+def test_campbell_units_against_the_wright_et_al_frequency(bir):
+    # Bir's blade at Ω = 6 rad/s: first flap 7.3604 rad/s (Wright et al.
+    # 1982, as test_api.py), i.e. 7.3604/6 per rev and 7.3604/2π Hz.
+    rotor = rm.Rotor(rm.Blade.uniform(**bir, modes=(8, 8, 2)))
+    rpm = np.array([0.0, 3.0 * 30.0 / math.pi, 6.0 * 30.0 / math.pi])
+    c = rotor.campbell(rpm, n_modes=3)
+    assert isinstance(c, _core.Campbell) and rm.Campbell is _core.Campbell
+    j = c.kind.index("flap 1")
+    assert c.frequency[2, j] == pytest.approx(7.3604, rel=1e-4)
+    assert c.per_rev[2, j] == pytest.approx(7.3604 / 6.0, rel=1e-4)
+    assert c.frequency_hz[2, j] == pytest.approx(7.3604 / (2 * math.pi), rel=1e-4)
+    np.testing.assert_allclose(c.omega, rpm * math.pi / 30.0, rtol=1e-15)
+    np.testing.assert_allclose(c.frequency_hz, c.frequency / (2 * math.pi), rtol=1e-15)
+    assert np.isnan(c.per_rev[0]).all()  # undefined at rest
+    np.testing.assert_allclose(c.per_rev[1:], c.frequency[1:] / c.omega[1:, None], rtol=1e-15)
+    assert c.reference_rpm == rpm[c.reference]
+    assert c.frequency.shape == c.damping_ratio.shape == c.real_part.shape == (3, 3)
+    assert c.energy_fractions.shape == (3, 3, 3) and len(c.kind_at) == 3
+    df = c.to_pandas()
+    assert len(df) == 9 and df["frequency_rad_s"].iloc[3 * 2 + j] == c.frequency[2, j]
+    header, body = c.rows()
+    assert header[0] == "rpm" and body[2][1 + j] == c.frequency[2, j]
+    with pytest.raises(AttributeError):
+        c.frequency = None  # frozen, as the dataclass was
+    assert "Campbell(rpm=array(" in repr(c) and "<table>" in c._repr_html_()
+
+
+def test_sweep_grid_shapes_and_long_table(bir):
+    rotor = rm.Rotor(rm.Blade.uniform(**bir, modes=(2, 4, 1)))
+    s = rotor.sweep("rpm", [10.0, 20.0, 30.0], n_modes=2)
+    assert isinstance(s, _core.Sweep) and s.values2 is None and s.parameter2 is None
+    assert s.frequency.shape == (3, 2)
+    g = rotor.sweep(
+        "rpm", [10.0, 20.0, 30.0], n_modes=2, parameter2="coning_deg", values2=[0.0, 2.0]
+    )
+    assert g.frequency.shape == g.damping_ratio.shape == g.real_part.shape == (2, 3, 2)
+    # the first parameter fastest: the point (coning 2°, 30 rpm) is the last
+    np.testing.assert_array_equal(g.frequency[0], s.frequency)
+    df = g.to_pandas()
+    assert list(df.columns[:2]) == ["rpm", "coning_deg"] and len(df) == 12
+    last = df.iloc[-1]
+    assert (last["rpm"], last["coning_deg"]) == (30.0, 2.0)
+    assert last["frequency_rad_s"] == g.frequency[1, 2, 1]
+    assert g.rows()[1][0][1:3] == list(s.frequency[0])
+
+
+def test_the_name_change_warning_is_attributed_to_the_callers_line():
+    rotor = rm.paper.case("II")
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        c = rotor.campbell(np.linspace(0, 400, 11), n_modes=6)
+    notes = [x for x in w if "change name along the diagram" in str(x.message)]
+    assert c.warnings and len(notes) == 1 and notes[0].filename == __file__
