@@ -23,6 +23,8 @@ NATIVE = (
     rm.HoverSweep,
     rm.Campbell,
     rm.Sweep,
+    rm.ground_resonance.GroundResonanceModes,
+    rm.ground_resonance.Coleman,
 )
 NATIVE_KINDS = (
     types.BuiltinFunctionType,
@@ -139,3 +141,30 @@ def test_the_name_change_warning_is_attributed_to_the_callers_line():
         c = rotor.campbell(np.linspace(0, 400, 11), n_modes=6)
     notes = [x for x in w if "change name along the diagram" in str(x.message)]
     assert c.warnings and len(notes) == 1 and notes[0].filename == __file__
+
+
+def test_coleman_images_are_the_cyclic_modes_on_a_rigid_hub():
+    # On a hub that cannot move, the cyclic lag modes are the isolated
+    # blade's rotating-frame root seen in the fixed frame: exactly at
+    # |ω − Ω| (regressing) and ω + Ω (progressing), the multiblade
+    # transformation's images (Coleman & Feingold, NACA Report 1351, 1958; docs/theory.md §7).
+    hub = dict(m_x=2000.0, m_y=2000.0, k_x=1e14, k_y=1e14)
+    gr = rm.GroundResonance(rm.paper.case("II"), 4, hub)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        c = gr.coleman(np.linspace(50.0, 400.0, 8))
+    assert isinstance(c, _core.Coleman)
+    reg, prog = c.images()
+    om = c.rpm * math.pi / 30.0
+    np.testing.assert_allclose(c.omega, om, rtol=1e-15)
+    np.testing.assert_allclose(reg, np.abs(c.rotating - om[:, None]), rtol=1e-15)
+    np.testing.assert_allclose(prog, c.rotating + om[:, None], rtol=1e-15)
+    k, kp = c.labels.index("regressing lag"), c.labels.index("progressing lag")
+    np.testing.assert_allclose(c.frequency[:, k], reg[:, 0], rtol=1e-9)
+    np.testing.assert_allclose(c.frequency[:, kp], prog[:, 0], rtol=1e-9)
+    assert c.stable and c.unstable_bands == [] and "Coleman(rpm=array(" in repr(c)
+    m = gr.modes(286.0)
+    assert isinstance(m, _core.GroundResonanceModes) and len(m) == len(m.kind)
+    label, zeta = m.least_damped()
+    assert zeta == m.damping_ratio.min() and label == m.labels[int(np.argmin(m.damping_ratio))]
+    assert m.is_stable == bool(np.all(m.stable)) and "regressing lag" in m.table()

@@ -5,7 +5,10 @@ blade-on-retention model at every speed (hinges, springs, dampers, snubbers,
 flexstraps all count); the coupled rotor-hub equations are written in
 multiblade coordinates, where they are time-invariant for three or more
 blades, and solved in the fixed frame (docs/theory.md §7). The physics is in
-the Rust core; this module wraps the results, plots and writes.
+the Rust core, and so are the results (:class:`GroundResonanceModes`,
+:class:`Coleman`: typed results holding numpy arrays, the Coleman diagram's
+``|ω ± Ω|`` images among them); this module is the model's Python face,
+names the lag damping element and writes the report section.
 
 >>> import rotormodes as rm
 >>> rotor = rm.paper.case("II", c_xi=0.0)
@@ -21,12 +24,13 @@ from __future__ import annotations
 import os
 import pathlib
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
 from . import _core
+from ._core import Coleman, GroundResonanceModes
 
 #: The hub of the worked example in docs/ground-resonance.md (the paper's
 #: Case II blade, four blades): the hub's own effective masses (kg), springs
@@ -46,56 +50,6 @@ def load_hub(path) -> dict:
         return _core._GroundResonance.hub_from_toml(text)
     except _core.InputError as e:
         raise _core.InputError(f"{path}: {e}") from None
-
-
-@dataclass(frozen=True)
-class GroundResonanceModes:
-    """Fixed-frame modes at one speed, sorted by frequency (real roots first).
-
-    ``frequency`` is the damped frequency ``Im λ`` (rad/s) in the fixed
-    frame, ``damping_ratio`` ``−Re λ/|λ|``, ``real_part`` ``Re λ`` (1/s, > 0
-    grows), ``kind`` one of "regressing lag", "progressing lag", "hub x",
-    "hub y", "collective lag", "reactionless lag"; ``labels`` are unique
-    (blade mode number, harmonic); ``stable`` is ``Re λ ≤ tolerance``.
-    ``blade`` is the rotating-frame blade model the modes were built from.
-    ``rpm`` and ``omega`` (rad/s) are the rotor speed; ``eigenvalues``
-    ``λ`` (1/s) the fixed-frame roots; ``blade_mode`` and ``harmonic`` each
-    mode's blade mode (from 1; 0 for a hub mode) and multiblade harmonic
-    (0 collective, 1 cyclic, the reactionless ones above); ``tolerance``
-    (1/s) the stability threshold.
-    """
-
-    rpm: float
-    omega: float
-    eigenvalues: np.ndarray
-    frequency: np.ndarray
-    damping_ratio: np.ndarray
-    real_part: np.ndarray
-    stable: np.ndarray
-    kind: list[str]
-    labels: list[str]
-    blade_mode: np.ndarray
-    harmonic: np.ndarray
-    tolerance: float
-    blade: dict = field(repr=False)
-    _table: str = field(repr=False, default="")
-
-    def __len__(self) -> int:
-        return len(self.kind)
-
-    @property
-    def is_stable(self) -> bool:
-        """True when every mode is stable."""
-        return bool(np.all(self.stable))
-
-    def table(self) -> str:
-        """A printable table of the modes."""
-        return self._table
-
-    def least_damped(self) -> tuple[str, float]:
-        """The label and damping ratio of the least damped mode."""
-        j = int(np.argmin(self.damping_ratio))
-        return self.labels[j], float(self.damping_ratio[j])
 
 
 def _parts(retention) -> list[dict]:
@@ -203,120 +157,6 @@ class LagDamping:
         return float(self.value)
 
 
-@dataclass(frozen=True)
-class Coleman:
-    """Fixed-frame modes of the coupled rotor-hub system tracked over rotor
-    speed, with the unstable speed bands.
-
-    Arrays are (rpm x curve): ``frequency`` ``Im λ`` (rad/s),
-    ``damping_ratio``, ``real_part`` ``Re λ`` (1/s). Curves are the modes at
-    the reference speed (the speed with the fewest real roots, the highest
-    of those), followed by their character (kinetic-energy shares) and,
-    where two modes share it, their shapes; ``labels`` names them there,
-    ``labels_at`` at every speed. ``rotating`` (rpm x blade mode) is each
-    blade mode's rotating-frame damped frequency, whose fixed-frame images
-    are ``|ω ± Ω|``; ``hub_frequencies`` the uncoupled ``√(k/M)`` in x and y
-    with the blades' mass. ``bands`` holds each unstable band with its
-    edges (rpm, refined), worst speed, growth rate and unstable modes.
-    ``rpm`` are the speeds (rpm); ``kind`` each curve's character ("hub x",
-    "regressing lag", ...); ``blade_mode``, ``harmonic`` and ``blade_kind``
-    each curve's blade mode (from 1; 0 for hub), multiblade harmonic and the blade
-    mode's name; ``reference`` the index of the reference speed;
-    ``blades`` the number of blades. ``left_out`` (rpm x blade mode) is
-    what each blade mode's real shape leaves out of its complex mode, and
-    ``warnings`` names each blade mode where that passes 0.01 (near a
-    flap-lag veer the coupled modes there are approximate; also issued as
-    warnings by :meth:`GroundResonance.coleman`).
-    """
-
-    rpm: np.ndarray
-    frequency: np.ndarray
-    damping_ratio: np.ndarray
-    real_part: np.ndarray
-    kind: list[str]
-    labels: list[str]
-    labels_at: list[list[str]] = field(repr=False)
-    blade_mode: np.ndarray = field(repr=False)
-    harmonic: np.ndarray = field(repr=False)
-    rotating: np.ndarray = field(repr=False)
-    blade_kind: list[str] = field(repr=False)
-    hub_frequencies: tuple[float, float] = (0.0, 0.0)
-    bands: list[dict] = field(default_factory=list)
-    reference: int = 0
-    blades: int = 0
-    left_out: np.ndarray = field(default=None, repr=False)
-    warnings: list[str] = field(default_factory=list, repr=False)
-
-    @property
-    def omega(self) -> np.ndarray:
-        """Rotor speeds (rad/s)."""
-        return self.rpm * np.pi / 30.0
-
-    @property
-    def unstable_bands(self) -> list[tuple[float, float]]:
-        """The unstable speed bands ``(lo, hi)`` (rpm). A band that reaches
-        an end of the speed range stops there (``bands[i]["open_lo"]``,
-        ``["open_hi"]``)."""
-        return [(float(b["lo"]), float(b["hi"])) for b in self.bands]
-
-    @property
-    def stable(self) -> bool:
-        """True when no band was found."""
-        return not self.bands
-
-    def images(self) -> tuple[np.ndarray, np.ndarray]:
-        """The fixed-frame images of the rotating-frame lag frequencies:
-        ``|ω − Ω|`` (regressing) and ``ω + Ω`` (progressing), rpm x blade mode (rad/s)."""
-        om = self.omega[:, None]
-        return np.abs(self.rotating - om), self.rotating + om
-
-    def rows(self):
-        """Header and rows for a CSV: one row per rpm (frequencies, damping
-        ratios, real parts of every curve)."""
-        header = (
-            ["rpm"]
-            + [f"{k} (rad/s)" for k in self.labels]
-            + [f"{k} zeta" for k in self.labels]
-            + [f"{k} Re (1/s)" for k in self.labels]
-        )
-        body = [
-            [
-                float(r),
-                *map(float, self.frequency[i]),
-                *map(float, self.damping_ratio[i]),
-                *map(float, self.real_part[i]),
-            ]
-            for i, r in enumerate(self.rpm)
-        ]
-        return header, body
-
-    def plot(
-        self, ax=None, damping=True, title=None, images=True, hub_lines=True, max_frequency=None
-    ):
-        """A Coleman diagram: fixed-frame frequencies ``Im λ`` against rotor
-        speed, the unstable bands shaded, the rotating-frame lag
-        frequencies' fixed-frame images ``|ω ± Ω|`` dashed (``images``) and
-        the uncoupled hub frequencies dotted (``hub_lines``). ``damping``
-        adds a panel below with the real parts ``Re λ`` (1/s; ``ax`` is then
-        a pair of axes if given). ``max_frequency`` (rad/s) crops the
-        frequency axis (default: the hub-coupled group); ``title``: the
-        axes title. The legends stand outside the axes (the
-        damping panel has its own); the hub labels are placed clear of the
-        curves, one for equal hub frequencies (:func:`rotormodes.plot.coleman`).
-        Returns the frequency axes."""
-        from . import plot
-
-        return plot.coleman(
-            self,
-            ax=ax,
-            damping=damping,
-            title=title,
-            images=images,
-            hub_lines=hub_lines,
-            max_frequency=max_frequency,
-        )
-
-
 class GroundResonance:
     """``blades`` (≥ 3) identical blades of ``rotor`` on a hub moving in x
     and y (docs/theory.md §7).
@@ -383,9 +223,7 @@ class GroundResonance:
 
     def modes(self, rpm) -> GroundResonanceModes:
         """Fixed-frame modes at ``rpm`` (rpm), a :class:`GroundResonanceModes`."""
-        d = self._core.modes(rpm)
-        table = d.pop("table")
-        return GroundResonanceModes(**d, _table=table)
+        return self._core.modes(rpm)
 
     def blade_model(self, rpm, full=False) -> dict:
         """The rotating-frame blade model at ``rpm``: ``mass``, ``damping``,
@@ -399,11 +237,7 @@ class GroundResonance:
     def coleman(self, rpm) -> Coleman:
         """A Coleman diagram over ``rpm`` (strictly increasing): every
         fixed-frame mode tracked, and the unstable bands with refined edges."""
-        c = Coleman(**self._core.coleman(np.asarray(rpm, dtype=float)))
-        from .results import _warn
-
-        _warn(c.warnings)
-        return c
+        return self._core.coleman(np.asarray(rpm, dtype=float))
 
     def required_lag_damping(self, rpm, margin=0.0, parameter=None, n_rpm=41) -> LagDamping:
         """The smallest value of the lag damper parameter ``parameter`` for

@@ -76,6 +76,29 @@ pub struct Coleman {
 /// blade by real shapes (docs/theory.md §7, "Blade modes").
 pub const LEFT_OUT_LEVEL: f64 = 0.01;
 
+impl Coleman {
+    /// The rotor speeds Ω (rad/s).
+    pub fn omega(&self) -> Vec<f64> {
+        self.rpm.iter().map(|r| r * std::f64::consts::PI / 30.0).collect()
+    }
+
+    /// The fixed-frame images of the rotating-frame lag frequencies ω
+    /// ([`Coleman::rotating`]): `|ω − Ω|` (regressing) and `ω + Ω`
+    /// (progressing), `[rpm][blade mode]` (rad/s; docs/theory.md §7,
+    /// "Fixed-frame modes and their names").
+    pub fn images(&self) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+        let omega = self.omega();
+        let image = |sign: f64| -> Vec<Vec<f64>> {
+            self.rotating
+                .iter()
+                .zip(&omega)
+                .map(|(row, om)| row.iter().map(|w| if sign < 0.0 { (w - om).abs() } else { w + om }).collect())
+                .collect()
+        };
+        (image(-1.0), image(1.0))
+    }
+}
+
 impl GroundResonance {
     /// A Coleman diagram over `rpms` (strictly increasing, ≥ 0): every
     /// fixed-frame mode tracked, named at the reference speed (the speed with

@@ -1,5 +1,6 @@
-//! `_GroundResonance`: the coupled rotor-hub model (docs/theory.md §7);
-//! results cross as dicts of arrays for `rotormodes.GroundResonance` to wrap.
+//! `_GroundResonance`: the coupled rotor-hub model (docs/theory.md §7),
+//! wrapped by `rotormodes.GroundResonance`; its modes and Coleman diagrams
+//! are typed results ([`super::gr_results`]).
 
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray, PyArray2};
@@ -7,9 +8,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use super::convert::{array, num, operating_on, opt_num, type_err, vec1};
+use super::gr_results::{Coleman, GroundResonanceModes};
 use super::rotor::Rotor;
 use super::InputError;
-use crate::ground_resonance::{BladeModel, Coleman, GrModes, GroundResonance as Core, Hub, LagDamping};
+use crate::ground_resonance::{BladeModel, GroundResonance as Core, Hub, LagDamping};
 use crate::rotor::Operating;
 use crate::Method;
 
@@ -45,11 +47,6 @@ fn count(field: &str, obj: &Bound<'_, PyAny>) -> PyResult<usize> {
     Ok(v as usize)
 }
 
-fn grid<'py>(py: Python<'py>, v: &[Vec<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let (r, c) = (v.len(), v.first().map_or(0, |x| x.len()));
-    Array2::from_shape_fn((r, c), |(i, j)| v[i][j]).into_pyarray(py)
-}
-
 fn mat<'py>(py: Python<'py>, m: &faer::Mat<f64>) -> Bound<'py, PyArray2<f64>> {
     Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
 }
@@ -69,60 +66,6 @@ fn blade_dict<'py>(py: Python<'py>, b: &BladeModel) -> PyResult<Bound<'py, PyDic
     d.set_item("kind", b.names.clone())?;
     d.set_item("imag_fraction", vec1(py, b.imag_fraction.clone()))?;
     d.set_item("blade_mass", b.blade_mass)?;
-    Ok(d)
-}
-
-fn modes_dict<'py>(py: Python<'py>, m: &GrModes) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    let ev: Vec<Complex64> = m.modes.iter().map(|x| Complex64::new(x.eigenvalue.re, x.eigenvalue.im)).collect();
-    d.set_item("rpm", m.rpm)?;
-    d.set_item("omega", m.omega)?;
-    d.set_item("eigenvalues", ev.into_pyarray(py))?;
-    d.set_item("frequency", vec1(py, m.frequency()))?;
-    d.set_item("damping_ratio", vec1(py, m.damping_ratio()))?;
-    d.set_item("real_part", vec1(py, m.real_part()))?;
-    d.set_item("stable", m.stable().into_pyarray(py))?;
-    d.set_item("kind", m.modes.iter().map(|x| x.kind.name()).collect::<Vec<_>>())?;
-    d.set_item("labels", m.modes.iter().map(|x| x.label.clone()).collect::<Vec<_>>())?;
-    d.set_item("blade_mode", m.modes.iter().map(|x| x.blade_mode as i64).collect::<Vec<_>>().into_pyarray(py))?;
-    d.set_item("harmonic", m.modes.iter().map(|x| x.harmonic as i64).collect::<Vec<_>>().into_pyarray(py))?;
-    d.set_item("tolerance", m.tolerance)?;
-    d.set_item("table", m.table())?;
-    d.set_item("blade", blade_dict(py, &m.blade)?)?;
-    Ok(d)
-}
-
-fn coleman_dict<'py>(py: Python<'py>, c: &Coleman) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("rpm", vec1(py, c.rpm.clone()))?;
-    d.set_item("labels", c.labels.clone())?;
-    d.set_item("kind", c.kinds.iter().map(|k| k.name()).collect::<Vec<_>>())?;
-    d.set_item("blade_mode", c.blade_mode.iter().map(|&x| x as i64).collect::<Vec<_>>().into_pyarray(py))?;
-    d.set_item("harmonic", c.harmonic.iter().map(|&x| x as i64).collect::<Vec<_>>().into_pyarray(py))?;
-    d.set_item("frequency", grid(py, &c.frequency))?;
-    d.set_item("damping_ratio", grid(py, &c.damping_ratio))?;
-    d.set_item("real_part", grid(py, &c.real_part))?;
-    d.set_item("labels_at", c.label_at.clone())?;
-    d.set_item("rotating", grid(py, &c.rotating))?;
-    d.set_item("blade_kind", c.blade_names.clone())?;
-    d.set_item("hub_frequencies", c.hub_frequencies)?;
-    d.set_item("reference", c.reference)?;
-    d.set_item("blades", c.blades)?;
-    d.set_item("left_out", grid(py, &c.left_out))?;
-    d.set_item("warnings", c.warnings.clone())?;
-    let bands = pyo3::types::PyList::empty(py);
-    for b in &c.bands {
-        let e = PyDict::new(py);
-        e.set_item("lo", b.lo)?;
-        e.set_item("hi", b.hi)?;
-        e.set_item("open_lo", b.open_lo)?;
-        e.set_item("open_hi", b.open_hi)?;
-        e.set_item("worst_rpm", b.worst_rpm)?;
-        e.set_item("max_real_part", b.max_real_part)?;
-        e.set_item("modes", b.modes.clone())?;
-        bands.append(e)?;
-    }
-    d.set_item("bands", bands)?;
     Ok(d)
 }
 
@@ -176,12 +119,12 @@ impl GroundResonance {
         Ok(GroundResonance { inner })
     }
 
-    /// Fixed-frame modes at `rpm`: dict of arrays (see `GroundResonance.modes`).
-    fn modes<'py>(&self, py: Python<'py>, rpm: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+    /// Fixed-frame modes at `rpm` (a `GroundResonanceModes`).
+    fn modes(&self, py: Python<'_>, rpm: &Bound<'_, PyAny>) -> PyResult<GroundResonanceModes> {
         let rpm = num("rpm", rpm)?;
         let g = &self.inner;
         let m = py.detach(|| g.modes(rpm))?;
-        modes_dict(py, &m)
+        Ok(GroundResonanceModes::new(py, &m, blade_dict(py, &m.blade)?))
     }
 
     /// The blade model at `rpm` (rotating frame): `mass`, `damping`,
@@ -206,12 +149,17 @@ impl GroundResonance {
         blade_dict(py, &b)
     }
 
-    /// Coleman diagram data over `rpm` (strictly increasing).
-    fn coleman<'py>(&self, py: Python<'py>, rpm: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+    /// A Coleman diagram over `rpm` (strictly increasing), its notes (blade
+    /// modes whose real shape leaves out much of the complex mode) shown as
+    /// warnings.
+    fn coleman(&self, py: Python<'_>, rpm: &Bound<'_, PyAny>) -> PyResult<Coleman> {
         let rpms = array("rpm", rpm)?;
         let g = &self.inner;
         let c = py.detach(|| g.coleman(&rpms))?;
-        coleman_dict(py, &c)
+        let notes = c.warnings.clone();
+        let out = Coleman::new(py, c)?;
+        super::pycall::warn(py, &notes)?;
+        Ok(out)
     }
 
     /// The smallest value of `parameter` keeping every mode's damping ratio

@@ -5,6 +5,7 @@ mod bench;
 mod blade;
 mod blade_geometry;
 mod convert;
+mod gr_results;
 mod ground_resonance;
 mod hover;
 mod modes;
@@ -134,6 +135,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     hover::register(m)?;
     placement::register(m)?;
     tracked::register(m)?;
+    gr_results::register(m)?;
     bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.
