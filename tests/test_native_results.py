@@ -4,6 +4,7 @@ results of the Rust core with numpy arrays."""
 
 import inspect
 import math
+import pickle
 import types
 import warnings
 
@@ -168,3 +169,23 @@ def test_coleman_images_are_the_cyclic_modes_on_a_rigid_hub():
     label, zeta = m.least_damped()
     assert zeta == m.damping_ratio.min() and label == m.labels[int(np.argmin(m.damping_ratio))]
     assert m.is_stable == bool(np.all(m.stable)) and "regressing lag" in m.table()
+
+
+def test_campbell_and_sweep_pickle_round_trip(bir):
+    # Dask workers send results back pickled: everything comes back exact.
+    rotor = rm.Rotor(rm.Blade.uniform(**bir, modes=(2, 4, 1))).with_operating(rpm=25.0)
+    c = rotor.campbell([0.0, 10.0, 20.0, 30.0], n_modes=3)
+    back = pickle.loads(pickle.dumps(c))
+    assert isinstance(back, rm.Campbell)
+    for name in ("rpm", "frequency", "damping_ratio", "real_part", "energy_fractions", "per_rev"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(c, name))
+    for name in ("kind", "kind_at", "labels", "reference", "warnings", "refinements"):
+        assert getattr(back, name) == getattr(c, name)
+    assert back.operating_rpm == c.operating_rpm == 25.0
+    assert back._source[1:] == c._source[1:] and back._source[0].to_toml() == rotor.to_toml()
+    g = rotor.sweep("rpm", [10.0, 20.0], n_modes=2, parameter2="coning_deg", values2=[0.0, 1.0])
+    back = pickle.loads(pickle.dumps(g))
+    assert back.frequency.shape == (2, 2, 2) and back.parameter2 == "coning_deg"
+    np.testing.assert_array_equal(back.frequency, g.frequency)
+    np.testing.assert_array_equal(back.values2, g.values2)
+    assert (back.parameter, back.rpm_base, back.kind_at) == (g.parameter, g.rpm_base, g.kind_at)

@@ -19,7 +19,7 @@ SI units throughout; angles are degrees only where the name says so
 'flap 1'
 """
 
-from . import _keywords, explore, formats, paper, plot
+from . import _keywords, explore, formats, ground_resonance, paper, plot
 from ._core import (
     Blade,
     InputError,
@@ -39,7 +39,18 @@ from .placement import Placement
 from .results import Campbell, Sweep
 from .sensitivity import Sensitivities, Solved
 
-for _cls in (Blade, Retention, Rotor, Modes, GroundResonance, Aerodynamics, Campbell, Sweep):
+for _cls in (
+    Blade,
+    Retention,
+    Rotor,
+    Modes,
+    GroundResonance,
+    Aerodynamics,
+    Campbell,
+    Sweep,
+    HoverSweep,
+    ground_resonance.Coleman,
+):
     _keywords.check_keywords(_cls)
 del _cls
 

@@ -5,6 +5,7 @@ mod bench;
 mod blade;
 mod blade_geometry;
 mod convert;
+mod curves;
 mod gr_results;
 mod ground_resonance;
 mod hover;

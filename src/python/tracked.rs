@@ -5,90 +5,15 @@
 
 use std::f64::consts::PI;
 
-use numpy::ndarray::{Array2, Array3};
+use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::{PyDict, PyList, PyType};
 
 use super::convert::vec1;
+use super::curves::{repr, tracked_from_state, tracked_state, Curves, TrackedState};
 use super::pycall::{call, kwargs};
 use crate::analysis::Tracked;
-
-/// The curves of a tracked result: the core's data and its arrays (point ×
-/// curve, or `n2 × n1 × curve` on a grid of two parameters).
-pub(crate) struct Curves {
-    t: Tracked,
-    frequency: Py<PyAny>,
-    damping_ratio: Py<PyAny>,
-    real_part: Py<PyAny>,
-    energy_fractions: Py<PyAny>,
-    kind_at: Py<PyList>,
-}
-
-impl Curves {
-    /// `grid`: `(n2, n1)` for a grid of two parameters (the first fastest).
-    pub(crate) fn new(py: Python<'_>, t: Tracked, grid: Option<(usize, usize)>) -> PyResult<Curves> {
-        let arr = |v: &Vec<Vec<f64>>| -> Py<PyAny> {
-            let (r, c) = (v.len(), v.first().map_or(0, |x| x.len()));
-            match grid {
-                Some((n2, n1)) if n2 * n1 == r => Array3::from_shape_fn((n2, n1, c), |(a, b, j)| v[a * n1 + b][j])
-                    .into_pyarray(py)
-                    .into_any()
-                    .unbind(),
-                _ => Array2::from_shape_fn((r, c), |(i, j)| v[i][j]).into_pyarray(py).into_any().unbind(),
-            }
-        };
-        let (r, c) = (t.energy.len(), t.energy.first().map_or(0, |x| x.len()));
-        let energy = Array3::from_shape_fn((r, c, 3), |(i, j, k)| t.energy[i][j][k]).into_pyarray(py);
-        // Each distinct name becomes one Python string, shared by the lists.
-        let mut strings: Vec<(&str, Bound<'_, PyString>)> = vec![];
-        let mut rows = Vec::with_capacity(t.kind.len());
-        for row in &t.kind {
-            let mut out = Vec::with_capacity(row.len());
-            for name in row {
-                let s = match strings.iter().find(|(k, _)| *k == name.as_str()) {
-                    Some((_, s)) => s.clone(),
-                    None => {
-                        let s = PyString::new(py, name);
-                        strings.push((name.as_str(), s.clone()));
-                        s
-                    }
-                };
-                out.push(s);
-            }
-            rows.push(PyList::new(py, out)?);
-        }
-        let kind_at = PyList::new(py, rows)?.unbind();
-        Ok(Curves {
-            frequency: arr(&t.frequency),
-            damping_ratio: arr(&t.damping_ratio),
-            real_part: arr(&t.real_part),
-            energy_fractions: energy.into_any().unbind(),
-            kind_at,
-            t,
-        })
-    }
-
-    /// A CSV's header and rows (`name` then one value a row): the first
-    /// `n` points' frequencies (rad/s), then their damping ratios.
-    fn rows(&self, name: &str, values: &[f64]) -> (Vec<String>, Vec<Vec<f64>>) {
-        let kind = &self.t.names;
-        let mut header = vec![name.to_string()];
-        header.extend(kind.iter().map(|k| format!("{k} (rad/s)")));
-        header.extend(kind.iter().map(|k| format!("{k} zeta")));
-        let body = values
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| [vec![v], self.t.frequency[i].clone(), self.t.damping_ratio[i].clone()].concat())
-            .collect();
-        (header, body)
-    }
-}
-
-/// `repr` of a Python object (for the results' `__repr__`).
-fn repr(obj: &Bound<'_, PyAny>) -> PyResult<String> {
-    Ok(obj.repr()?.to_string())
-}
 
 /// Frequencies and damping of tracked modes over rotor speed.
 ///
@@ -339,6 +264,27 @@ impl Campbell {
         call(slf.py(), "plot", "_mark_placement", (slf, ax, placement, units, lines), None)
     }
 
+    /// Pickling: the core's data and the call's; the arrays are made again.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, ((TrackedState, Vec<f64>, Option<f64>, Py<PyAny>),))> {
+        let c = slf.get();
+        let state = (tracked_state(&c.curves.t), c.rpm.clone(), c.operating_rpm, c.source.clone_ref(slf.py()));
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+
+    /// Rebuilds a pickled diagram.
+    #[classmethod]
+    #[allow(clippy::type_complexity)]
+    fn _from_state(
+        cls: &Bound<'_, PyType>,
+        state: (TrackedState, Vec<f64>, Option<f64>, Py<PyAny>),
+    ) -> PyResult<Campbell> {
+        let (t, rpm, operating_rpm, source) = state;
+        Campbell::new(cls.py(), tracked_from_state(t), rpm, operating_rpm, source)
+    }
+
     /// The Campbell data as an HTML table (:func:`rotormodes._html.campbell`).
     fn _repr_html_<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         call(slf.py(), "_html", "campbell", (slf,), None)
@@ -529,6 +475,30 @@ impl Sweep {
     ) -> PyResult<Bound<'py, PyAny>> {
         let py = slf.py();
         call(py, "plot", "sweep", (slf,), Some(&kwargs!(py, ax, quantity, damping, log)))
+    }
+
+    /// Pickling: the core's data and the swept values; the arrays are made
+    /// again.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, ((TrackedState, String, Vec<f64>, Option<(String, Vec<f64>)>, f64),))> {
+        let s = slf.get();
+        let second = s.parameter2.clone().zip(s.values2.clone());
+        let state = (tracked_state(&s.curves.t), s.parameter.clone(), s.values.clone(), second, s.rpm_base);
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+
+    /// Rebuilds a pickled sweep.
+    #[classmethod]
+    #[allow(clippy::type_complexity)]
+    fn _from_state(
+        cls: &Bound<'_, PyType>,
+        state: (TrackedState, String, Vec<f64>, Option<(String, Vec<f64>)>, f64),
+    ) -> PyResult<Sweep> {
+        let (t, parameter, values, second, rpm_base) = state;
+        let second = second.as_ref().map(|(p, v)| (p.as_str(), v.clone()));
+        Sweep::new(cls.py(), tracked_from_state(t), (&parameter, values), second, rpm_base)
     }
 
     /// The sweep as an HTML table (:func:`rotormodes._html.sweep`).
