@@ -189,3 +189,22 @@ def test_campbell_and_sweep_pickle_round_trip(bir):
     np.testing.assert_array_equal(back.frequency, g.frequency)
     np.testing.assert_array_equal(back.values2, g.values2)
     assert (back.parameter, back.rpm_base, back.kind_at) == (g.parameter, g.rpm_base, g.kind_at)
+
+
+def test_ground_resonance_results_pickle_round_trip():
+    gr = rm.GroundResonance(rm.paper.case("II", c_xi=0.0), 4, rm.ground_resonance.EXAMPLE_HUB)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        c = gr.coleman(np.linspace(0.0, 400.0, 9))
+    back = pickle.loads(pickle.dumps(c))
+    assert isinstance(back, rm.ground_resonance.Coleman) and back.bands == c.bands
+    for name in ("rpm", "frequency", "damping_ratio", "real_part", "rotating", "left_out"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(c, name))
+    for name in ("kind", "labels", "labels_at", "blade_kind", "hub_frequencies", "warnings"):
+        assert getattr(back, name) == getattr(c, name)
+    np.testing.assert_array_equal(back.images()[0], c.images()[0])
+    m = gr.modes(286.0)
+    back = pickle.loads(pickle.dumps(m))
+    np.testing.assert_array_equal(back.eigenvalues, m.eigenvalues)
+    assert back.table() == m.table() and back.least_damped() == m.least_damped()
+    np.testing.assert_array_equal(back.blade["mass"], m.blade["mass"])

@@ -187,6 +187,53 @@ impl GroundResonanceModes {
     fn __len__(&self) -> usize {
         self.kind.len()
     }
+    /// Pickling: the arrays and names as they are.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
+        let (py, m) = (slf.py(), slf.get());
+        let scalars = (m.rpm, m.omega, m.tolerance, m.table.clone());
+        let arrays = (&m.eigenvalues, &m.frequency, &m.damping_ratio, &m.real_part, &m.stable_array);
+        let more = (&m.blade_mode, &m.harmonic, &m.blade, m.damping.clone(), m.stable.clone());
+        let state = (scalars, arrays, more, (m.kind.clone(), m.labels.clone())).into_pyobject(py)?;
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+    /// Rebuilds pickled modes.
+    #[staticmethod]
+    #[allow(clippy::type_complexity)]
+    fn _from_state(
+        state: (
+            (f64, f64, f64, String),
+            (Py<PyAny>, Py<PyArray1<f64>>, Py<PyArray1<f64>>, Py<PyArray1<f64>>, Py<PyAny>),
+            (Py<PyArray1<i64>>, Py<PyArray1<i64>>, Py<PyDict>, Vec<f64>, Vec<bool>),
+            (Vec<String>, Vec<String>),
+        ),
+    ) -> GroundResonanceModes {
+        let (
+            (rpm, omega, tolerance, table),
+            (eigenvalues, frequency, damping_ratio, real_part, stable_array),
+            more,
+            names,
+        ) = state;
+        let (blade_mode, harmonic, blade, damping, stable) = more;
+        let (kind, labels) = names;
+        GroundResonanceModes {
+            rpm,
+            omega,
+            tolerance,
+            eigenvalues,
+            frequency,
+            damping,
+            damping_ratio,
+            real_part,
+            stable,
+            stable_array,
+            kind,
+            labels,
+            blade_mode,
+            harmonic,
+            blade,
+            table,
+        }
+    }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         let fields = ["rpm", "omega", "eigenvalues", "frequency", "damping_ratio", "real_part", "stable"];
         let more = ["kind", "labels", "blade_mode", "harmonic", "tolerance"];
@@ -422,11 +469,96 @@ impl Coleman {
         let kw = kwargs!(py, ax, damping, title, images, hub_lines, max_frequency);
         call(py, "plot", "coleman", (slf,), Some(&kw))
     }
+    /// Pickling: the core's data; the arrays are made again.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (ColemanState,))> {
+        Ok((slf.get_type().getattr("_from_state")?, (coleman_state(&slf.get().c),)))
+    }
+    /// Rebuilds a pickled diagram.
+    #[staticmethod]
+    fn _from_state(py: Python<'_>, state: ColemanState) -> PyResult<Coleman> {
+        Coleman::new(py, coleman_from_state(state)?)
+    }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         let fields = ["rpm", "frequency", "damping_ratio", "real_part", "kind", "labels"];
         let more = ["hub_frequencies", "bands", "reference", "blades"];
         repr_of(slf.as_any(), "Coleman", &[&fields[..], &more[..]].concat())
     }
+}
+
+type BandState = (f64, f64, bool, bool, f64, f64, Vec<String>);
+type Grid = Vec<Vec<f64>>;
+/// A [`CoreColeman`] as plain Python data (pickling), its fields in order.
+type ColemanState = (
+    (Vec<f64>, Vec<String>, Vec<String>, Vec<usize>, Vec<usize>, Grid),
+    (Grid, Grid, Vec<Vec<String>>, Grid, Vec<String>, (f64, f64)),
+    (Vec<BandState>, usize, usize, Grid, Vec<String>),
+);
+
+fn coleman_state(c: &CoreColeman) -> ColemanState {
+    let c = c.clone();
+    let kinds = c.kinds.iter().map(|k| k.name().to_string()).collect();
+    let bands = c
+        .bands
+        .into_iter()
+        .map(|b| (b.lo, b.hi, b.open_lo, b.open_hi, b.worst_rpm, b.max_real_part, b.modes))
+        .collect();
+    (
+        (c.rpm, c.labels, kinds, c.blade_mode, c.harmonic, c.frequency),
+        (c.damping_ratio, c.real_part, c.label_at, c.rotating, c.blade_names, c.hub_frequencies),
+        (bands, c.reference, c.blades, c.left_out, c.warnings),
+    )
+}
+
+fn coleman_from_state(s: ColemanState) -> PyResult<CoreColeman> {
+    use crate::ground_resonance::{Band, GrKind};
+    let ((rpm, labels, kinds, blade_mode, harmonic, frequency), second, third) = s;
+    let (damping_ratio, real_part, label_at, rotating, blade_names, hub_frequencies) = second;
+    let (bands, reference, blades, left_out, warnings) = third;
+    let all = [
+        GrKind::RegressingLag,
+        GrKind::ProgressingLag,
+        GrKind::HubX,
+        GrKind::HubY,
+        GrKind::CollectiveLag,
+        GrKind::ReactionlessLag,
+    ];
+    let kind = |n: &str| {
+        all.into_iter()
+            .find(|k| k.name() == n)
+            .ok_or_else(|| super::InputError::new_err(format!("`kind`: {n:?} is not a ground-resonance mode kind")))
+    };
+    let kinds = kinds.iter().map(|n| kind(n)).collect::<PyResult<_>>()?;
+    let bands = bands
+        .into_iter()
+        .map(|(lo, hi, open_lo, open_hi, worst_rpm, max_real_part, modes)| Band {
+            lo,
+            hi,
+            open_lo,
+            open_hi,
+            worst_rpm,
+            max_real_part,
+            modes,
+        })
+        .collect();
+    Ok(CoreColeman {
+        rpm,
+        labels,
+        kinds,
+        blade_mode,
+        harmonic,
+        frequency,
+        damping_ratio,
+        real_part,
+        label_at,
+        rotating,
+        blade_names,
+        hub_frequencies,
+        bands,
+        reference,
+        blades,
+        left_out,
+        warnings,
+    })
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
