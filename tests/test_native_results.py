@@ -26,6 +26,7 @@ NATIVE = (
     rm.Sweep,
     rm.ground_resonance.GroundResonanceModes,
     rm.ground_resonance.Coleman,
+    rm.Solved,
 )
 NATIVE_KINDS = (
     types.BuiltinFunctionType,
@@ -208,3 +209,14 @@ def test_ground_resonance_results_pickle_round_trip():
     np.testing.assert_array_equal(back.eigenvalues, m.eigenvalues)
     assert back.table() == m.table() and back.least_damped() == m.least_damped()
     np.testing.assert_array_equal(back.blade["mass"], m.blade["mass"])
+
+
+def test_solved_is_typed_compares_and_pickles():
+    rotor = rm.paper.case("II")
+    w = rotor.solve_for("k_sxi", "lag 1", frequency=10.0, rpm=286.0, bounds=(0.0, 1e6))
+    assert isinstance(w, _core.Solved) and w.quantity == "frequency" and w.target == 10.0
+    assert abs(w.achieved / 10.0 - 1) < 1e-9 and w.iterations >= w.bisections
+    assert pickle.loads(pickle.dumps(w)) == w
+    assert repr(w).startswith("Solved(parameter='k_sxi', value=") and "mode='lag 1'" in repr(w)
+    with pytest.raises(AttributeError):
+        w.value = 0.0

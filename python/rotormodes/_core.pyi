@@ -11,7 +11,7 @@ import numpy.typing as npt
 
 from .energy import EnergyByPart
 from .placement import Placement
-from .sensitivity import Sensitivities, Solved
+from .sensitivity import Sensitivities
 
 __version__: str
 # Benchmark hooks (benches/compare.py): `_bench.faer_eig(a)`, faer's bare
@@ -27,6 +27,7 @@ __all__ = [
     "Modes",
     "Campbell",
     "Sweep",
+    "Solved",
     "_GroundResonance",
     "GroundResonanceModes",
     "Coleman",
@@ -689,6 +690,39 @@ def _placement(
     coning_deg: float | None = None,
     method: str = "lagrange",
 ) -> dict[str, Any]: ...
+
+@final
+class Solved:
+    def __new__(
+        cls,
+        parameter: str,
+        value: float,
+        mode: str,
+        quantity: str,
+        target: float,
+        achieved: float,
+        iterations: int,
+        solves: int,
+        bisections: int,
+    ) -> Solved: ...
+    @property
+    def parameter(self) -> str: ...
+    @property
+    def value(self) -> float: ...
+    @property
+    def mode(self) -> str: ...
+    @property
+    def quantity(self) -> str: ...
+    @property
+    def target(self) -> float: ...
+    @property
+    def achieved(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def solves(self) -> int: ...
+    @property
+    def bisections(self) -> int: ...
 
 @final
 class GroundResonanceModes:

@@ -1,6 +1,7 @@
 """Design sensitivities (docs/theory.md §8): the Rust core differentiates
-(``Rotor.sensitivities``, ``Rotor.solve_for``, ``Rotor.hover_sensitivities``),
-this module's classes hold its arrays and give them tables and exports."""
+(``Rotor.sensitivities``, ``Rotor.hover_sensitivities``) and solves for
+targets (``Rotor.solve_for``, a :class:`Solved` typed in Rust); the
+:class:`Sensitivities` here hold its arrays and give them tables and exports."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import _core
+from ._core import Solved as Solved  # rotormodes.Solved: typed in Rust
 from ._html import fmt as _fmt
 from ._html import table as _html_table
 
@@ -172,25 +174,6 @@ class Sensitivities:
             rows.append(row)
         caption = f"Sensitivities at {self.rpm:g} rpm"
         return _html_table(caption, header, rows, self.warnings)
-
-
-@dataclass(frozen=True)
-class Solved:
-    """The result of ``Rotor.solve_for``: ``parameter`` at ``value`` puts
-    ``mode``'s ``quantity`` (``damping_ratio``, ``frequency`` in rad/s or
-    ``per_rev``) at ``achieved`` (within 1e-10 of ``target``, relative for
-    frequencies), after ``iterations`` Newton or bisection steps
-    (``bisections`` of them bisections) and ``solves`` solves in all."""
-
-    parameter: str
-    value: float
-    mode: str
-    quantity: str
-    target: float
-    achieved: float
-    iterations: int
-    solves: int
-    bisections: int
 
 
 def _pair(field, value):

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
 use super::convert::vec1;
-use super::pycall::{call, kwargs};
+use super::pycall::{call, kwargs, repr_of};
 use crate::ground_resonance::{Coleman as CoreColeman, GrModes};
 
 fn grid<'py>(py: Python<'py>, v: &[Vec<f64>]) -> Py<PyArray2<f64>> {
@@ -19,15 +19,6 @@ fn grid<'py>(py: Python<'py>, v: &[Vec<f64>]) -> Py<PyArray2<f64>> {
 
 fn ints<'py>(py: Python<'py>, v: &[usize]) -> Py<PyArray1<i64>> {
     v.iter().map(|&x| x as i64).collect::<Vec<_>>().into_pyarray(py).unbind()
-}
-
-/// The fields of a `__repr__`: `Name(a=…, b=…)` with each attribute's repr.
-fn repr_of(obj: &Bound<'_, PyAny>, name: &str, fields: &[&str]) -> PyResult<String> {
-    let mut parts = Vec::with_capacity(fields.len());
-    for f in fields {
-        parts.push(format!("{f}={}", obj.getattr(*f)?.repr()?));
-    }
-    Ok(format!("{name}({})", parts.join(", ")))
 }
 
 /// Fixed-frame modes at one speed, sorted by frequency (real roots first).

@@ -136,6 +136,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     hover::register(m)?;
     placement::register(m)?;
     tracked::register(m)?;
+    m.add_class::<sensitivity::Solved>()?;
     gr_results::register(m)?;
     bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();

@@ -49,3 +49,12 @@ pub(crate) fn warn(py: Python<'_>, messages: &[String]) -> PyResult<()> {
     }
     Ok(())
 }
+
+/// The fields of a `__repr__`: `Name(a=…, b=…)` with each attribute's repr.
+pub(crate) fn repr_of(obj: &Bound<'_, PyAny>, name: &str, fields: &[&str]) -> PyResult<String> {
+    let mut parts = Vec::with_capacity(fields.len());
+    for f in fields {
+        parts.push(format!("{f}={}", obj.getattr(*f)?.repr()?));
+    }
+    Ok(format!("{name}({})", parts.join(", ")))
+}

@@ -157,15 +157,86 @@ pub(crate) fn solve_for<'py>(
         .into());
     }
     let s = py.detach(|| inner.solve_for(&op, parameter, mode, targets[0], bounds, method))?;
-    let d = PyDict::new(py);
-    d.set_item("parameter", s.parameter)?;
-    d.set_item("value", s.value)?;
-    d.set_item("mode", mode)?;
-    d.set_item("quantity", targets[0].name())?;
-    d.set_item("target", targets[0].value())?;
-    d.set_item("achieved", s.achieved)?;
-    d.set_item("iterations", s.iterations)?;
-    d.set_item("solves", s.solves)?;
-    d.set_item("bisections", s.bisections)?;
-    call(py, "sensitivity", "Solved", (), Some(&d))
+    let solved = Solved {
+        parameter: s.parameter,
+        value: s.value,
+        mode: mode.to_string(),
+        quantity: targets[0].name().to_string(),
+        target: targets[0].value(),
+        achieved: s.achieved,
+        iterations: s.iterations,
+        solves: s.solves,
+        bisections: s.bisections,
+    };
+    Ok(Bound::new(py, solved)?.into_any())
+}
+
+/// The result of ``Rotor.solve_for``: ``parameter`` at ``value`` puts
+/// ``mode``'s ``quantity`` (``damping_ratio``, ``frequency`` in rad/s or
+/// ``per_rev``) at ``achieved`` (within 1e-10 of ``target``, relative for
+/// frequencies), after ``iterations`` Newton or bisection steps
+/// (``bisections`` of them bisections) and ``solves`` solves in all.
+#[pyclass(frozen, eq, skip_from_py_object, module = "rotormodes._core")]
+#[derive(Clone, PartialEq)]
+pub struct Solved {
+    /// The parameter solved for.
+    #[pyo3(get)]
+    parameter: String,
+    /// Its value (the parameter's unit).
+    #[pyo3(get)]
+    value: f64,
+    /// The mode's name.
+    #[pyo3(get)]
+    mode: String,
+    /// The quantity met: ``damping_ratio``, ``frequency`` (rad/s) or ``per_rev``.
+    #[pyo3(get)]
+    quantity: String,
+    /// The target asked for.
+    #[pyo3(get)]
+    target: f64,
+    /// The quantity at ``value``.
+    #[pyo3(get)]
+    achieved: f64,
+    /// Newton or bisection steps.
+    #[pyo3(get)]
+    iterations: usize,
+    /// Solves in all.
+    #[pyo3(get)]
+    solves: usize,
+    /// The bisection steps among ``iterations``.
+    #[pyo3(get)]
+    bisections: usize,
+}
+
+#[pymethods]
+impl Solved {
+    #[new]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        parameter: String,
+        value: f64,
+        mode: String,
+        quantity: String,
+        target: f64,
+        achieved: f64,
+        iterations: usize,
+        solves: usize,
+        bisections: usize,
+    ) -> Solved {
+        Solved { parameter, value, mode, quantity, target, achieved, iterations, solves, bisections }
+    }
+    /// Pickling: the fields, in the constructor's order.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> (Bound<'py, pyo3::types::PyType>, (String, f64, String, String, f64, f64, usize, usize, usize)) {
+        let s = slf.get().clone();
+        let fields =
+            (s.parameter, s.value, s.mode, s.quantity, s.target, s.achieved, s.iterations, s.solves, s.bisections);
+        (slf.get_type(), fields)
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let fields = ["parameter", "value", "mode", "quantity", "target", "achieved", "iterations", "solves"];
+        super::pycall::repr_of(slf.as_any(), "Solved", &[&fields[..], &["bisections"]].concat())
+    }
 }
