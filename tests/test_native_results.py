@@ -27,6 +27,7 @@ NATIVE = (
     rm.ground_resonance.GroundResonanceModes,
     rm.ground_resonance.Coleman,
     rm.Solved,
+    rm.EnergyByPart,
 )
 NATIVE_KINDS = (
     types.BuiltinFunctionType,
@@ -220,3 +221,17 @@ def test_solved_is_typed_compares_and_pickles():
     assert repr(w).startswith("Solved(parameter='k_sxi', value=") and "mode='lag 1'" in repr(w)
     with pytest.raises(AttributeError):
         w.value = 0.0
+
+
+def test_energy_by_part_is_typed_and_pickles():
+    m = rm.paper.case("II").modes(rpm=286.0)
+    e = m.energy_by_part()
+    assert isinstance(e, _core.EnergyByPart) and e.kind == m.kind
+    np.testing.assert_array_equal(e.frequency, m.frequency)
+    np.testing.assert_allclose(e.strain.sum(axis=1), 1.0, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(e.dissipation, e.viscous + e.structural)
+    assert e.share("lag 1", e.parts[0]) == e.strain[m.kind.index("lag 1"), 0]
+    assert e.table(None).count("\n") >= e.table().count("\n") and "<table>" in e._repr_html_()
+    back = pickle.loads(pickle.dumps(e))
+    np.testing.assert_array_equal(back.strain, e.strain)
+    assert back.parts == e.parts and back.table() == e.table()

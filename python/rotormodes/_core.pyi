@@ -9,7 +9,6 @@ from typing import Any, final
 import numpy as np
 import numpy.typing as npt
 
-from .energy import EnergyByPart
 from .placement import Placement
 from .sensitivity import Sensitivities
 
@@ -28,6 +27,7 @@ __all__ = [
     "Campbell",
     "Sweep",
     "Solved",
+    "EnergyByPart",
     "_GroundResonance",
     "GroundResonanceModes",
     "Coleman",
@@ -690,6 +690,33 @@ def _placement(
     coning_deg: float | None = None,
     method: str = "lagrange",
 ) -> dict[str, Any]: ...
+
+@final
+class EnergyByPart:
+    @property
+    def parts(self) -> list[str]: ...
+    @property
+    def kind(self) -> list[str]: ...
+    @property
+    def frequency(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def strain(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def viscous(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def structural(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def dissipation(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def predicted_damping_ratio(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def has_dampers(self) -> bool: ...
+    def share(self, mode: int | str, part: str) -> float: ...
+    def table(self, n_modes: int | None = 6) -> str: ...
+    def to_pandas(self) -> Any: ...
+    def _repr_html_(self) -> str: ...
 
 @final
 class Solved:

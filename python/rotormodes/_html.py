@@ -79,3 +79,15 @@ def sweep(s) -> str:
     if s.values2 is not None:
         caption += f" at {s.parameter2} = {s.values2[0]:g} (of {len(s.values2)} values)"
     return _tracked(caption, s.parameter, s.values, freq, zeta, s.kind, s.warnings)
+
+
+def energy(e) -> str:
+    """An ``EnergyByPart`` as HTML: the strain-energy shares (%) by part,
+    one column per mode, and the damping ratios."""
+    cols = list(range(len(e.kind)))
+    header = ["part", *(e.kind[i] for i in cols)]
+    rows = [[p, *(f"{100 * e.strain[i, j]:.2f} %" for i in cols)] for j, p in enumerate(e.parts)]
+    rows.append(["damping ratio (solve)", *(f"{e.damping_ratio[i]:.3e}" for i in cols)])
+    rows.append(["damping ratio (energy)", *(f"{e.predicted_damping_ratio[i]:.3e}" for i in cols)])
+    notes = [] if e.has_dampers else ["no damper in the retention: nothing dissipates"]
+    return table("Strain energy by part", header, rows, notes)

@@ -14,21 +14,7 @@ from ._core import Campbell, Sweep
 
 __all__ = ["Campbell", "Sweep"]
 
-UNITS = ("rad/s", "Hz", "per_rev")
-
-
-def _pyplot():
-    return _plot.pyplot()
-
-
-def _axes(ax, damping):
-    """The frequency axes and, with ``damping``, the panel below it
-    (:func:`rotormodes.plot.axes`)."""
-    return _plot.axes(ax, damping)
-
-
-def _check_units(units: str) -> None:
-    _plot.check_units(units)
+UNITS = _plot.UNITS
 
 
 def _warn(messages) -> None:

@@ -6,6 +6,7 @@ mod blade;
 mod blade_geometry;
 mod convert;
 mod curves;
+mod energy;
 mod gr_results;
 mod ground_resonance;
 mod hover;
@@ -137,6 +138,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     placement::register(m)?;
     tracked::register(m)?;
     m.add_class::<sensitivity::Solved>()?;
+    m.add_class::<energy::EnergyByPart>()?;
     gr_results::register(m)?;
     bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();

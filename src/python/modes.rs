@@ -181,23 +181,10 @@ impl Modes {
     /// strain energy in each retention part and in the blade (elastic and
     /// centrifugal), each damper's share of the dissipation, and the damping
     /// ratio the energy method predicts. Returns an :class:`EnergyByPart`.
-    fn energy_by_part<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+    fn energy_by_part(&self, py: Python<'_>) -> PyResult<super::energy::EnergyByPart> {
         let e = self.inner.energy_by_part()?;
-        let grid = |v: &Vec<Vec<f64>>| {
-            let c = e.columns.len();
-            Array2::from_shape_fn((v.len(), c), |(i, j)| v[i][j]).into_pyarray(py)
-        };
-        let out = pyo3::types::PyDict::new(py);
-        out.set_item("parts", e.columns.clone())?;
-        out.set_item("kind", self.kind())?;
-        out.set_item("frequency", self.frequency(py))?;
-        out.set_item("damping_ratio", self.damping_ratio(py))?;
-        out.set_item("strain", grid(&e.strain))?;
-        out.set_item("viscous", grid(&e.viscous))?;
-        out.set_item("structural", grid(&e.structural))?;
-        out.set_item("predicted_damping_ratio", vec1(py, e.predicted_damping_ratio.clone()))?;
-        out.set_item("has_dampers", e.has_dampers)?;
-        call(py, "energy", "EnergyByPart", (), Some(&out))
+        let (kind, frequency, damping) = (self.kind(), self.inner.frequency(), self.inner.damping_ratio());
+        Ok(super::energy::EnergyByPart::new(py, e, kind, frequency, damping))
     }
     /// Complex mode shapes in the style of the paper's Fig. 6: ``v`` and
     /// ``w`` (m) and ``φ`` (deg) along the span from the attachment, real parts
