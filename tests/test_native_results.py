@@ -28,6 +28,7 @@ NATIVE = (
     rm.ground_resonance.Coleman,
     rm.Solved,
     rm.EnergyByPart,
+    rm.Sensitivities,
 )
 NATIVE_KINDS = (
     types.BuiltinFunctionType,
@@ -235,3 +236,16 @@ def test_energy_by_part_is_typed_and_pickles():
     back = pickle.loads(pickle.dumps(e))
     np.testing.assert_array_equal(back.strain, e.strain)
     assert back.parts == e.parts and back.table() == e.table()
+
+
+def test_sensitivities_are_typed_and_pickle():
+    rotor = rm.paper.case("II")
+    s = rotor.sensitivities(286.0, ["c_xi", "k_xi"])
+    assert isinstance(s, _core.Sensitivities) and s.parameters == ["c_xi", "k_xi"]
+    assert s.d_frequency.shape == (len(s.kind), 2) and s.rpm == 286.0
+    nf, nz = s.normalized()
+    np.testing.assert_array_equal(nf, s.normalized_frequency)
+    back = pickle.loads(pickle.dumps(s))
+    np.testing.assert_array_equal(back.d_eigenvalue, s.d_eigenvalue)
+    assert back.table() == s.table() and back.reasons == s.reasons
+    assert "<table>" in s._repr_html_() and len(s.to_pandas()) == 2 * len(s.kind)

@@ -91,3 +91,22 @@ def energy(e) -> str:
     rows.append(["damping ratio (energy)", *(f"{e.predicted_damping_ratio[i]:.3e}" for i in cols)])
     notes = [] if e.has_dampers else ["no damper in the retention: nothing dissipates"]
     return table("Strain energy by part", header, rows, notes)
+
+
+def sensitivities(s) -> str:
+    """A ``Sensitivities`` as HTML: per mode, ``%ω per %p`` and ``Δζ per
+    %p`` of each parameter ("—" where masked)."""
+    header = ["#", "mode"]
+    for p in s.parameters:
+        header += [f"{p}: %ω/%p", f"{p}: Δζ/%p"]
+    rows = []
+    for i, k in enumerate(s.kind):
+        row = [i + 1, k]
+        for j in range(len(s.parameters)):
+            row += [
+                fmt(s.normalized_frequency[i, j], ".4f"),
+                fmt(s.normalized_damping_ratio[i, j], ".2e"),
+            ]
+        rows.append(row)
+    caption = f"Sensitivities at {s.rpm:g} rpm"
+    return table(caption, header, rows, s.warnings)

@@ -138,6 +138,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     placement::register(m)?;
     tracked::register(m)?;
     m.add_class::<sensitivity::Solved>()?;
+    m.add_class::<sensitivity::Sensitivities>()?;
     m.add_class::<energy::EnergyByPart>()?;
     gr_results::register(m)?;
     bench::register(m)?;

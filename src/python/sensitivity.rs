@@ -5,7 +5,6 @@
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
 use super::convert::{num, operating_on, type_err, vec1};
 use super::pycall::{call, warn};
@@ -71,36 +70,217 @@ pub(crate) fn sensitivities_result<'py>(
     coning_deg: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (m, p) = (s.eigenvalues.len(), s.params.len());
-    let grid = |v: &Vec<Vec<f64>>| Array2::from_shape_fn((m, p), |(i, j)| v[i][j]).into_pyarray(py);
+    let grid = |v: &Vec<Vec<f64>>| Array2::from_shape_fn((m, p), |(i, j)| v[i][j]).into_pyarray(py).into_any().unbind();
     let (nf, nz) = s.normalized();
-    let d = PyDict::new(py);
-    d.set_item("parameters", s.params.clone())?;
-    d.set_item("values", vec1(py, s.values.clone()))?;
-    d.set_item("kind", s.kinds.clone())?;
-    d.set_item("eigenvalues", s.eigenvalues.clone().into_pyarray(py))?;
-    d.set_item(
-        "d_eigenvalue",
-        Array2::from_shape_fn((m, p), |(i, j)| Complex64::new(s.d_eigenvalue[i][j].re, s.d_eigenvalue[i][j].im))
-            .into_pyarray(py),
-    )?;
-    d.set_item("d_frequency", grid(&s.d_frequency))?;
-    d.set_item("d_damping_ratio", grid(&s.d_damping_ratio))?;
-    d.set_item("normalized_frequency", grid(&nf))?;
-    d.set_item("normalized_damping_ratio", grid(&nz))?;
+    let any = |x: Bound<'py, PyAny>| x.unbind();
+    let d_eigenvalue =
+        Array2::from_shape_fn((m, p), |(i, j)| Complex64::new(s.d_eigenvalue[i][j].re, s.d_eigenvalue[i][j].im));
     let valid = s.valid();
-    d.set_item("valid", Array2::from_shape_fn((m, p), |(i, j)| valid[i][j]).into_pyarray(py))?;
     let reasons: Vec<Vec<Option<String>>> = s.validity.iter().map(|r| r.iter().map(|v| v.reason()).collect()).collect();
-    d.set_item("reasons", reasons)?;
-    d.set_item("warnings", s.warnings.clone())?;
-    d.set_item("residual", s.residual)?;
-    d.set_item("converged", s.converged.clone().into_pyarray(py))?;
-    d.set_item("_table", s.table())?;
-    d.set_item("rpm", rpm)?;
-    d.set_item("collective_deg", collective_deg)?;
-    d.set_item("coning_deg", coning_deg)?;
-    let out = call(py, "sensitivity", "Sensitivities", (), Some(&d))?;
+    let out = Sensitivities {
+        parameters: s.params.clone(),
+        kind: s.kinds.clone(),
+        warnings: s.warnings.clone(),
+        scalars: (s.residual, rpm, collective_deg, coning_deg),
+        table: s.table(),
+        arrays: [
+            any(vec1(py, s.values.clone()).into_any()),
+            any(s.eigenvalues.clone().into_pyarray(py).into_any()),
+            any(d_eigenvalue.into_pyarray(py).into_any()),
+            grid(&s.d_frequency),
+            grid(&s.d_damping_ratio),
+            any(Array2::from_shape_fn((m, p), |(i, j)| valid[i][j]).into_pyarray(py).into_any()),
+            any(reasons.into_pyobject(py)?.into_any()),
+            grid(&nf),
+            grid(&nz),
+            any(s.converged.clone().into_pyarray(py).into_any()),
+        ],
+    };
+    let out = Bound::new(py, out)?.into_any();
     warn(py, &s.warnings)?;
     Ok(out)
+}
+
+/// First derivatives of every mode at one operating point with respect
+/// to named parameters, from one solve (analytic, docs/theory.md §8).
+///
+/// Arrays are modes x parameters, the modes in the order of
+/// ``Rotor.modes`` at the same operating point. ``d_eigenvalue`` is
+/// ``dλ/dp`` (complex, rad/s per unit of the parameter), ``d_frequency``
+/// ``dω/dp`` of the natural frequency ``ω = |λ|`` (rad/s per unit),
+/// ``d_damping_ratio`` ``dζ/dp`` of ``ζ = -Re λ/|λ|`` (per unit). Units of
+/// a parameter are SI, rpm for ``rpm`` and degrees where the name says
+/// ``_deg``. Entries where the derivative is not defined (a repeated
+/// eigenvalue, a mode at its exceptional point, the rate of a rigid
+/// element) are NaN with ``valid`` False and ``reasons`` saying why.
+///
+/// Also: ``parameters`` (the names), ``values`` (each parameter's value, in
+/// its unit), ``kind`` (the modes' names), ``eigenvalues`` (``λ``, rad/s),
+/// ``warnings`` (the masked entries and other notes), ``residual`` (the
+/// largest normwise backward error of the right and left eigenvectors), the
+/// operating point ``rpm``, ``collective_deg``, ``coning_deg``,
+/// ``normalized_frequency``, ``normalized_damping_ratio`` (as
+/// :meth:`normalized` returns them), and ``converged`` (each mode within
+/// the basis's reach, as ``Modes.converged``; :meth:`table` shows those by
+/// default).
+#[pyclass(frozen, module = "rotormodes._core")]
+pub struct Sensitivities {
+    parameters: Vec<String>,
+    kind: Vec<String>,
+    warnings: Vec<String>,
+    /// `residual`, `rpm`, `collective_deg`, `coning_deg`.
+    scalars: (f64, f64, f64, f64),
+    table: String,
+    /// `values`, `eigenvalues`, `d_eigenvalue`, `d_frequency`,
+    /// `d_damping_ratio`, `valid`, `reasons`, `normalized_frequency`,
+    /// `normalized_damping_ratio`, `converged`.
+    arrays: [Py<PyAny>; 10],
+}
+
+/// The state of a pickled `Sensitivities`.
+type SensitivitiesState = ((Vec<String>, Vec<String>, Vec<String>), (f64, f64, f64, f64), String, Vec<Py<PyAny>>);
+
+#[pymethods]
+impl Sensitivities {
+    /// The parameters' names (the columns).
+    #[getter]
+    fn parameters(&self) -> Vec<String> {
+        self.parameters.clone()
+    }
+    /// Each parameter's value (its unit).
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[0].bind(py).clone()
+    }
+    /// The modes' names (the rows).
+    #[getter]
+    fn kind(&self) -> Vec<String> {
+        self.kind.clone()
+    }
+    /// The eigenvalues ``λ`` (rad/s).
+    #[getter]
+    fn eigenvalues<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[1].bind(py).clone()
+    }
+    /// ``dλ/dp`` (complex; rad/s per unit of the parameter).
+    #[getter]
+    fn d_eigenvalue<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[2].bind(py).clone()
+    }
+    /// ``dω/dp`` of the natural frequency (rad/s per unit).
+    #[getter]
+    fn d_frequency<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[3].bind(py).clone()
+    }
+    /// ``dζ/dp`` of the damping ratio (per unit).
+    #[getter]
+    fn d_damping_ratio<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[4].bind(py).clone()
+    }
+    /// Whether each derivative is defined.
+    #[getter]
+    fn valid<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[5].bind(py).clone()
+    }
+    /// Why each masked derivative is not defined (None where it is).
+    #[getter]
+    fn reasons<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[6].bind(py).clone()
+    }
+    /// The masked entries and other notes.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+    /// The largest normwise backward error of the right and left eigenvectors.
+    #[getter]
+    fn residual(&self) -> f64 {
+        self.scalars.0
+    }
+    /// The operating speed (rpm).
+    #[getter]
+    fn rpm(&self) -> f64 {
+        self.scalars.1
+    }
+    /// The operating collective (deg).
+    #[getter]
+    fn collective_deg(&self) -> f64 {
+        self.scalars.2
+    }
+    /// The operating coning (deg).
+    #[getter]
+    fn coning_deg(&self) -> f64 {
+        self.scalars.3
+    }
+    /// ``(p/ω) dω/dp`` (percent of frequency per percent of the parameter).
+    #[getter]
+    fn normalized_frequency<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[7].bind(py).clone()
+    }
+    /// ``(p/100) dζ/dp`` (change of the damping ratio per percent of the parameter).
+    #[getter]
+    fn normalized_damping_ratio<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[8].bind(py).clone()
+    }
+    /// Whether each mode is within the basis's reach (as ``Modes.converged``).
+    #[getter]
+    fn converged<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        self.arrays[9].bind(py).clone()
+    }
+    /// The core's table of every mode.
+    #[getter]
+    fn _table(&self) -> String {
+        self.table.clone()
+    }
+    /// ``(p/ω) dω/dp`` (percent of frequency per percent of the
+    /// parameter) and ``(p/100) dζ/dp`` (change of the damping ratio per
+    /// percent of the parameter); 0 for a parameter whose value is 0.
+    fn normalized<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        call(py, "sensitivity", "Normalized", (self.arrays[7].bind(py), self.arrays[8].bind(py)), None)
+    }
+    /// A printable table, one row per mode and parameter: ``dω/dp``,
+    /// ``dζ/dp`` and the normalized ``%ω per %p``, ``Δζ per %p``. The lowest
+    /// ``n_modes`` modes; when None, the converged ones (``converged``: within
+    /// the basis's reach, a line says how many are left out), every mode with
+    /// ``all_modes=True``. Columns are as wide as the longest name
+    /// (``rotormodes.sensitivity.table``).
+    #[pyo3(signature = (n_modes=None, all_modes=false))]
+    fn table<'py>(
+        slf: &Bound<'py, Self>,
+        n_modes: Option<&Bound<'py, PyAny>>,
+        all_modes: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        call(slf.py(), "sensitivity", "table", (slf, n_modes, all_modes), None)
+    }
+    /// A long-format DataFrame: one row per mode and parameter.
+    fn to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        call(slf.py(), "sensitivity", "to_pandas", (slf,), None)
+    }
+    /// Normalized sensitivities as HTML: per mode, ``%ω per %p`` and
+    /// ``Δζ per %p`` of each parameter ("—" where masked).
+    fn _repr_html_<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        call(slf.py(), "_html", "sensitivities", (slf,), None)
+    }
+    /// Pickling: the names, scalars and arrays as they are.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (SensitivitiesState,))> {
+        let (py, s) = (slf.py(), slf.get());
+        let names = (s.parameters.clone(), s.kind.clone(), s.warnings.clone());
+        let arrays = s.arrays.iter().map(|a| a.clone_ref(py)).collect();
+        Ok((slf.get_type().getattr("_from_state")?, ((names, s.scalars, s.table.clone(), arrays),)))
+    }
+    /// Rebuilds pickled sensitivities.
+    #[staticmethod]
+    fn _from_state(state: SensitivitiesState) -> PyResult<Sensitivities> {
+        let ((parameters, kind, warnings), scalars, table, arrays) = state;
+        let arrays: [Py<PyAny>; 10] =
+            arrays.try_into().map_err(|_| super::InputError::new_err("`state`: expected 10 arrays"))?;
+        Ok(Sensitivities { parameters, kind, warnings, scalars, table, arrays })
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let fields = ["parameters", "values", "kind", "eigenvalues", "d_eigenvalue", "d_frequency"];
+        let more = ["d_damping_ratio", "valid", "residual", "rpm", "collective_deg", "coning_deg"];
+        super::pycall::repr_of(slf.as_any(), "Sensitivities", &[&fields[..], &more[..]].concat())
+    }
 }
 
 /// `(lo, hi)` from a pair of numbers, or an `InputTypeError` naming `field`.
