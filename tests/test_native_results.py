@@ -29,6 +29,7 @@ NATIVE = (
     rm.Solved,
     rm.EnergyByPart,
     rm.Sensitivities,
+    rm.ground_resonance.LagDamping,
 )
 NATIVE_KINDS = (
     types.BuiltinFunctionType,
@@ -249,3 +250,14 @@ def test_sensitivities_are_typed_and_pickle():
     np.testing.assert_array_equal(back.d_eigenvalue, s.d_eigenvalue)
     assert back.table() == s.table() and back.reasons == s.reasons
     assert "<table>" in s._repr_html_() and len(s.to_pandas()) == 2 * len(s.kind)
+
+
+def test_lag_damping_is_typed_and_pickles():
+    gr = rm.GroundResonance(rm.paper.case("II"), 4, rm.ground_resonance.EXAMPLE_HUB)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        d = gr.required_lag_damping(rpm=(0.0, 400.0), n_rpm=21)
+    assert isinstance(d, _core.LagDamping) and float(d) == d.value > 0.0
+    assert d.parameter == "c_xi" and d.unit == "N·s/m" and "lag damper" in d.element
+    assert d.worst_damping_ratio >= d.margin - 1e-9 and d.undamped_worst < d.worst_damping_ratio
+    assert pickle.loads(pickle.dumps(d)) == d and repr(d).startswith("LagDamping(parameter='c_xi'")

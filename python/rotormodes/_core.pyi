@@ -32,6 +32,7 @@ __all__ = [
     "_GroundResonance",
     "GroundResonanceModes",
     "Coleman",
+    "LagDamping",
     "paper_case",
     "_bench",
     "_placement",
@@ -796,6 +797,46 @@ class Solved:
     def bisections(self) -> int: ...
 
 @final
+class LagDamping:
+    def __new__(
+        cls,
+        parameter: str,
+        value: float,
+        angular_rate: float,
+        worst_damping_ratio: float,
+        worst_rpm: float,
+        worst_label: str,
+        margin: float,
+        undamped_worst: float,
+        evaluations: int,
+        unit: str = "",
+        element: str = "",
+    ) -> LagDamping: ...
+    @property
+    def parameter(self) -> str: ...
+    @property
+    def value(self) -> float: ...
+    @property
+    def angular_rate(self) -> float: ...
+    @property
+    def worst_damping_ratio(self) -> float: ...
+    @property
+    def worst_rpm(self) -> float: ...
+    @property
+    def worst_label(self) -> str: ...
+    @property
+    def margin(self) -> float: ...
+    @property
+    def undamped_worst(self) -> float: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def unit(self) -> str: ...
+    @property
+    def element(self) -> str: ...
+    def __float__(self) -> float: ...
+
+@final
 class GroundResonanceModes:
     @property
     def rpm(self) -> float: ...
@@ -908,7 +949,8 @@ class _GroundResonance:
         margin: float | None = None,
         parameter: str = "c_xi",
         n_rpm: int | None = None,
-    ) -> dict[str, Any]: ...
+        unit_element: tuple[str, str] = ("", ""),
+    ) -> LagDamping: ...
     @property
     def hub(self) -> dict[str, float]: ...
     @property

@@ -6,9 +6,10 @@ flexstraps all count); the coupled rotor-hub equations are written in
 multiblade coordinates, where they are time-invariant for three or more
 blades, and solved in the fixed frame (docs/theory.md §7). The physics is in
 the Rust core, and so are the results (:class:`GroundResonanceModes`,
-:class:`Coleman`: typed results holding numpy arrays, the Coleman diagram's
-``|ω ± Ω|`` images among them); this module is the model's Python face,
-names the lag damping element and writes the report section.
+:class:`Coleman`, :class:`LagDamping`: typed results holding numpy arrays,
+the Coleman diagram's ``|ω ± Ω|`` images among them); this module is the
+model's Python face, names the lag damping element and writes the report
+section.
 
 >>> import rotormodes as rm
 >>> rotor = rm.paper.case("II", c_xi=0.0)
@@ -24,13 +25,12 @@ from __future__ import annotations
 import os
 import pathlib
 import re
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
 from . import _core
-from ._core import Coleman, GroundResonanceModes
+from ._core import Coleman, GroundResonanceModes, LagDamping
 
 #: The hub of the worked example in docs/ground-resonance.md (the paper's
 #: Case II blade, four blades): the hub's own effective masses (kg), springs
@@ -124,37 +124,6 @@ def _describe(rotor, parameter) -> tuple[str, str]:
         if parameter == key or parameter.split(".")[-1] == key.split(".")[-1] == "c_xi":
             return what, unit
     return "", ""
-
-
-@dataclass(frozen=True)
-class LagDamping:
-    """The lag damper rate :meth:`GroundResonance.required_lag_damping`
-    finds: ``value`` in the parameter's own units (``unit``; ``c_xi``: N·s/m), its
-    equivalent rate on the lag angle ``angular_rate`` (N·m·s/rad), and the
-    least damping ratio over the speed range at that value (``worst_*``)
-    and with the parameter at 0 (``undamped_worst``). ``float(x)`` is
-    ``x.value``.
-
-    ``parameter`` is the damper parameter's name; ``worst_damping_ratio``,
-    ``worst_rpm`` (rpm) and ``worst_label`` the least damped mode at
-    ``value``; ``margin`` the damping ratio asked for; ``evaluations`` the
-    number of speed solves spent; ``element`` the damper the parameter
-    belongs to, in words, and ``unit`` the unit of ``value``."""
-
-    parameter: str
-    value: float
-    angular_rate: float
-    worst_damping_ratio: float
-    worst_rpm: float
-    worst_label: str
-    margin: float
-    undamped_worst: float
-    evaluations: int
-    unit: str = ""
-    element: str = ""
-
-    def __float__(self) -> float:
-        return float(self.value)
 
 
 class GroundResonance:
@@ -258,8 +227,7 @@ class GroundResonance:
             parameter, element, unit = lag_damping_parameter(self.rotor)
         else:
             element, unit = _describe(self.rotor, parameter)
-        d = self._core.required_lag_damping(lo, hi, margin, parameter, n_rpm)
-        return LagDamping(**d, unit=unit, element=element)
+        return self._core.required_lag_damping(lo, hi, margin, parameter, n_rpm, (unit, element))
 
     def __repr__(self) -> str:
         return (

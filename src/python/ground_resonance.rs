@@ -5,13 +5,14 @@
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
 use super::convert::{array, num, operating_on, opt_num, type_err, vec1};
 use super::gr_results::{Coleman, GroundResonanceModes};
+use super::pycall::repr_of;
 use super::rotor::Rotor;
 use super::InputError;
-use crate::ground_resonance::{BladeModel, GroundResonance as Core, Hub, LagDamping};
+use crate::ground_resonance::{BladeModel, GroundResonance as Core, Hub};
 use crate::rotor::Operating;
 use crate::Method;
 
@@ -66,20 +67,6 @@ fn blade_dict<'py>(py: Python<'py>, b: &BladeModel) -> PyResult<Bound<'py, PyDic
     d.set_item("kind", b.names.clone())?;
     d.set_item("imag_fraction", vec1(py, b.imag_fraction.clone()))?;
     d.set_item("blade_mass", b.blade_mass)?;
-    Ok(d)
-}
-
-fn damping_dict<'py>(py: Python<'py>, r: &LagDamping) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("parameter", r.parameter.clone())?;
-    d.set_item("value", r.value)?;
-    d.set_item("angular_rate", r.angular_rate)?;
-    d.set_item("worst_damping_ratio", r.worst_damping_ratio)?;
-    d.set_item("worst_rpm", r.worst_rpm)?;
-    d.set_item("worst_label", r.worst_label.clone())?;
-    d.set_item("margin", r.margin)?;
-    d.set_item("undamped_worst", r.undamped_worst)?;
-    d.set_item("evaluations", r.evaluations)?;
     Ok(d)
 }
 
@@ -163,17 +150,22 @@ impl GroundResonance {
     }
 
     /// The smallest value of `parameter` keeping every mode's damping ratio
-    /// at least `margin` over `[lo, hi]` rpm.
-    #[pyo3(signature = (lo, hi, margin=None, parameter="c_xi", n_rpm=None))]
-    fn required_lag_damping<'py>(
+    /// at least `margin` over `[lo, hi]` rpm, a `LagDamping` whose `unit`
+    /// and `element` are `unit_element` (the parameter's unit and its
+    /// damper in words).
+    #[pyo3(signature = (lo, hi, margin=None, parameter="c_xi", n_rpm=None, unit_element=(String::new(), String::new())))]
+    #[pyo3(text_signature = "($self, lo, hi, margin=None, parameter='c_xi', n_rpm=None, unit_element=('', ''))")]
+    #[allow(clippy::too_many_arguments)]
+    fn required_lag_damping(
         &self,
-        py: Python<'py>,
-        lo: &Bound<'py, PyAny>,
-        hi: &Bound<'py, PyAny>,
-        margin: Option<&Bound<'py, PyAny>>,
+        py: Python<'_>,
+        lo: &Bound<'_, PyAny>,
+        hi: &Bound<'_, PyAny>,
+        margin: Option<&Bound<'_, PyAny>>,
         parameter: &str,
-        n_rpm: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+        n_rpm: Option<&Bound<'_, PyAny>>,
+        unit_element: (String, String),
+    ) -> PyResult<LagDamping> {
         let (lo, hi, margin) = (num("rpm.lo", lo)?, num("rpm.hi", hi)?, opt_num("margin", margin)?);
         let n_rpm = match n_rpm {
             Some(n) if !n.is_none() => count("n_rpm", n)?,
@@ -181,7 +173,8 @@ impl GroundResonance {
         };
         let g = &self.inner;
         let r = py.detach(|| g.required_lag_damping(lo, hi, margin, parameter, n_rpm))?;
-        damping_dict(py, &r)
+        let (unit, element) = unit_element;
+        Ok(LagDamping::of(r, unit, element))
     }
 
     /// The hub as a dict (kg, N/m, N·s/m; the hub's own masses).
@@ -224,5 +217,130 @@ impl GroundResonance {
     #[staticmethod]
     fn hub_from_toml<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyDict>> {
         hub_dict(py, &Hub::from_toml(text)?)
+    }
+}
+
+/// The lag damper rate :meth:`GroundResonance.required_lag_damping`
+/// finds: ``value`` in the parameter's own units (``unit``; ``c_xi``: N·s/m), its
+/// equivalent rate on the lag angle ``angular_rate`` (N·m·s/rad), and the
+/// least damping ratio over the speed range at that value (``worst_*``)
+/// and with the parameter at 0 (``undamped_worst``). ``float(x)`` is
+/// ``x.value``.
+///
+/// ``parameter`` is the damper parameter's name; ``worst_damping_ratio``,
+/// ``worst_rpm`` (rpm) and ``worst_label`` the least damped mode at
+/// ``value``; ``margin`` the damping ratio asked for; ``evaluations`` the
+/// number of speed solves spent; ``element`` the damper the parameter
+/// belongs to, in words, and ``unit`` the unit of ``value``.
+#[pyclass(frozen, eq, skip_from_py_object, module = "rotormodes._core")]
+#[derive(Clone, PartialEq)]
+pub struct LagDamping {
+    /// The damper parameter's name.
+    #[pyo3(get)]
+    parameter: String,
+    /// The parameter's value found (its own unit, ``unit``).
+    #[pyo3(get)]
+    value: f64,
+    /// The equivalent rate on the lag angle (N·m·s/rad).
+    #[pyo3(get)]
+    angular_rate: f64,
+    /// The least damping ratio over the speed range at ``value``.
+    #[pyo3(get)]
+    worst_damping_ratio: f64,
+    /// Where it is least (rpm).
+    #[pyo3(get)]
+    worst_rpm: f64,
+    /// The least damped mode's label.
+    #[pyo3(get)]
+    worst_label: String,
+    /// The damping ratio asked for.
+    #[pyo3(get)]
+    margin: f64,
+    /// The least damping ratio with the parameter at 0.
+    #[pyo3(get)]
+    undamped_worst: f64,
+    /// The speed solves spent.
+    #[pyo3(get)]
+    evaluations: usize,
+    /// The unit of ``value``.
+    #[pyo3(get)]
+    unit: String,
+    /// The damper the parameter belongs to, in words.
+    #[pyo3(get)]
+    element: String,
+}
+
+impl LagDamping {
+    pub(crate) fn of(r: crate::ground_resonance::LagDamping, unit: String, element: String) -> LagDamping {
+        LagDamping {
+            parameter: r.parameter,
+            value: r.value,
+            angular_rate: r.angular_rate,
+            worst_damping_ratio: r.worst_damping_ratio,
+            worst_rpm: r.worst_rpm,
+            worst_label: r.worst_label,
+            margin: r.margin,
+            undamped_worst: r.undamped_worst,
+            evaluations: r.evaluations,
+            unit,
+            element,
+        }
+    }
+}
+
+/// The fields of a `LagDamping` after `parameter`, in the constructor's order.
+type LagFields = (f64, f64, f64, f64, String, f64, f64, usize, String, String);
+
+#[pymethods]
+impl LagDamping {
+    #[new]
+    #[pyo3(signature = (parameter, value, angular_rate, worst_damping_ratio, worst_rpm, worst_label, margin, undamped_worst, evaluations, unit=String::new(), element=String::new()))]
+    #[pyo3(
+        text_signature = "(parameter, value, angular_rate, worst_damping_ratio, worst_rpm, worst_label, margin, undamped_worst, evaluations, unit='', element='')"
+    )]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        parameter: String,
+        value: f64,
+        angular_rate: f64,
+        worst_damping_ratio: f64,
+        worst_rpm: f64,
+        worst_label: String,
+        margin: f64,
+        undamped_worst: f64,
+        evaluations: usize,
+        unit: String,
+        element: String,
+    ) -> LagDamping {
+        #[rustfmt::skip]
+        let d = LagDamping { parameter, value, angular_rate, worst_damping_ratio, worst_rpm, worst_label, margin, undamped_worst, evaluations, unit, element };
+        d
+    }
+    fn __float__(&self) -> f64 {
+        self.value
+    }
+    /// Pickling: the fields, in the constructor's order.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let d = slf.get().clone();
+        let rest: LagFields = (
+            d.value,
+            d.angular_rate,
+            d.worst_damping_ratio,
+            d.worst_rpm,
+            d.worst_label,
+            d.margin,
+            d.undamped_worst,
+            d.evaluations,
+            d.unit,
+            d.element,
+        );
+        let args = PyTuple::new(slf.py(), [d.parameter.into_pyobject(slf.py())?.into_any()])?;
+        let args = args.add(rest.into_pyobject(slf.py())?)?.cast_into::<PyTuple>()?;
+        Ok((slf.get_type().into_any(), args))
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let fields = ["parameter", "value", "angular_rate", "worst_damping_ratio", "worst_rpm", "worst_label"];
+        let more = ["margin", "undamped_worst", "evaluations", "unit", "element"];
+        repr_of(slf.as_any(), "LagDamping", &[&fields[..], &more[..]].concat())
     }
 }

@@ -141,6 +141,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sensitivity::Sensitivities>()?;
     m.add_class::<energy::EnergyByPart>()?;
     gr_results::register(m)?;
+    m.add_class::<ground_resonance::LagDamping>()?;
     bench::register(m)?;
     let input_error = m.py().get_type::<InputError>();
     // Errors raised in argument conversion carry no file position.
