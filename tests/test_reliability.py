@@ -103,7 +103,7 @@ BAD = [
     (
         lambda: rm.Retention().flexstrap(length=0.0, ei_lag=1, ei_flap=1, gj=1),
         rm.InputError,
-        "length_f",
+        "`flexstrap.length`",  # the argument as the caller spelt it
     ),
     (lambda: rm.Retention().pitch_link(k_c=1e6, e_theta=0.0), rm.InputError, "e_theta"),
     (lambda: rm.Retention().lag_snubber(k_sxi=1e5, lever=NAN, h=0.05), rm.InputError, "lever"),

@@ -1,15 +1,18 @@
-"""Design sensitivities (docs/theory.md §8): the Rust core differentiates,
-this module wraps its arrays and gives them tables and exports."""
+"""Design sensitivities (docs/theory.md §8): the Rust core differentiates
+(``Rotor.sensitivities``, ``Rotor.hover_sensitivities``: a
+:class:`Sensitivities`) and solves for targets (``Rotor.solve_for``: a
+:class:`Solved`), both typed in Rust; this module writes the
+sensitivities' text table and long table."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
 from . import _core
-from .results import _fmt, _html_table, _warn
+from ._core import Sensitivities as Sensitivities  # typed in Rust
+from ._core import Solved as Solved  # typed in Rust
 
 
 class Normalized(NamedTuple):
@@ -23,204 +26,88 @@ class Normalized(NamedTuple):
     one point of critical damping) per percent change of the parameter."""
 
 
-@dataclass(frozen=True)
-class Sensitivities:
-    """First derivatives of every mode at one operating point with respect
-    to named parameters, from one solve (analytic, docs/theory.md §8).
-
-    Arrays are modes x parameters, the modes in the order of
-    ``Rotor.modes`` at the same operating point. ``d_eigenvalue`` is
-    ``dλ/dp`` (complex, rad/s per unit of the parameter), ``d_frequency``
-    ``dω/dp`` of the natural frequency ``ω = |λ|`` (rad/s per unit),
-    ``d_damping_ratio`` ``dζ/dp`` of ``ζ = -Re λ/|λ|`` (per unit). Units of
-    a parameter are SI, rpm for ``rpm`` and degrees where the name says
-    ``_deg``. Entries where the derivative is not defined (a repeated
-    eigenvalue, a mode at its exceptional point, the rate of a rigid
-    element) are NaN with ``valid`` False and ``reasons`` saying why.
-
-    Also: ``values`` (each parameter's value, in its unit), ``kind`` (the
-    modes' names), ``eigenvalues`` (``λ``, rad/s), ``warnings`` (the masked
-    entries and other notes), ``residual`` (the largest normwise backward
-    error of the right and left eigenvectors), the operating point ``rpm``,
-    ``collective_deg``, ``coning_deg``, ``normalized_frequency``,
-    ``normalized_damping_ratio`` (as :meth:`normalized` returns them), and
-    ``converged`` (each mode within the basis's reach, as
-    ``Modes.converged``; :meth:`table` shows those by default).
-    """
-
-    parameters: list[str]
-    values: np.ndarray
-    kind: list[str]
-    eigenvalues: np.ndarray
-    d_eigenvalue: np.ndarray
-    d_frequency: np.ndarray
-    d_damping_ratio: np.ndarray
-    valid: np.ndarray
-    reasons: list[list[str | None]] = field(repr=False)
-    warnings: list[str] = field(default_factory=list, repr=False)
-    residual: float = 0.0
-    rpm: float = 0.0
-    collective_deg: float = 0.0
-    coning_deg: float = 0.0
-    normalized_frequency: np.ndarray = field(default=None, repr=False)
-    normalized_damping_ratio: np.ndarray = field(default=None, repr=False)
-    converged: np.ndarray = field(default=None, repr=False)
-    _table: str = field(default="", repr=False)
-
-    def normalized(self) -> Normalized:
-        """``(p/ω) dω/dp`` (percent of frequency per percent of the
-        parameter) and ``(p/100) dζ/dp`` (change of the damping ratio per
-        percent of the parameter); 0 for a parameter whose value is 0."""
-        return Normalized(self.normalized_frequency, self.normalized_damping_ratio)
-
-    def table(self, n_modes: int | None = None, all_modes: bool = False) -> str:
-        """A printable table, one row per mode and parameter: ``dω/dp``,
-        ``dζ/dp`` and the normalized ``%ω per %p``, ``Δζ per %p``. The lowest
-        ``n_modes`` modes; when None, the converged ones (``converged``: within
-        the basis's reach, a line says how many are left out), every mode with
-        ``all_modes=True``. Columns are as wide as the longest name."""
-        n = len(self.kind)
-        if all_modes:
-            count = n
-        elif n_modes is not None:
-            if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)):
-                raise _core.InputTypeError(f"`n_modes`: expected an integer, got {n_modes!r}")
-            if n_modes < 1:
-                raise _core.InputError(f"invalid value for `n_modes`: {n_modes} (at least 1)")
-            count = min(int(n_modes), n)
-        else:
-            conv = np.ones(n, bool) if self.converged is None else np.asarray(self.converged)
-            count = n if conv.all() else int(np.argmin(conv))
-        wk = max([10, *(len(k) for k in self.kind[:count])])
-        wp = max([9, *(len(p) for p in self.parameters)])
-        head = (
-            f" #  {'mode':<{wk}} {'parameter':<{wp}} {'dω/dp':>14} {'dζ/dp':>14} "
-            f"{'%ω per %p':>12} {'Δζ per %p':>12}"
-        )
-        lines = [head]
-        for i in range(count):
-            for j, p in enumerate(self.parameters):
-                why = self.reasons[i][j]
-                if why is not None and not self.valid[i, j]:
-                    row = f"  masked: {why}"
-                else:
-                    row = (
-                        f"{self.d_frequency[i, j]:14.6e} {self.d_damping_ratio[i, j]:14.6e} "
-                        f"{self.normalized_frequency[i, j]:12.6f} "
-                        f"{self.normalized_damping_ratio[i, j]:12.3e}"
-                    )
-                lines.append(f"{i + 1:2}  {self.kind[i]:<{wk}} {p:<{wp}} {row}")
-        if n_modes is None and not all_modes and count < n:
-            lines.append(
-                f"{n - count} mode(s) above the basis's highest retained frequency "
-                "(not converged) not shown (all_modes=True or --all shows them)"
-            )
-        return "\n".join(lines) + "\n"
-
-    def to_pandas(self):
-        """A long-format DataFrame: one row per mode and parameter."""
-        import pandas as pd
-
-        rows = [
-            (
-                i,
-                k,
-                p,
-                self.values[j],
-                self.d_eigenvalue[i, j],
-                self.d_frequency[i, j],
-                self.d_damping_ratio[i, j],
-                self.normalized_frequency[i, j],
-                self.normalized_damping_ratio[i, j],
-                bool(self.valid[i, j]),
-                self.reasons[i][j],
-            )
-            for i, k in enumerate(self.kind)
-            for j, p in enumerate(self.parameters)
-        ]
-        cols = [
-            "mode",
-            "kind",
-            "parameter",
-            "value",
-            "d_eigenvalue",
-            "d_frequency",
-            "d_damping_ratio",
-            "normalized_frequency",
-            "normalized_damping_ratio",
-            "valid",
-            "reason",
-        ]
-        return pd.DataFrame(rows, columns=cols)
-
-    def _repr_html_(self) -> str:
-        """Normalized sensitivities as HTML: per mode, ``%ω per %p`` and
-        ``Δζ per %p`` of each parameter ("—" where masked)."""
-        header = ["#", "mode"]
-        for p in self.parameters:
-            header += [f"{p}: %ω/%p", f"{p}: Δζ/%p"]
-        rows = []
-        for i, k in enumerate(self.kind):
-            row = [i + 1, k]
-            for j in range(len(self.parameters)):
-                row += [
-                    _fmt(self.normalized_frequency[i, j], ".4f"),
-                    _fmt(self.normalized_damping_ratio[i, j], ".2e"),
-                ]
-            rows.append(row)
-        caption = f"Sensitivities at {self.rpm:g} rpm"
-        return _html_table(caption, header, rows, self.warnings)
-
-
-def _sensitivities(
-    self,
-    rpm,
-    parameters,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-) -> Sensitivities:
-    """Design sensitivities of every mode at ``rpm`` with respect to
-    ``parameters``: any name of ``Retention.params`` (``k_xi``,
-    ``pitch_link.delta3_deg``, ``hinge.at``, …), ``"rpm"``,
-    ``"collective_deg"`` or ``"coning_deg"``. Analytic from one solve
-    (docs/theory.md §8; by central differences of the solve, with a
-    warning, when a flexbeam has mass), at ``collective_deg`` and ``coning_deg`` (deg;
-    None: the rotor's stored operating point, else 0),
-    with constraints by ``method`` (``"lagrange"``, ``"pseudo"``; as
-    ``Rotor.modes``). An unknown name raises ``InputError``. Warns for
-    masked entries. Returns a :class:`Sensitivities`."""
-    data = _core._sensitivities(
-        self,
-        rpm,
-        parameters,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
+def table(s, n_modes: int | None = None, all_modes: bool = False) -> str:
+    """``Sensitivities.table``: a printable table, one row per mode and
+    parameter: ``dω/dp``, ``dζ/dp`` and the normalized ``%ω per %p``,
+    ``Δζ per %p``. The lowest
+    ``n_modes`` modes; when None, the converged ones (``converged``: within
+    the basis's reach, a line says how many are left out), every mode with
+    ``all_modes=True``. Columns are as wide as the longest name."""
+    n = len(s.kind)
+    if all_modes:
+        count = n
+    elif n_modes is not None:
+        if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)):
+            raise _core.InputTypeError(f"`n_modes`: expected an integer, got {n_modes!r}")
+        if n_modes < 1:
+            raise _core.InputError(f"invalid value for `n_modes`: {n_modes} (at least 1)")
+        count = min(int(n_modes), n)
+    else:
+        conv = np.ones(n, bool) if s.converged is None else np.asarray(s.converged)
+        count = n if conv.all() else int(np.argmin(conv))
+    wk = max([10, *(len(k) for k in s.kind[:count])])
+    wp = max([9, *(len(p) for p in s.parameters)])
+    head = (
+        f" #  {'mode':<{wk}} {'parameter':<{wp}} {'dω/dp':>14} {'dζ/dp':>14} "
+        f"{'%ω per %p':>12} {'Δζ per %p':>12}"
     )
-    data["_table"] = data.pop("table")
-    s = Sensitivities(**data)
-    _warn(s.warnings)
-    return s
+    lines = [head]
+    for i in range(count):
+        for j, p in enumerate(s.parameters):
+            why = s.reasons[i][j]
+            if why is not None and not s.valid[i, j]:
+                row = f"  masked: {why}"
+            else:
+                row = (
+                    f"{s.d_frequency[i, j]:14.6e} {s.d_damping_ratio[i, j]:14.6e} "
+                    f"{s.normalized_frequency[i, j]:12.6f} "
+                    f"{s.normalized_damping_ratio[i, j]:12.3e}"
+                )
+            lines.append(f"{i + 1:2}  {s.kind[i]:<{wk}} {p:<{wp}} {row}")
+    if n_modes is None and not all_modes and count < n:
+        lines.append(
+            f"{n - count} mode(s) above the basis's highest retained frequency "
+            "(not converged) not shown (all_modes=True or --all shows them)"
+        )
+    return "\n".join(lines) + "\n"
 
 
-@dataclass(frozen=True)
-class Solved:
-    """The result of ``Rotor.solve_for``: ``parameter`` at ``value`` puts
-    ``mode``'s ``quantity`` (``damping_ratio``, ``frequency`` in rad/s or
-    ``per_rev``) at ``achieved`` (within 1e-10 of ``target``, relative for
-    frequencies), after ``iterations`` Newton or bisection steps
-    (``bisections`` of them bisections) and ``solves`` solves in all."""
+def to_pandas(s):
+    """``Sensitivities.to_pandas``: a long-format DataFrame, one row per
+    mode and parameter."""
+    import pandas as pd
 
-    parameter: str
-    value: float
-    mode: str
-    quantity: str
-    target: float
-    achieved: float
-    iterations: int
-    solves: int
-    bisections: int
+    rows = [
+        (
+            i,
+            k,
+            p,
+            s.values[j],
+            s.d_eigenvalue[i, j],
+            s.d_frequency[i, j],
+            s.d_damping_ratio[i, j],
+            s.normalized_frequency[i, j],
+            s.normalized_damping_ratio[i, j],
+            bool(s.valid[i, j]),
+            s.reasons[i][j],
+        )
+        for i, k in enumerate(s.kind)
+        for j, p in enumerate(s.parameters)
+    ]
+    cols = [
+        "mode",
+        "kind",
+        "parameter",
+        "value",
+        "d_eigenvalue",
+        "d_frequency",
+        "d_damping_ratio",
+        "normalized_frequency",
+        "normalized_damping_ratio",
+        "valid",
+        "reason",
+    ]
+    return pd.DataFrame(rows, columns=cols)
 
 
 def _pair(field, value):
@@ -236,52 +123,3 @@ def _pair(field, value):
 
 def _is_number(x):
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
-
-
-def _solve_for(
-    self,
-    parameter,
-    mode="lag 1",
-    damping_ratio=None,
-    frequency=None,
-    per_rev=None,
-    *,
-    rpm,
-    bounds,
-    collective_deg=None,
-    coning_deg=None,
-    method="lagrange",
-) -> Solved:
-    """The value of ``parameter`` (a retention parameter name, ``rpm``,
-    ``collective_deg`` or ``coning_deg``) in ``bounds = (lo, hi)`` at which
-    the mode named ``mode`` meets exactly one target: ``damping_ratio``,
-    ``frequency`` (rad/s) or ``per_rev``. Newton's method on the analytic
-    derivative (``Rotor.sensitivities``), bracketed by the bounds (a step
-    leaving the bracket bisects). Raises ``InputError`` when the target is
-    not between the values at the bounds. Returns a :class:`Solved`."""
-    if not isinstance(parameter, str):
-        raise _core.InputTypeError(
-            f"`parameter`: expected a parameter name (str), got {parameter!r}"
-        )
-    if not isinstance(mode, str):
-        raise _core.InputTypeError(
-            f"`mode`: expected a mode name such as 'lag 1' (str), got {mode!r}"
-        )
-    data = _core._solve_for(
-        self,
-        parameter,
-        mode,
-        rpm,
-        _pair("bounds", bounds),
-        damping_ratio=damping_ratio,
-        frequency=frequency,
-        per_rev=per_rev,
-        collective_deg=collective_deg,
-        coning_deg=coning_deg,
-        method=method,
-    )
-    return Solved(**data)
-
-
-_core.Rotor.sensitivities = _sensitivities
-_core.Rotor.solve_for = _solve_for
