@@ -444,31 +444,22 @@ def test_cli_sweeps_and_differentiates_tables(tmp_path):
 def test_coleman_keeps_both_modes_of_a_flap_lag_veer(rotor):
     """Through the flap-lag veer near 245 rpm (docs/theory.md §7, "Blade
     modes"): the lowest two blade modes exchange character (flap 1 is the
-    lower below the veer, lag 1 above), so the Coleman diagram keeps both
-    at every speed and they carry the blade's in-plane first moment below
-    3/rev; the lag-dominated mode alone carries 0.71 of it at 250 rpm,
-    which a range starting there reports, and ``blade_modes=2`` mends."""
+    lower below the veer, lag 1 above), and both are kept on both sides,
+    at one speed and over a Coleman diagram's range wherever it starts; they
+    carry the blade's in-plane first moment below 3/rev, so nothing warns."""
     import warnings
 
     gr = rm.GroundResonance(rotor, 4, HUB)
     below, above = gr.blade_model(240.0), gr.blade_model(250.0)
-    assert below["kind"] == ["flap 1", "lag 1"] and above["kind"] == ["lag 1"]
-    assert above["represented"] < 0.9 < below["represented"]
+    assert below["kind"][:2] == ["flap 1", "lag 1"] and above["kind"][:2] == ["lag 1", "flap 1"]
+    assert min(below["represented"], above["represented"]) > 0.99
     # the first moment the pair shares at 240 rpm is the lag mode's alone far
     # from the veer (4.83 at 450 rpm), within 1 %
-    assert np.hypot(*below["s_t"]) == pytest.approx(gr.blade_model(450.0)["s_t"][0], rel=1e-2)
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        c = gr.coleman(np.arange(200.0, 451.0, 10.0))
-    assert "regressing lag" in c.labels and "regressing flap 1" in c.labels
-    assert c.represented.min() > 0.9
-    assert not [w for w in caught if "raise blade_modes" in str(w.message)]
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        late = gr.coleman(np.arange(250.0, 451.0, 10.0))
-    assert late.represented[0] == pytest.approx(above["represented"], rel=1e-12)
-    hits = [str(w.message) for w in caught if "raise blade_modes" in str(w.message)]
-    assert len(hits) == 1 and "250.0 rpm" in hits[0], hits
-    two = rm.GroundResonance(rotor, 4, HUB, blade_modes=2)
-    assert two.blade_model(250.0)["kind"][:2] == ["lag 1", "flap 1"]
-    assert two.coleman(np.arange(250.0, 451.0, 10.0)).represented.min() > 0.9
+    assert np.hypot(*below["s_t"][:2]) == pytest.approx(gr.blade_model(450.0)["s_t"][0], rel=1e-2)
+    for start in (200.0, 250.0):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            c = gr.coleman(np.arange(start, 451.0, 10.0))
+        assert "regressing lag" in c.labels and "regressing flap 1" in c.labels
+        assert c.represented.min() > 0.99
+        assert not [w for w in caught if "raise blade_modes" in str(w.message)]

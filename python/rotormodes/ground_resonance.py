@@ -1,6 +1,7 @@
 """Ground resonance: N identical blades on a hub that moves in x and y.
 
-Each blade is represented by its lowest rotating lag modes from the
+Each blade is represented by its lowest rotating lag modes, and the flap or
+torsion modes that couple with them, from the
 blade-on-retention model at every speed (hinges, springs, dampers, snubbers,
 flexstraps all count); the coupled rotor-hub equations are written in
 multiblade coordinates, where they are time-invariant for three or more
@@ -134,7 +135,8 @@ class GroundResonance:
     (kg), springs ``k_x``, ``k_y`` (N/m), and dampers ``c_x``, ``c_y``
     (N·s/m, default 0), or the path of a TOML file with a ``[hub]`` table;
     the model adds the blades' mass. Each blade is represented by its
-    ``blade_modes`` lowest rotating lag modes, solved at every speed by the
+    ``blade_modes`` lowest rotating lag modes and the flap or torsion modes
+    that couple with them (docs/theory.md §7), solved at every speed by the
     blade-on-retention model. ``collective_deg`` and ``coning_deg``
     (deg) default to the rotor's operating point; ``method`` is the blade
     solver's, as in :meth:`Rotor.modes`.
@@ -201,12 +203,14 @@ class GroundResonance:
         ``partners``, ``kind``, ``imag_fraction`` (what the real shape leaves
         out of a complex mode), ``represented`` (the fraction of the in-plane
         first moment of the blade's modes below 3/rev the kept modes carry),
-        ``blade_mass`` (kg). The modes are the blade's lowest up to its
-        ``blade_modes``-th lag mode (a flap or torsion mode below it
-        included). ``full=True``: every coordinate of the constrained blade
-        (no modal truncation); ``count``: at least that many blade modes, the
-        lowest others added, as a Coleman diagram over a range keeps them
-        (``len(coleman.blade_kind)``)."""
+        ``blade_mass`` (kg). The modes are the blade's ``blade_modes``
+        lowest lag modes and the flap or torsion modes below 3/rev (or below
+        the last lag mode) that carry in-plane first moment. ``full=True``:
+        every coordinate of the constrained blade (no modal truncation);
+        ``count``: that many blade modes (never fewer than the lag modes),
+        the lowest others added or the least coupled flap or torsion modes
+        left out, as a Coleman diagram over a range
+        keeps them (``len(coleman.blade_kind)``)."""
         return self._core.blade_model(rpm, full, count)
 
     def coleman(self, rpm) -> Coleman:

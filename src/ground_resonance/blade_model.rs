@@ -55,18 +55,18 @@ impl BladeModel {
         self.s_t.is_empty()
     }
 
-    /// The blade's rotating modes at `op` up to and including its
-    /// `n_modes`-th lag mode (docs/theory.md §7, "Blade modes"): every lag
-    /// mode, and every flap or torsion mode below it that carries in-plane
-    /// first moment (it shares the lag motion at a veer, or moves radially
-    /// when coned). Each is a modal oscillator with the mode's exact roots
+    /// The blade's rotating lag modes at `op` up to its `n_modes`-th, and
+    /// every flap or torsion mode below that one or below 3/rev that
+    /// carries in-plane first moment (it shares the lag motion near a veer,
+    /// or moves radially when coned; docs/theory.md §7, "Blade modes"). Each is a modal oscillator with the mode's exact roots
     /// and its best real shape, mass-normalized.
     pub fn modal(rotor: &Rotor, op: &Operating, method: Method, n_modes: usize) -> Result<BladeModel> {
         Candidates::at(rotor, op, method)?.model(n_modes, 0, op.rpm)
     }
 
-    /// [`BladeModel::modal`] with at least `count` modes: the lowest others
-    /// added (the same number at every speed of a Coleman diagram).
+    /// [`BladeModel::modal`] with `count` modes (0: as many as it keeps):
+    /// the lowest others added, or the least coupled flap or torsion modes
+    /// left out (the same number at every speed of a Coleman diagram).
     pub fn modal_with(
         rotor: &Rotor,
         op: &Operating,
@@ -239,10 +239,11 @@ impl Candidates {
         Ok(Candidates { omega: op.omega(), items, moving_mass })
     }
 
-    /// The modes kept: every lag mode up to the `n_modes`-th, every other
-    /// mode below it carrying more than [`COUPLED`] of the largest in-plane
-    /// first moment (`s_t² + s_r²`), then the lowest of the rest up to
-    /// `count` in all; lowest first.
+    /// The modes kept: every lag mode up to the `n_modes`-th, every flap or
+    /// torsion mode below it or below 3/rev carrying more than [`COUPLED`]
+    /// of the largest in-plane first moment (`s_t² + s_r²`); with a
+    /// `count`, exactly that many (the lowest of the rest added, or the
+    /// least coupled flap or torsion modes left out); lowest first.
     fn select(&self, n_modes: usize, count: usize, rpm: f64) -> Result<Vec<usize>> {
         if n_modes == 0 {
             return Err(Error::invalid("blade_modes", 0, "at least 1 blade mode"));
@@ -257,14 +258,39 @@ impl Candidates {
         };
         let p = |x: &Item| x.s_t * x.s_t + x.s_r * x.s_r;
         let top = self.items.iter().map(p).fold(0.0, f64::max);
-        let mut keep: Vec<usize> =
-            (0..=last).filter(|&i| self.items[i].lag || p(&self.items[i]) > COUPLED * top).collect();
+        let reach = self.items[last].freq.max(3.0 * self.omega);
+        let mut keep: Vec<usize> = (0..self.items.len())
+            .filter(|&i| {
+                let x = &self.items[i];
+                if x.lag {
+                    i <= last
+                } else {
+                    x.freq <= reach && p(x) > COUPLED * top
+                }
+            })
+            .collect();
         for i in 0..self.items.len() {
             if keep.len() >= count {
                 break;
             }
             if !keep.contains(&i) {
                 keep.push(i);
+            }
+        }
+        // A fixed count is kept exactly (the multiblade model has the same
+        // size at every speed of a range): the least coupled flap or
+        // torsion modes give way.
+        while count > 0 && keep.len() > count {
+            let drop = keep
+                .iter()
+                .enumerate()
+                .filter(|(_, &i)| !self.items[i].lag)
+                .min_by(|a, b| p(&self.items[*a.1]).total_cmp(&p(&self.items[*b.1])));
+            match drop {
+                Some((k, _)) => {
+                    keep.remove(k);
+                }
+                None => break,
             }
         }
         keep.sort_unstable();
@@ -302,12 +328,13 @@ impl Candidates {
 }
 
 /// The share of the largest in-plane first moment (`s_t² + s_r²`) above
-/// which a flap or torsion mode below the kept lag modes joins them: a
-/// veer's partner carries 5-40 % of it (the bearingless example at 200-300
-/// rpm), while a coned blade's flap modes (about `sin²β_c`) and a pitch-lag
-/// coupled torsion mode (1e-4 on the paper's Case II) change the hub
-/// coupling by less than the 1 % they carry.
-pub const COUPLED: f64 = 1e-2;
+/// which a flap or torsion mode joins the kept lag modes: a veer's partner
+/// carries 5-60 % (the bearingless example at 200-300 rpm), and 0.9 % still
+/// matters there at 330 rpm, where its fixed-frame images lie close to the
+/// lag mode's (without it the least damping ratio is off by 6.8e-3); the
+/// paper's Case II torsion mode, 1.2e-3 at rest beside the second lag mode
+/// and 1e-4 in flight, is left out.
+pub const COUPLED: f64 = 2e-3;
 
 /// The mass one blade moves with the hub (kg): the blade's, its root
 /// hardware's point masses and its flexbeams'.

@@ -1,6 +1,7 @@
 //! Ground resonance (docs/theory.md §7): `N ≥ 3` identical blades on a hub
 //! that moves in `x` and `y`, each blade represented by its lowest rotating
-//! lag modes from the blade-on-retention model at each speed, transformed to
+//! lag modes (and the flap or torsion modes that couple with them) from the
+//! blade-on-retention model at each speed, transformed to
 //! multiblade coordinates (collective, cyclic, differential) so that the
 //! coupled system is time-invariant, and solved in the fixed frame.
 //!
@@ -23,7 +24,7 @@ mod multiblade;
 pub use blade_model::{BladeModel, COUPLED};
 pub use coleman::{Band, Coleman, LEFT_OUT_LEVEL, REPRESENTED_LEVEL};
 pub use hub::{Hub, HUB_DAMPING_RATIO, HUB_KEYS, HUB_MASS_RATIO};
-pub use multiblade::{fixed_frame, GrKind, GrMode, GrModes};
+pub use multiblade::{fixed_frame, GrKind, GrMode, GrModes, LAG_LIKE};
 
 use crate::analysis::with_param;
 use crate::assembly::Method;
@@ -81,7 +82,8 @@ impl GroundResonance {
     pub const DEFAULT_N_RPM: usize = 41;
 
     /// `blades` (≥ 3) copies of `rotor`'s blade on `hub`, each represented by
-    /// its `blade_modes` lowest rotating lag modes. Collective and coning
+    /// its `blade_modes` lowest rotating lag modes and the flap or torsion
+    /// modes that couple with them ([`BladeModel::modal`]). Collective and coning
     /// default to the rotor's operating point.
     pub fn new(rotor: Rotor, blades: usize, hub: Hub, blade_modes: usize) -> Result<GroundResonance> {
         if !(3..=MAX_BLADES).contains(&blades) {
@@ -169,25 +171,24 @@ impl GroundResonance {
         ((self.hub.k_x / mx).sqrt(), (self.hub.k_y / my).sqrt())
     }
 
-    /// The blade model at `rpm`: the blade's modal oscillators, its modes
-    /// up to its `blade_modes`-th lag mode (a flap or torsion mode below
-    /// that with in-plane first moment included, [`BladeModel::modal`]),
-    /// and the lowest others up to the number [`GroundResonance::over`]
-    /// fixed.
+    /// The blade model at `rpm`: the blade's modal oscillators, its
+    /// `blade_modes` lowest lag modes and the flap or torsion modes that
+    /// couple with them ([`BladeModel::modal`]), as many as
+    /// [`GroundResonance::over`] fixed.
     pub fn blade_model(&self, rpm: f64) -> Result<BladeModel> {
         let op = self.op(rpm);
         op.check()?;
         BladeModel::modal_with(&self.rotor, &op, self.method, self.blade_modes, self.count.unwrap_or(0))
     }
 
-    /// The blade model at `rpm` with at least `count` blade modes (the
-    /// lowest others added), as a Coleman diagram over a range keeps them.
+    /// The blade model at `rpm` with `count` blade modes (never fewer than
+    /// its lag modes), as a Coleman diagram over a range keeps them.
     pub fn blade_model_with(&self, rpm: f64, count: usize) -> Result<BladeModel> {
-        GroundResonance { count: Some(count.max(self.count.unwrap_or(0))), ..self.clone() }.blade_model(rpm)
+        GroundResonance { count: Some(count), ..self.clone() }.blade_model(rpm)
     }
 
     /// The same model keeping one number of blade modes at every speed of
-    /// `rpms` (more at a speed that needs more): the most any of them keeps.
+    /// `rpms` and between them: the most any of them keeps.
     /// A flap-lag veer exchanges the character of the two lowest modes;
     /// both are kept on both sides, so the Coleman diagram follows the
     /// branches without a kink (docs/theory.md §7, "Blade modes").

@@ -51,6 +51,12 @@ impl fmt::Display for GrKind {
     }
 }
 
+/// The share of the largest in-plane first moment above which a flap or
+/// torsion blade mode counts as lag motion in [`GrModes::least_damped`]:
+/// at a veer the partner carries about half (56 % on the bearingless
+/// example at 240 rpm), away from it a few per cent.
+pub const LAG_LIKE: f64 = 0.25;
+
 /// A multiblade group's candidate names: `(kind, blade mode (1-based, 0 for
 /// the hub), harmonic, label)`.
 pub(super) type Name = (GrKind, usize, usize, String);
@@ -149,18 +155,24 @@ impl GrModes {
         self.modes.iter().map(|m| m.real_part()).fold(f64::NEG_INFINITY, f64::max)
     }
     /// The least damping ratio and the mode that has it, of the modes
-    /// ground resonance is about (the hub's and those of the blades' lag
-    /// modes) and of any unstable one: a flap or torsion blade mode kept
-    /// for its coupling (docs/theory.md §7, "Blade modes") keeps its own
-    /// small structural damping, which no lag damper sets.
+    /// ground resonance is about and of any unstable one: the hub's, and
+    /// those of blade modes with lag motion (a lag mode, or one carrying at
+    /// least [`LAG_LIKE`] of the largest in-plane first moment, as a veer's
+    /// partner does). A flap or torsion blade mode kept for a small coupling
+    /// (docs/theory.md §7, "Blade modes") keeps its own structural damping,
+    /// which no lag damper sets.
     pub fn least_damped(&self) -> Option<(f64, &GrMode)> {
+        let b = &self.blade;
+        let p = |j: usize| b.s_t[j] * b.s_t[j] + b.s_r[j] * b.s_r[j];
+        let top = (0..b.len()).map(p).fold(0.0, f64::max);
         let lag = |m: &GrMode| {
-            m.blade_mode == 0 || self.blade.names.get(m.blade_mode - 1).is_none_or(|n| n.starts_with("lag"))
+            let j = m.blade_mode.wrapping_sub(1);
+            m.blade_mode == 0 || b.names.get(j).is_none_or(|n| n.starts_with("lag")) || p(j) >= LAG_LIKE * top
         };
         self.modes
             .iter()
             .map(|m| (m.damping_ratio(), m))
-            .filter(|(z, m)| lag(m) || *z < 0.0)
+            .filter(|(_, m)| lag(m) || m.real_part() > self.tolerance)
             .min_by(|a, b| a.0.total_cmp(&b.0))
     }
     /// A printable table.

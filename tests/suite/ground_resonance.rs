@@ -266,18 +266,15 @@ fn only(m: &BladeModel, keep: &[usize]) -> BladeModel {
 #[test]
 fn the_blade_modes_follow_a_flap_lag_veer() {
     // The converged multiblade model keeps every blade mode below 3/rev
-    // (docs/theory.md §7, "Blade modes"). Through the veer (200-450 rpm,
-    // the unstable band at 355-395 rpm included), the model with one set of
-    // blade modes over the range (the lowest up to the first lag mode: flap
-    // 1 with lag 1) gives the least damping ratio of the hub and lag modes
-    // of the converged model (2 to 4 blade modes here) to 5e-5 (measured
-    // 1.1e-5), where the lag-dominated mode alone is off by more than 5e-3
-    // (measured 6.8e-3, at 330 rpm).
+    // (docs/theory.md §7, "Blade modes"). Through the veer (the unstable
+    // band at 355-395 rpm included), over a range that starts below the
+    // veer (200-450 rpm) and one that starts past it (250-450 rpm), the
+    // model with one set of blade modes over the range (lag 1, and flap 1
+    // that couples with it) gives the least damping ratio of the hub and
+    // lag modes of the converged model to 5e-5, where the lag-dominated
+    // mode alone is off by more than 5e-3 (measured 6.8e-3, at 330 rpm).
     let gr = bearingless_on_a_soft_hub();
     let (collective_deg, coning_deg) = gr.operating();
-    let rpms: Vec<f64> = (0..=25).map(|i| 200.0 + 10.0 * i as f64).collect();
-    let fixed = gr.over(&rpms).unwrap();
-    assert_eq!(fixed.fixed_count(), Some(2));
     // The least damping ratio of the modes that are not the blades' own
     // flap modes (the hub's and the lag modes, where ground resonance is).
     let least = |m: &BladeModel, rpm: f64| -> f64 {
@@ -288,23 +285,25 @@ fn the_blade_modes_follow_a_flap_lag_veer() {
             .map(|x| x.damping_ratio())
             .fold(INF, f64::min)
     };
-    let (mut worst, mut worst_one) = (0.0f64, 0.0f64);
-    for &rpm in &rpms {
-        let op = Operating { rpm, collective_deg, coning_deg };
-        let model = fixed.blade_model(rpm).unwrap();
-        assert_eq!(model.len(), 2);
-        let (_, freqs) = BladeModel::count_for(gr.rotor(), &op, Method::Lagrange, 1).unwrap();
-        let below = freqs.iter().filter(|&&f| f < 3.0 * op.omega()).count();
-        let conv = BladeModel::lowest(gr.rotor(), &op, Method::Lagrange, below).unwrap();
-        let z_conv = least(&conv, rpm);
-        let z = least(&model, rpm);
-        // The lag-dominated mode alone (the choice by family).
-        let lag = (0..2).find(|&j| model.names[j].starts_with("lag")).unwrap();
-        let z_one = least(&only(&model, &[lag]), rpm);
-        worst = worst.max((z - z_conv).abs());
-        worst_one = worst_one.max((z_one - z_conv).abs());
+    for start in [200.0, 250.0] {
+        let rpms: Vec<f64> = (0..=25).map(|i| 200.0 + 10.0 * i as f64).filter(|&r| r >= start).collect();
+        let fixed = gr.over(&rpms).unwrap();
+        let (mut worst, mut worst_one) = (0.0f64, 0.0f64);
+        for &rpm in &rpms {
+            let op = Operating { rpm, collective_deg, coning_deg };
+            let model = fixed.blade_model(rpm).unwrap();
+            assert!(model.names.iter().any(|n| n == "flap 1"), "{rpm}: {:?}", model.names);
+            let (_, freqs) = BladeModel::count_for(gr.rotor(), &op, Method::Lagrange, 1).unwrap();
+            let below = freqs.iter().filter(|&&f| f < 3.0 * op.omega()).count();
+            let conv = BladeModel::lowest(gr.rotor(), &op, Method::Lagrange, below).unwrap();
+            let z_conv = least(&conv, rpm);
+            worst = worst.max((least(&model, rpm) - z_conv).abs());
+            // The lag-dominated mode alone (the choice by family).
+            let lag = (0..model.len()).find(|&j| model.names[j].starts_with("lag")).unwrap();
+            worst_one = worst_one.max((least(&only(&model, &[lag]), rpm) - z_conv).abs());
+        }
+        eprintln!("from {start} rpm: least damping ratio |Δ| {worst:.2e} to the converged model, {worst_one:.2e} with the lag mode alone");
+        assert!(worst < 5e-5, "{start}: {worst:e}");
+        assert!(worst_one > 5e-3, "{start}: {worst_one:e}");
     }
-    eprintln!("least damping ratio, 200-450 rpm: |Δ| {worst:.2e} to the converged model, {worst_one:.2e} with the lag mode alone");
-    assert!(worst < 5e-5, "{worst:e}");
-    assert!(worst_one > 5e-3, "{worst_one:e}");
 }
